@@ -1,0 +1,10 @@
+# glow_engine: every algorithm of the product. Links no GL, GLFW or ImGui (the brief).
+file(GLOB_RECURSE GLOW_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(glow_engine STATIC ${GLOW_ENGINE_SOURCES})
+target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(glow_engine PUBLIC
+  GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+  _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
+target_link_libraries(glow_engine PUBLIC
+  glm::glm TBB::tbb embree OpenImageIO::OpenImageIO OpenMeshCore nlohmann_json::nlohmann_json
+  Threads::Threads)

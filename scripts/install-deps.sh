@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs every Debian package Glow needs to build, test and run (DESIGN.md "Dependencies").
+# Idempotent; uses sudo when not root.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libembree-dev libopenimageio-dev openimageio-tools libopencv-dev
+  libopenmesh-dev libimgui-dev libglfw3-dev libglm-dev libtbb-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils imagemagick
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo_cmd=(); [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(glow_tests ${GLOW_TEST_SOURCES})
+target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(glow_tests PRIVATE
+  GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+  GLOW_CLI_PATH="$<TARGET_FILE:glow>")
+target_link_libraries(glow_tests PRIVATE glow_engine GTest::gtest_main)
+add_dependencies(glow_tests glow)
+gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
