@@ -1,0 +1,16 @@
+#pragma once
+// The preset's "discharge" section (scene-wide) and its per-mesh / per-strand overrides.
+#include "discharge/discharge_settings.h"
+#include "io/json_reader.h"
+
+namespace glow {
+
+// Reads every discharge key of `reader`; absent keys keep the value in `base`. The scene-wide
+// section uses the defaults as base; an override uses the scene-wide settings as base, so the
+// same code validates both. Calls reader.finish().
+DischargeSettings readDischarge(ObjectReader& reader, const DischargeSettings& base);
+
+// Every key, explicitly (saved presets are complete and round-trip exactly).
+Json writeDischarge(const DischargeSettings& settings);
+
+}  // namespace glow
