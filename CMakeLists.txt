@@ -15,6 +15,11 @@ option(GLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GLOW_WITH_OIDN "Use Intel Open Image Denoise when the build finds it" OFF)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside libstdc++ for "literal" + std::string at -O3
+# (GCC bug 105329); the warning is about the library, not our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(GLOW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

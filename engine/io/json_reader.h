@@ -13,18 +13,12 @@
 
 #include "core/error.h"
 #include "core/math.h"
+#include "io/field_range.h"
 
 namespace glow {
 
 using Json = nlohmann::json;
 
-// Closed interval [lo, hi] of allowed values; printed in error messages.
-struct Range {
-  double lo = -kInfinity;
-  double hi = kInfinity;
-  bool contains(double x) const { return x >= lo && x <= hi; }
-  std::string describe() const;
-};
 
 // The context every error message starts with: the file being read.
 struct JsonSource {

@@ -1,0 +1,9 @@
+#pragma once
+// Subcommands of the headless `glow` program; each lives in its own <name>_command.cpp.
+#include <CLI/CLI.hpp>
+
+namespace glow::cli {
+
+void addStrandsCommand(CLI::App& app);
+
+}  // namespace glow::cli

@@ -1,0 +1,99 @@
+// glow strands MESH_OR_PRESET: sharpness, root sampling and Bezier strands (MODEL.md section 1).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "io/preset.h"
+#include "io/strand_export.h"
+#include "strands/root_distribution.h"
+#include "strands/strand_set.h"
+
+namespace glow::cli {
+
+namespace {
+
+struct StrandsOptions {
+  std::string input, out, heatmap;
+  std::optional<int64_t> count;
+  std::optional<double> threshold, length, jitter;
+  std::optional<uint64_t> seed;
+};
+
+// A mesh file becomes a one-mesh scene with 200 strands unless --count says otherwise.
+LoadedScene sceneFromInput(const std::string& input) {
+  const std::string ext = std::filesystem::path(input).extension().string();
+  if (ext == ".json") return loadScene(input);
+  LoadedScene loaded;
+  SceneMesh mesh;
+  mesh.name = std::filesystem::path(input).stem().string();
+  mesh.source = MeshFile{std::filesystem::absolute(input).string()};
+  mesh.strands.count = 200;
+  loaded.scene.meshes.push_back(mesh);
+  loaded.geometry = loadSceneGeometry(loaded.scene);
+  return loaded;
+}
+
+void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
+  if (o.count) s.count = *o.count;
+  if (o.threshold) s.threshold = *o.threshold;
+  if (o.length) s.length = *o.length;
+  if (o.jitter) s.control_jitter = s.end_jitter = *o.jitter;
+  if (o.seed) s.seed = *o.seed;
+}
+
+void run(const StrandsOptions& o) {
+  LoadedScene loaded = sceneFromInput(o.input);
+  for (SceneMesh& m : loaded.scene.meshes) applyOverrides(o, m.strands);
+  const Scene& scene = loaded.scene;
+
+  StrandSet set;
+  std::vector<TriangleMesh> worlds;
+  std::vector<SurfaceSharpness> sharpness;
+  std::vector<std::vector<uint32_t>> roots(scene.meshes.size());
+  worlds.reserve(scene.meshes.size());
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    worlds.push_back(transformed(*loaded.geometry.meshes[m], scene.meshes[m].transform.matrix()));
+    for (const auto& w : loaded.geometry.meshes[m]->warnings) set.messages.push_back(w);
+    sharpness.push_back(computeSharpness(worlds.back()));
+    auto strands = generateMeshStrands(worlds.back(), sharpness.back(), scene.meshes[m].strands,
+                                       static_cast<int32_t>(m), set.messages);
+    for (const Strand& s : strands) roots[m].push_back(s.root);
+    set.strands.insert(set.strands.end(), strands.begin(), strands.end());
+  }
+  for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
+
+  writeStrandsJson(o.out, set);
+  for (const auto& msg : set.messages) std::cerr << "glow strands: note: " << msg << "\n";
+  std::cout << "wrote " << set.strands.size() << " strands to " << o.out << "\n";
+  if (!o.heatmap.empty()) {
+    std::vector<SharpnessHeatmapPart> parts;
+    for (size_t m = 0; m < worlds.size(); ++m) parts.push_back({&worlds[m], &sharpness[m]});
+    writeSharpnessHeatmap(o.heatmap, parts, roots);
+    std::cout << "wrote sharpness heat map to " << o.heatmap << "\n";
+  }
+}
+
+}  // namespace
+
+void addStrandsCommand(CLI::App& app) {
+  auto o = std::make_shared<StrandsOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "strands",
+      "Generate glow strands from a mesh's sharp features (supplement section 2): per-vertex sharpness, "
+      "roots sampled by sharpness, cubic Bezier strands along the mean normal. Options override the "
+      "preset's strand settings on every mesh.");
+  cmd->add_option("input", o->input, "Mesh (.obj .off .ply .stl .om) or preset (.json)")->required();
+  cmd->add_option("--count", o->count, "Strands per mesh (default 200 for a mesh, else the preset's)")
+      ->check(CLI::Range(int64_t(0), int64_t(10'000'000)));
+  cmd->add_option("--threshold", o->threshold, "Sharpness threshold lambda: keep S >= lambda * mean(S)")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--length", o->length, "Strand length L in world units")->check(CLI::Range(1e-9, 1e6));
+  cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--seed", o->seed, "Random seed");
+  cmd->add_option("--out", o->out, "Output strands.json")->required();
+  cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace glow::cli

@@ -1,0 +1,45 @@
+#pragma once
+// How the preset asks to be rendered: film resolution, sample budget, path depth, environment.
+#include <cstdint>
+#include <string>
+
+#include "core/math.h"
+#include "io/field_visitors.h"
+
+namespace glow {
+
+// Light arriving from infinitely far away: a constant colour, or a lat-long HDR image (path
+// relative to the preset) scaled by `intensity` and rotated about the up axis.
+struct EnvironmentSettings {
+  Vec3 color{0.0};
+  std::string image;  // empty: constant colour
+  double intensity = 1.0;
+  double rotation_deg = 0.0;
+  template <class V> void visitFields(V&& v) {
+    v("color", color, Range{0.0, 1e6});
+    v("image", image);
+    v("intensity", intensity, Range{0.0, 1e6});
+    v("rotation_deg", rotation_deg, Range{-360.0, 360.0});
+  }
+  bool operator==(const EnvironmentSettings&) const = default;
+};
+
+struct RenderSettings {
+  int64_t width = 960;
+  int64_t height = 540;
+  int64_t spp = 64;        // samples per pixel for a final render
+  int64_t max_depth = 8;   // path vertices after the camera
+  uint64_t seed = 0;
+  bool denoise = false;
+  template <class V> void visitFields(V&& v) {
+    v("width", width, Range{1, 16384});
+    v("height", height, Range{1, 16384});
+    v("spp", spp, Range{1, 1 << 20});
+    v("max_depth", max_depth, Range{0, 1024});
+    v("seed", seed);
+    v("denoise", denoise);
+  }
+  bool operator==(const RenderSettings&) const = default;
+};
+
+}  // namespace glow

@@ -1,0 +1,62 @@
+#include "strands/strand_set.h"
+
+#include <tbb/parallel_for.h>
+
+#include "strands/root_distribution.h"
+#include "strands/strand_curve.h"
+
+namespace glow {
+
+std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceSharpness& sharpness,
+                                        const StrandSettings& settings, int32_t meshIndex,
+                                        std::vector<std::string>& messages) {
+  const std::string who = "mesh " + std::to_string(meshIndex) + ": ";
+  if (sharpness.degenerate_faces)
+    messages.push_back(who + std::to_string(sharpness.degenerate_faces) + " zero-area faces left out of the sharpness");
+  if (sharpness.cancelled_normals)
+    messages.push_back(who + std::to_string(sharpness.cancelled_normals) +
+                       " vertices whose face normals cancel use their largest face's normal");
+  if (settings.count == 0) return {};
+  const RootDistribution roots = buildRootDistribution(sharpness, settings.threshold);
+  if (roots.empty()) {
+    messages.push_back(who + "no vertex is sharp enough (all faces flat or threshold too high): no strands");
+    return {};
+  }
+  const std::vector<uint32_t> picked = sampleRoots(roots, static_cast<size_t>(settings.count), settings.seed);
+  std::vector<Strand> strands(picked.size());
+  tbb::parallel_for(size_t(0), picked.size(), [&](size_t i) {
+    const uint32_t v = picked[i];
+    strands[i].curve = buildStrandCurve(mesh.positions[v], sharpness.strand_normal[v], settings, i);
+    strands[i].mesh = meshIndex;
+    strands[i].root = v;
+  });
+  return strands;
+}
+
+StrandSet generateSceneStrands(const Scene& scene, const SceneGeometry& geometry) {
+  StrandSet set;
+  for (size_t m = 0; m < scene.meshes.size() && m < geometry.meshes.size(); ++m) {
+    const SceneMesh& mesh = scene.meshes[m];
+    if (mesh.strands.count == 0) continue;
+    const TriangleMesh world = transformed(*geometry.meshes[m], mesh.transform.matrix());
+    const SurfaceSharpness sharpness = computeSharpness(world);
+    auto strands = generateMeshStrands(world, sharpness, mesh.strands, static_cast<int32_t>(m), set.messages);
+    set.strands.insert(set.strands.end(), strands.begin(), strands.end());
+  }
+  const auto hand = explicitStrands(scene);
+  set.strands.insert(set.strands.end(), hand.begin(), hand.end());
+  return set;
+}
+
+std::vector<Strand> explicitStrands(const Scene& scene) {
+  std::vector<Strand> out;
+  for (size_t i = 0; i < scene.strands.size(); ++i) {
+    Strand s;
+    s.curve = scene.strands[i].curve;
+    s.explicit_index = static_cast<int32_t>(i);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace glow
