@@ -5,5 +5,6 @@
 namespace glow::cli {
 
 void addStrandsCommand(CLI::App& app);
+void addPresetReferenceCommand(CLI::App& app);
 
 }  // namespace glow::cli

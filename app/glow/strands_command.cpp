@@ -44,7 +44,9 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
 
 void run(const StrandsOptions& o) {
   LoadedScene loaded = sceneFromInput(o.input);
-  for (SceneMesh& m : loaded.scene.meshes) applyOverrides(o, m.strands);
+  // Meshes without strands in the preset (a floor, a glass tube) stay without.
+  for (SceneMesh& m : loaded.scene.meshes)
+    if (m.strands.count > 0) applyOverrides(o, m.strands);
   const Scene& scene = loaded.scene;
 
   StrandSet set;
@@ -82,7 +84,7 @@ void addStrandsCommand(CLI::App& app) {
       "strands",
       "Generate glow strands from a mesh's sharp features (supplement section 2): per-vertex sharpness, "
       "roots sampled by sharpness, cubic Bezier strands along the mean normal. Options override the "
-      "preset's strand settings on every mesh.");
+      "preset's strand settings on every mesh that has strands.");
   cmd->add_option("input", o->input, "Mesh (.obj .off .ply .stl .om) or preset (.json)")->required();
   cmd->add_option("--count", o->count, "Strands per mesh (default 200 for a mesh, else the preset's)")
       ->check(CLI::Range(int64_t(0), int64_t(10'000'000)));

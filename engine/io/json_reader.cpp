@@ -10,7 +10,9 @@ std::string formatNumber(double x) {
   if (x == kInfinity) return "inf";
   if (x == -kInfinity) return "-inf";
   std::ostringstream os;
-  os << x;
+  // Whole numbers print in full (ranges of counts), the rest in the shortest %g form.
+  if (x == std::floor(x) && std::abs(x) < 1e15) os << static_cast<long long>(x);
+  else os << x;
   return os.str();
 }
 
@@ -64,6 +66,10 @@ Json parseJsonText(const std::string& text, const JsonSource& src) {
     if (pos != std::string::npos) what = what.substr(pos);
     throw GlowError(src.file + ":" + std::to_string(line) + ":" + std::to_string(column) +
                     ": invalid JSON: " + what);
+  } catch (const Json::out_of_range& e) {
+    // nlohmann reports a literal beyond double range (1e999) without a position.
+    throw GlowError(src.file + ": invalid JSON: every number must be finite (" +
+                    std::string(e.what()).substr(std::string(e.what()).find(']') + 2) + ")");
   }
 }
 

@@ -22,15 +22,16 @@ struct CameraSettings {
   template <class V> void visitFields(V&& v) {
     v("projection", projection, Choices<Projection>{{{"pinhole", Projection::Pinhole},
                                                      {"thin_lens", Projection::ThinLens},
-                                                     {"orthographic", Projection::Orthographic}}});
-    v("position", position, Range{-1e6, 1e6});
-    v("target", target, Range{-1e6, 1e6});
-    v("up", up, Range{-1.0, 1.0});
-    v("fov_deg", fov_deg, Range{0.1, 179.0});
-    v("ortho_height", ortho_height, Range{1e-6, 1e6});
-    v("aperture_radius", aperture_radius, Range{0.0, 1e3});
-    v("focus_distance", focus_distance, Range{0.0, 1e6});
-    v("exposure_ev", exposure_ev, Range{-20.0, 20.0});
+                                                     {"orthographic", Projection::Orthographic}}},
+      "camera model");
+    v("position", position, Range{-1e6, 1e6}, "world units: eye point");
+    v("target", target, Range{-1e6, 1e6}, "world units: point looked at (not the position)");
+    v("up", up, Range{-1.0, 1.0}, "up direction (normalised on use)");
+    v("fov_deg", fov_deg, Range{0.1, 179.0}, "degrees: vertical field of view (pinhole, thin_lens)");
+    v("ortho_height", ortho_height, Range{1e-6, 1e6}, "world units: film height (orthographic)");
+    v("aperture_radius", aperture_radius, Range{0.0, 1e3}, "world units: lens radius (thin_lens)");
+    v("focus_distance", focus_distance, Range{0.0, 1e6}, "world units: focal plane distance (thin_lens); 0 focuses on target");
+    v("exposure_ev", exposure_ev, Range{-20.0, 20.0}, "stops: image is scaled by 2^exposure_ev");
   }
   bool operator==(const CameraSettings&) const = default;
 };

@@ -14,7 +14,7 @@ namespace glow {
 struct DiffuseMaterial {
   static constexpr const char* kName = "diffuse";
   Vec3 albedo{0.8};
-  template <class V> void visitFields(V&& v) { v("albedo", albedo, Range{0.0, 1.0}); }
+  template <class V> void visitFields(V&& v) { v("albedo", albedo, Range{0.0, 1.0}, "linear RGB reflectance"); }
   bool operator==(const DiffuseMaterial&) const = default;
 };
 
@@ -27,10 +27,10 @@ struct ConductorMaterial {
   double roughness = 0.2;  // GGX alpha = roughness^2 (Disney/Blender convention)
   static constexpr const char* kName = "conductor";
   template <class V> void visitFields(V&& v) {
-    v("metal", metal);
-    v("eta", eta, Range{0.0, 100.0});
-    v("k", k, Range{0.0, 100.0});
-    v("roughness", roughness, Range{0.0, 1.0});
+    v("metal", metal, "measured metal: aluminium, copper, gold, silver, iron, chromium, titanium, or custom");
+    v("eta", eta, Range{0.0, 100.0}, "RGB real part of the IOR (metal = custom only)");
+    v("k", k, Range{0.0, 100.0}, "RGB extinction coefficient (metal = custom only)");
+    v("roughness", roughness, Range{0.0, 1.0}, "GGX alpha = roughness^2");
   }
   bool operator==(const ConductorMaterial&) const = default;
 };
@@ -42,9 +42,9 @@ struct DielectricMaterial {
   Vec3 tint{1.0};  // transmission colour
   static constexpr const char* kName = "dielectric";
   template <class V> void visitFields(V&& v) {
-    v("ior", ior, Range{1.0, 4.0});
-    v("roughness", roughness, Range{0.0, 1.0});
-    v("tint", tint, Range{0.0, 1.0});
+    v("ior", ior, Range{1.0, 4.0}, "index of refraction");
+    v("roughness", roughness, Range{0.0, 1.0}, "GGX alpha = roughness^2; 0 is smooth glass");
+    v("tint", tint, Range{0.0, 1.0}, "linear RGB transmission colour");
   }
   bool operator==(const DielectricMaterial&) const = default;
 };

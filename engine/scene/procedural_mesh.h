@@ -19,8 +19,10 @@ struct CubeMesh {
   double size = 1.0;
   int64_t subdivisions = 0;
   template <class V> void visitFields(V&& v) {
-    v("size", size, Range{1e-6, 1e6});
-    v("subdivisions", subdivisions, Range{0, 512});
+    v("size", size, Range{1e-6, 1e6},
+      "world units: edge length");
+    v("subdivisions", subdivisions, Range{0, 512},
+      "each face is split into (n+1)^2 quads");
   }
   bool operator==(const CubeMesh&) const = default;
 };
@@ -31,8 +33,10 @@ struct ChamferedBoxMesh {
   Vec3 size{1.0, 1.0, 1.0};
   double chamfer = 0.1;
   template <class V> void visitFields(V&& v) {
-    v("size", size, Range{1e-6, 1e6});
-    v("chamfer", chamfer, Range{0.0, 1e6});
+    v("size", size, Range{1e-6, 1e6},
+      "world units: side lengths x, y, z");
+    v("chamfer", chamfer, Range{0.0, 1e6},
+      "world units: width of the 45-degree chamfer on every edge, in (0, half the smallest side)");
   }
   bool operator==(const ChamferedBoxMesh&) const = default;
 };
@@ -46,11 +50,16 @@ struct GearMesh {
   double bore_radius = 0.3;
   double thickness = 0.3;
   template <class V> void visitFields(V&& v) {
-    v("teeth", teeth, Range{3, 1024});
-    v("outer_radius", outer_radius, Range{1e-6, 1e6});
-    v("root_radius", root_radius, Range{1e-6, 1e6});
-    v("bore_radius", bore_radius, Range{0.0, 1e6});
-    v("thickness", thickness, Range{1e-6, 1e6});
+    v("teeth", teeth, Range{3, 1024},
+      "number of teeth");
+    v("outer_radius", outer_radius, Range{1e-6, 1e6},
+      "world units: tip radius");
+    v("root_radius", root_radius, Range{1e-6, 1e6},
+      "world units: radius between teeth, below outer_radius");
+    v("bore_radius", bore_radius, Range{0.0, 1e6},
+      "world units: radius of the axle hole (0: none), below 0.95 root_radius");
+    v("thickness", thickness, Range{1e-6, 1e6},
+      "world units: extrusion along y");
   }
   bool operator==(const GearMesh&) const = default;
 };
@@ -63,10 +72,14 @@ struct StarPrismMesh {
   double inner_radius = 0.45;
   double height = 0.4;
   template <class V> void visitFields(V&& v) {
-    v("points", points, Range{3, 1024});
-    v("outer_radius", outer_radius, Range{1e-6, 1e6});
-    v("inner_radius", inner_radius, Range{1e-6, 1e6});
-    v("height", height, Range{1e-6, 1e6});
+    v("points", points, Range{3, 1024},
+      "number of tips");
+    v("outer_radius", outer_radius, Range{1e-6, 1e6},
+      "world units: tip radius");
+    v("inner_radius", inner_radius, Range{1e-6, 1e6},
+      "world units: radius of the notches, below outer_radius");
+    v("height", height, Range{1e-6, 1e6},
+      "world units: extrusion along y");
   }
   bool operator==(const StarPrismMesh&) const = default;
 };
@@ -77,8 +90,10 @@ struct PlaneMesh {
   Vec2 size{10.0, 10.0};
   int64_t subdivisions = 0;
   template <class V> void visitFields(V&& v) {
-    v("size", size, Range{1e-6, 1e6});
-    v("subdivisions", subdivisions, Range{0, 4096});
+    v("size", size, Range{1e-6, 1e6},
+      "world units: extent along x and z (centred, facing +y)");
+    v("subdivisions", subdivisions, Range{0, 4096},
+      "grid of (n+1)^2 quads");
   }
   bool operator==(const PlaneMesh&) const = default;
 };
@@ -92,10 +107,14 @@ struct TubeMesh {
   double inner_radius = 0.09;
   int64_t segments = 48;
   template <class V> void visitFields(V&& v) {
-    v("length", length, Range{1e-6, 1e6});
-    v("outer_radius", outer_radius, Range{1e-6, 1e6});
-    v("inner_radius", inner_radius, Range{1e-6, 1e6});
-    v("segments", segments, Range{3, 4096});
+    v("length", length, Range{1e-6, 1e6},
+      "world units: along x, centred");
+    v("outer_radius", outer_radius, Range{1e-6, 1e6},
+      "world units");
+    v("inner_radius", inner_radius, Range{1e-6, 1e6},
+      "world units, below outer_radius (wall thickness = difference)");
+    v("segments", segments, Range{3, 4096},
+      "facets around the circumference");
   }
   bool operator==(const TubeMesh&) const = default;
 };
@@ -106,8 +125,10 @@ struct SphereMesh {
   double radius = 0.5;
   int64_t subdivisions = 3;
   template <class V> void visitFields(V&& v) {
-    v("radius", radius, Range{1e-6, 1e6});
-    v("subdivisions", subdivisions, Range{0, 8});
+    v("radius", radius, Range{1e-6, 1e6},
+      "world units");
+    v("subdivisions", subdivisions, Range{0, 8},
+      "icosahedron subdivision levels (20 * 4^n faces)");
   }
   bool operator==(const SphereMesh&) const = default;
 };

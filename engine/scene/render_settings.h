@@ -16,10 +16,10 @@ struct EnvironmentSettings {
   double intensity = 1.0;
   double rotation_deg = 0.0;
   template <class V> void visitFields(V&& v) {
-    v("color", color, Range{0.0, 1e6});
-    v("image", image);
-    v("intensity", intensity, Range{0.0, 1e6});
-    v("rotation_deg", rotation_deg, Range{-360.0, 360.0});
+    v("color", color, Range{0.0, 1e6}, "linear RGB radiance (used when image is empty)");
+    v("image", image, "lat-long HDR image, path relative to the preset (empty: constant colour)");
+    v("intensity", intensity, Range{0.0, 1e6}, "scale of the colour or image");
+    v("rotation_deg", rotation_deg, Range{-360.0, 360.0}, "degrees about the up axis");
   }
   bool operator==(const EnvironmentSettings&) const = default;
 };
@@ -32,12 +32,12 @@ struct RenderSettings {
   uint64_t seed = 0;
   bool denoise = false;
   template <class V> void visitFields(V&& v) {
-    v("width", width, Range{1, 16384});
-    v("height", height, Range{1, 16384});
-    v("spp", spp, Range{1, 1 << 20});
-    v("max_depth", max_depth, Range{0, 1024});
-    v("seed", seed);
-    v("denoise", denoise);
+    v("width", width, Range{1, 16384}, "pixels");
+    v("height", height, Range{1, 16384}, "pixels");
+    v("spp", spp, Range{1, 1 << 20}, "samples per pixel of a final render");
+    v("max_depth", max_depth, Range{0, 1024}, "path vertices after the camera");
+    v("seed", seed, "sampler seed");
+    v("denoise", denoise, "also write the denoised image");
   }
   bool operator==(const RenderSettings&) const = default;
 };

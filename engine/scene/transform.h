@@ -12,9 +12,9 @@ struct Transform {
   Vec3 scale{1.0};
 
   template <class V> void visitFields(V&& v) {
-    v("translate", translate, Range{-1e6, 1e6});
-    v("rotate_deg", rotate_deg, Range{-3600.0, 3600.0});
-    v("scale", scale, Range{-1e6, 1e6});  // zero components are rejected by the preset reader
+    v("translate", translate, Range{-1e6, 1e6}, "world units");
+    v("rotate_deg", rotate_deg, Range{-3600.0, 3600.0}, "degrees: Euler XYZ (X applied first)");
+    v("scale", scale, Range{-1e6, 1e6}, "factor per axis; not 0 (negative mirrors)");
   }
 
   // M = T * Rz * Ry * Rx * S.

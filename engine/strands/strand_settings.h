@@ -17,13 +17,13 @@ struct StrandSettings {
   uint64_t seed = 1;
 
   template <class V> void visitFields(V&& v) {
-    v("count", count, Range{0, 10'000'000});
-    v("threshold", threshold, Range{0.0, 1000.0});
-    v("length", length, Range{1e-9, 1e6});
-    v("length_jitter", length_jitter, Range{0.0, 0.99});
-    v("control_jitter", control_jitter, Range{0.0, 10.0});
-    v("end_jitter", end_jitter, Range{0.0, 10.0});
-    v("seed", seed);
+    v("count", count, Range{0, 10'000'000}, "strands sampled on this mesh (0: none)");
+    v("threshold", threshold, Range{0.0, 1000.0}, "lambda: vertices with S(v) < lambda * mean(S) are masked (supplement: 1)");
+    v("length", length, Range{1e-9, 1e6}, "world units: strand length L before jitter");
+    v("length_jitter", length_jitter, Range{0.0, 0.99}, "fraction: L' = L (1 + j u), u uniform in [-1, 1]");
+    v("control_jitter", control_jitter, Range{0.0, 10.0}, "fraction of L': P1 and P2 move by up to this times L'");
+    v("end_jitter", end_jitter, Range{0.0, 10.0}, "fraction of L': P3 moves by up to this times L'");
+    v("seed", seed, "random seed of roots and jitter");
   }
   bool operator==(const StrandSettings&) const = default;
 };

@@ -1,0 +1,12 @@
+# glow_ui: ImGui panels, viewport texture, camera controller, overlays; and the glow-editor app.
+file(GLOB_RECURSE GLOW_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT GLOW_UI_SOURCES)
+  return()
+endif()
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(glow_ui STATIC ${GLOW_UI_SOURCES})
+target_include_directories(glow_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glow_ui PUBLIC glow_engine glfw OpenGL::GL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
