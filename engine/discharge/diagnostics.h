@@ -1,0 +1,49 @@
+#pragma once
+// What happened while one strand was solved (MODEL.md section 3a). The editor shows it and
+// `glow solve` writes it; tests assert on it.
+#include <algorithm>
+#include <cstdint>
+#include <string>
+
+namespace glow {
+
+struct StrandDiagnostics {
+  double maxStepRate = 0.0;   // max over the requested steps of h |k|, before any sub-stepping
+  double maxTakenRate = 0.0;  // max over the steps actually taken of h |k|
+  int64_t steps = 0;          // requested steps (table intervals) marched
+  int64_t substeps = 0;       // steps actually taken: >= steps when sub-stepped or adaptive
+  int64_t rejectedSteps = 0;  // Dormand-Prince steps rejected by the error control
+  int64_t clampedSteps = 0;   // steps after which a value had to be clamped
+  bool clamped = false;    // a NaN, Inf, negative Gamma or decreasing w^2 / Q was clamped
+  bool saturated = false;  // Gamma reached Gamma0 exp(K_max)
+  bool unstable = false;   // a step with Gamma > 0 ran outside the integrator's stability bound
+  bool stepLimit = false;  // the sub-step budget ran out; the rest was stepped raw
+
+  void merge(const StrandDiagnostics& o) {
+    maxStepRate = std::max(maxStepRate, o.maxStepRate);
+    maxTakenRate = std::max(maxTakenRate, o.maxTakenRate);
+    steps += o.steps;
+    substeps += o.substeps;
+    rejectedSteps += o.rejectedSteps;
+    clampedSteps += o.clampedSteps;
+    clamped |= o.clamped;
+    saturated |= o.saturated;
+    unstable |= o.unstable;
+    stepLimit |= o.stepLimit;
+  }
+};
+
+// "clamped,saturated" style list of the raised flags; "ok" when none is.
+inline std::string describeFlags(const StrandDiagnostics& d) {
+  std::string out;
+  auto add = [&](bool on, const char* name) {
+    if (on) out += (out.empty() ? "" : "|") + std::string(name);
+  };
+  add(d.clamped, "clamped");
+  add(d.saturated, "saturated");
+  add(d.unstable, "unstable");
+  add(d.stepLimit, "step-limit");
+  return out.empty() ? "ok" : out;
+}
+
+}  // namespace glow

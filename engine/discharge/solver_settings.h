@@ -1,0 +1,46 @@
+#pragma once
+// How a strand's transport equations are integrated (MODEL.md section 3): which integrator, how
+// many steps, whether lookups use a cached table or integrate from the root each time, and
+// whether explicit integrators are kept inside their stability bound.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace glow {
+
+enum class Integrator {
+  ForwardEuler,     // order 1, the supplement's Algorithm 1
+  Midpoint,         // explicit midpoint, order 2
+  RK4,              // classic Runge-Kutta, order 4 (supplement section 4)
+  DormandPrince45,  // adaptive embedded 5(4) pair, error per step below `tolerance`
+  Exponential,      // Gamma_{n+1} = Gamma_n exp(integral of k), Gauss-Legendre for the integral
+};
+
+enum class EvaluationMode {
+  Cached,     // solve once into a table at the nodes, interpolate between them (the default)
+  PointWise,  // the paper's: every lookup integrates from s = 0 to the query
+};
+
+enum class StabilityPolicy {
+  Default,  // explicit integrators are sub-stepped back inside their bound (MODEL.md 3b)
+  Raw,      // exactly the steps that were asked for; results are clamped and flagged (3c)
+};
+
+struct SolverSettings {
+  Integrator integrator = Integrator::Exponential;
+  int64_t steps = 32;        // nodes of the table are s_n = n L / steps, n = 0..steps
+  double tolerance = 1e-6;   // relative error per step of DormandPrince45
+  EvaluationMode mode = EvaluationMode::Cached;
+  StabilityPolicy policy = StabilityPolicy::Default;
+};
+
+// The names used by presets and the command line ("euler", "midpoint", "rk4", "rk45",
+// "exponential"; "cached", "pointwise"; "default", "raw").
+std::string_view toString(Integrator integrator);
+std::string_view toString(EvaluationMode mode);
+std::string_view toString(StabilityPolicy policy);
+std::optional<Integrator> parseIntegrator(std::string_view name);
+std::optional<EvaluationMode> parseEvaluationMode(std::string_view name);
+std::optional<StabilityPolicy> parseStabilityPolicy(std::string_view name);
+
+}  // namespace glow

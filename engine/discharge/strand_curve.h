@@ -1,0 +1,53 @@
+#pragma once
+// The geometry of one strand: its cubic Bezier (MODEL.md section 1) parametrised by arc length s,
+// the closest point to a query (the (s, r) of MODEL.md section 2's emission), and hull bounds.
+#include <array>
+
+#include "discharge/bounds.h"
+#include "strands/bezier.h"
+
+namespace glow {
+
+struct CurvePoint {
+  double t = 0.0;         // Bezier parameter
+  double s = 0.0;         // arc length from the root
+  double distance = 0.0;  // r, distance from the query
+  Vec3 position{0.0};     // B(t)
+};
+
+class StrandCurve {
+ public:
+  // Uniform t intervals of the arc-length table, each integrated by 5-point Gauss-Legendre.
+  static constexpr int kArcIntervals = 16;
+  // Uniform t samples that seed the closest-point search.
+  static constexpr int kClosestSamples = 32;
+
+  StrandCurve() = default;
+  explicit StrandCurve(const CubicBezier& bezier);
+
+  const CubicBezier& bezier() const { return bezier_; }
+  double length() const { return arcTable_.back(); }
+
+  double arcLength(double t) const;     // s(t)
+  double parameterAt(double s) const;   // t(s), Newton on s(t) safeguarded by bisection
+  Vec3 position(double t) const { return bezier_.position(t); }
+  Vec3 unitTangent(double t) const;
+  // dT/ds, the curvature vector: its length is the curvature, it points to the centre.
+  Vec3 curvatureVector(double t) const;
+
+  // Global minimum of |B(t) - x| over t in [0, 1]: every discrete local minimum of
+  // kClosestSamples samples is refined by safeguarded Newton on (B - x) . B' = 0.
+  CurvePoint closestPoint(const Vec3& x) const;
+
+  // Bounds of the control points of the sub-curve over [t0, t1] (de Casteljau): contains it.
+  Bounds3 hullBounds(double t0, double t1) const;
+
+ private:
+  double speed(double t) const { return glm::length(bezier_.derivative(t)); }
+  double refine(const Vec3& x, double a, double b, double t) const;
+
+  CubicBezier bezier_;
+  std::array<double, kArcIntervals + 1> arcTable_{};
+};
+
+}  // namespace glow

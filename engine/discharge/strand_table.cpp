@@ -1,0 +1,93 @@
+#include "discharge/strand_table.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glow {
+
+namespace {
+
+// Cubic Hermite on [0, 1] through (y0, y1) with end slopes m0, m1 (already scaled by h).
+double hermite(double t, double y0, double y1, double m0, double m1) {
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * y1 +
+         (t3 - t2) * m1;
+}
+
+double clampedHermite(double t, double y0, double y1, double m0, double m1) {
+  return std::clamp(hermite(t, y0, y1, m0, m1), std::min(y0, y1), std::max(y0, y1));
+}
+
+}  // namespace
+
+StrandTable::StrandTable(double length, double gammaSat, std::vector<StrandNode> nodes)
+    : length_(length), gammaSat_(gammaSat), nodes_(std::move(nodes)) {}
+
+int64_t StrandTable::interval(double s, double* t) const {
+  const int64_t n = intervals();
+  const double x = std::clamp(s / length_, 0.0, 1.0) * static_cast<double>(n);
+  const int64_t i = std::min<int64_t>(n - 1, static_cast<int64_t>(x));
+  *t = std::clamp(x - static_cast<double>(i), 0.0, 1.0);
+  return i;
+}
+
+StrandState StrandTable::at(double s) const {
+  double t = 0.0;
+  const int64_t i = interval(s, &t);
+  const StrandNode& a = nodes_[i];
+  const StrandNode& b = nodes_[i + 1];
+  const double h = length_ / static_cast<double>(intervals());
+  StrandState y;
+  if (a.gamma > 0.0 && b.gamma > 0.0) {
+    const double lnGamma =
+        hermite(t, std::log(a.gamma), std::log(b.gamma), h * a.rate, h * b.rate);
+    y.gamma = std::min(std::exp(lnGamma), gammaSat_);
+  } else {
+    y.gamma = (1.0 - t) * a.gamma + t * b.gamma;
+  }
+  y.widthSq = clampedHermite(t, a.widthSq, b.widthSq, h * a.widthRate, h * b.widthRate);
+  y.power = clampedHermite(t, a.power, b.power, h * a.powerDensity, h * b.powerDensity);
+  return y;
+}
+
+double StrandTable::powerCdf(double s) const {
+  const double total = totalPower();
+  if (!(total > 0.0)) return std::clamp(s / length_, 0.0, 1.0);
+  double t = 0.0;
+  const int64_t i = interval(s, &t);
+  return ((1.0 - t) * nodes_[i].power + t * nodes_[i + 1].power) / total;
+}
+
+double StrandTable::powerPdf(double s) const {
+  if (s < 0.0 || s > length_) return 0.0;
+  const double total = totalPower();
+  if (!(total > 0.0)) return 1.0 / length_;
+  double t = 0.0;
+  const int64_t i = interval(s, &t);
+  const double h = length_ / static_cast<double>(intervals());
+  return (nodes_[i + 1].power - nodes_[i].power) / (h * total);
+}
+
+ArcLengthSample StrandTable::samplePower(double u) const {
+  const double total = totalPower();
+  const int64_t n = intervals();
+  const double h = length_ / static_cast<double>(n);
+  if (!(total > 0.0)) return {u * length_, 1.0 / length_};
+  // First node with Q_i > u Q(L); the sample lies in the interval before it.
+  const double target = u * total;
+  const auto it = std::upper_bound(nodes_.begin(), nodes_.end(), target,
+                                   [](double q, const StrandNode& node) { return q < node.power; });
+  const int64_t i = std::clamp<int64_t>((it - nodes_.begin()) - 1, 0, n - 1);
+  const double dq = nodes_[i + 1].power - nodes_[i].power;
+  const double t = dq > 0.0 ? std::clamp((target - nodes_[i].power) / dq, 0.0, 1.0) : 0.5;
+  return {std::min(length_, h * (static_cast<double>(i) + t)), dq / (h * total)};
+}
+
+double StrandTable::widthSqBound(double s1) const {
+  const int64_t n = intervals();
+  const double x = std::clamp(s1 / length_, 0.0, 1.0) * static_cast<double>(n);
+  const int64_t i = std::min<int64_t>(n, static_cast<int64_t>(std::ceil(x)));
+  return nodes_[i].widthSq;
+}
+
+}  // namespace glow

@@ -1,0 +1,61 @@
+#pragma once
+// A solved strand in cached mode (MODEL.md section 3): the state at the nodes s_n = n L / N and
+// dense output between them, plus the emitted-power CDF that light sampling inverts.
+#include <vector>
+
+#include "discharge/strand_state.h"
+
+namespace glow {
+
+struct StrandNode {
+  double gamma = 0.0;         // Gamma(s_n)
+  double widthSq = 0.0;       // w^2(s_n)
+  double power = 0.0;         // Q(s_n), cumulative emitted power
+  double rate = 0.0;          // k_sat(s_n): d ln Gamma / ds
+  double widthRate = 0.0;     // 4 D / v(s_n): d w^2 / ds
+  double alpha = 0.0;         // alpha(s_n)
+  double powerDensity = 0.0;  // c_x alpha Gamma at s_n: d Q / ds
+};
+
+// A position along the strand drawn by emitted power, with its density in s [1/m].
+struct ArcLengthSample {
+  double s = 0.0;
+  double pdf = 0.0;
+};
+
+class StrandTable {
+ public:
+  StrandTable() = default;
+  StrandTable(double length, double gammaSat, std::vector<StrandNode> nodes);
+
+  double length() const { return length_; }
+  int64_t intervals() const { return static_cast<int64_t>(nodes_.size()) - 1; }
+  double nodePosition(int64_t n) const { return length_ * static_cast<double>(n) / intervals(); }
+  const std::vector<StrandNode>& nodes() const { return nodes_; }
+
+  // Dense output. Gamma: cubic Hermite of ln Gamma with slopes k_sat (exact for constant k, and
+  // positive), linear where a node is extinct. w^2 and Q: cubic Hermite with their derivatives,
+  // clamped to the bracketing node values (both are non-decreasing in s).
+  StrandState at(double s) const;
+
+  // The light sampling distribution: Q(s) / Q(L) interpolated linearly between the nodes, so
+  // the density is piecewise constant, (Q_{n+1} - Q_n) / (h Q(L)), and inverting is exact.
+  double totalPower() const { return nodes_.empty() ? 0.0 : nodes_.back().power; }
+  double powerCdf(double s) const;
+  double powerPdf(double s) const;
+  ArcLengthSample samplePower(double u) const;
+
+  // An upper bound of w^2 over [0, s] for conservative bounds: the node value at or after s
+  // (w^2 is non-decreasing and the dense output stays below the next node).
+  double widthSqBound(double s) const;
+
+ private:
+  // Interval n holding s and the local coordinate t in [0, 1].
+  int64_t interval(double s, double* t) const;
+
+  double length_ = 0.0;
+  double gammaSat_ = 0.0;
+  std::vector<StrandNode> nodes_;
+};
+
+}  // namespace glow
