@@ -32,10 +32,10 @@ double IonDensityProfile::slope(double u) const {
   return (knots[i + 1].factor - knots[i].factor) / (knots[i + 1].u - knots[i].u);
 }
 
-double StrandCoefficients::ionizationVariation(double s) const {
+double StrandCoefficients::ionizationVariation(double s, double alpha) const {
   if (kappa == 0.0 || alpha0 == 0.0) return 0.0;
   // d alpha / ds = -alpha kappa d(1/g)/ds, d(1/g)/ds = 2 (1 + s/l) / l.
-  return ionization(s) / alpha0 * kappa * 2.0 * (1.0 + s / falloffLength) / falloffLength;
+  return alpha / alpha0 * kappa * 2.0 * (1.0 + s / falloffLength) / falloffLength;
 }
 
 double StrandCoefficients::ionProfileVariation(double s) const {

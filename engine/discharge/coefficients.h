@@ -56,7 +56,7 @@ struct StrandCoefficients {
   // sub-step bound (strand_solver.cpp): |d ln v / ds| = 2 / (l + s), |d alpha / ds| / alpha0 and
   // |d P / ds| / P_max of the ion density's profile (zero when recombination is off).
   double fieldLogRate(double s) const { return 2.0 / (falloffLength + s); }
-  double ionizationVariation(double s) const;
+  double ionizationVariation(double s, double alpha) const;  // alpha = ionization(s)
   double ionProfileVariation(double s) const;
 
   // Gamma_sat = Gamma0 exp(K_max): the saturated current (MODEL.md section 2, "Saturation").

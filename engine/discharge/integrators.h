@@ -17,11 +17,16 @@ struct IntegratorTraits {
   double stabilityBound = kInfinity;
   // Largest h |k| keeping the amplification R(z) positive (Euler: 1; the others: R > 0).
   double positivityBound = kInfinity;
-  // The default policy's bound on h rho per sub-step (strand_solver.cpp), chosen so that the
-  // relative error of R(z) against exp(z) is at most 1e-3 per e-fold: |z|^p / (p+1)! <= 1e-3,
-  // i.e. ((p+1)! 1e-3)^(1/p). Well inside the stability and positivity bounds.
+  // The default policy's bound on h rho per sub-step (strand_solver.cpp). For the explicit
+  // methods it is chosen so that the relative error of R(z) against exp(z) is at most 5e-4 per
+  // e-fold: |z|^p / (p+1)! <= 5e-4, i.e. ((p+1)! 5e-4)^(1/p): Euler 1e-3, midpoint 0.055,
+  // RK4 0.49, well inside the stability and positivity bounds; over the 20 e-folds up to
+  // saturation that keeps Gamma within 1%. The exponential integrator is stable for any h|k|;
+  // its bound (0.25) only limits how much the coefficients (field, alpha, P, and k itself)
+  // change within one step, so that its quadratures and the power integral stay accurate.
   double substepBound = kInfinity;
-  bool adaptive = false;
+  // Whether the sub-step bound also covers |k| (explicit methods) or only the coefficients.
+  bool stiffnessLimited = true;
 };
 
 const IntegratorTraits& traitsOf(Integrator integrator);
@@ -43,13 +48,14 @@ struct EmbeddedStep {
 };
 EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState& y, double h);
 
-// Exponential integrator: with the step's mean rates from 3-point Gauss-Legendre quadrature,
+// Exponential integrator, with 3-point Gauss-Legendre quadrature over the step:
 //   Gamma_{n+1} = Gamma_n exp(h kbar),  kbar h = integral of k over the step (GL),
 //   w^2_{n+1} = w^2_n + integral of 4D/v (GL, exact for the tip field's quadratic),
-//   Q_{n+1} = Q_n + c_x alphabar Gamma_n h phi1(h kbar),  phi1(z) = (e^z - 1) / z,
-// with the saturation ceiling applied inside the step (Gamma stops at Gamma_sat at
-// t = ln(Gamma_sat / Gamma_n) / kbar). Exact for constant k and alpha, positive and
-// unconditionally stable.
+//   Q_{n+1} = Q_n + c_x Gamma_n alpha_n h phi1((a + kbar) h),  phi1(z) = (e^z - 1) / z,
+// with alpha ~ alpha_n e^{a t} log-linear through the GL samples: the power integral is then in
+// closed form, so a stiff decay weights alpha where the electrons actually are. The saturation ceiling is applied inside the step (Gamma
+// stops at Gamma_sat at t = ln(Gamma_sat / Gamma_n) / kbar). Exact for constant k and alpha,
+// positive and unconditionally stable.
 StrandState exponentialStep(const StrandOde& ode, double s, const StrandState& y, double h);
 
 }  // namespace glow

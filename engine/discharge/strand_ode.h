@@ -6,6 +6,10 @@
 // So Gamma never exceeds Gamma0 exp(K_max), while losses still act after saturation: the capped
 // growth exponent is K_sat(s) = K(s) - max(0, max_{s' <= s} K(s') - K_max), K = integral of k,
 // which is min(K(s), K_max) whenever k >= 0 (docs/solver.md, "Saturation").
+// Numerically the saturation status is decided at the start of each step and frozen over its
+// stages: a step either grows (and is clamped to Gamma_sat if it overshoots) or holds at the
+// ceiling. Deciding it per stage would let a Runge-Kutta stage that overshoots switch growth
+// off and stall the step just below the ceiling.
 #include "discharge/coefficients.h"
 #include "discharge/strand_state.h"
 
@@ -18,15 +22,16 @@ struct StrandOde {
   explicit StrandOde(const StrandCoefficients& c)
       : coefficients(&c), gammaSat(c.saturatedCurrent()) {}
 
-  // k_sat(s, Gamma) as above.
-  double saturatedRate(double k, double gamma) const {
-    return (gamma >= gammaSat && k > 0.0) ? 0.0 : k;
-  }
+  bool saturated(double gamma) const { return gamma >= gammaSat; }
+  // k_sat as above.
+  static double saturatedRate(double k, bool saturated) { return (saturated && k > 0.0) ? 0.0 : k; }
+  double saturatedRate(double k, double gamma) const { return saturatedRate(k, saturated(gamma)); }
 
-  StrandState derivative(double s, const StrandState& y) const {
+  // The right-hand side at (s, y) for a step that started saturated or not.
+  StrandState derivative(double s, const StrandState& y, bool saturated) const {
     const StrandCoefficients& c = *coefficients;
     const double alpha = c.ionization(s);
-    const double k = saturatedRate(alpha - c.lossRate(s), y.gamma);
+    const double k = saturatedRate(alpha - c.lossRate(s), saturated);
     return {k * y.gamma, c.widthRate(s), c.intensityScale * alpha * y.gamma};
   }
 };

@@ -7,9 +7,26 @@
 
 namespace glow {
 
+// The coefficients' rates at one position, evaluated once and reused by the step-size control
+// and the diagnostics of the (sub-)step that starts or ends there.
+struct LocalRates {
+  double s = 0.0;
+  double k = 0.0;          // growth rate k(s), before saturation
+  double variation = 0.0;  // fieldLogRate + ionizationVariation + ionProfileVariation
+
+  static LocalRates at(const StrandCoefficients& c, double s) {
+    const double alpha = c.ionization(s);
+    return {s, alpha - c.lossRate(s),
+            c.fieldLogRate(s) + c.ionizationVariation(s, alpha) + c.ionProfileVariation(s)};
+  }
+};
+
 // The state of one march: the ODE, the policy, the adaptive step carried from one table interval
 // to the next, and the diagnostics being filled in.
 struct StrandSolver::March {
+  // Below this fraction of the strand's peak current so far, Gamma is invisible (docs/solver.md).
+  static constexpr double kVisible = 1e-7;
+
   const StrandCoefficients& c;
   const SolverSettings& settings;
   StrandDiagnostics& d;
@@ -18,6 +35,8 @@ struct StrandSolver::March {
   double extinction;
   double adaptiveStep;
   int64_t budget = kMaxSubsteps;
+  double peakGamma = 0.0;
+  LocalRates here;  // rates at the current position
 
   March(const StrandCoefficients& coefficients, const SolverSettings& s, StrandDiagnostics& diag)
       : c(coefficients),
@@ -26,30 +45,24 @@ struct StrandSolver::March {
         ode(coefficients),
         traits(traitsOf(s.integrator)),
         extinction(kExtinction * coefficients.rootCurrent),
-        adaptiveStep(coefficients.length / static_cast<double>(s.steps)) {}
+        adaptiveStep(coefficients.length / static_cast<double>(s.steps)),
+        here(LocalRates::at(coefficients, 0.0)) {}
 
-  double rate(double s, double gamma) const {
-    return ode.saturatedRate(c.growthRate(s), gamma);
-  }
-
-  // max |k_sat| at the ends and the middle of [s, s + h]: k is smooth, so three samples
-  // bound it well (the default policy's safety factor covers the rest).
-  double maxAbsRate(double s, double h, double gamma) const {
-    return std::max({std::abs(rate(s, gamma)), std::abs(rate(s + 0.5 * h, gamma)),
-                     std::abs(rate(s + h, gamma))});
-  }
-  double maxDecayRate(double s, double h, double gamma) const {
-    return std::max({0.0, -rate(s, gamma), -rate(s + 0.5 * h, gamma), -rate(s + h, gamma)});
-  }
-
-  // rho(s): how fast the solution changes per unit length. A sub-step of the default policy
-  // keeps h rho <= substepBound: the growth exponent, ln v (hence w^2's integrand and beta P/v),
-  // alpha / alpha0 and P / P_max each change by at most that much. The Gamma-dependent terms
-  // drop out once the channel is extinct, so stiff decays cost nothing after they are over.
-  double variationRate(double s, double gamma) const {
-    double rho = c.fieldLogRate(s);
-    if (gamma > 0.0)
-      rho += std::abs(rate(s, gamma)) + c.ionizationVariation(s) + c.ionProfileVariation(s);
+  // rho: how fast the solution changes per unit length at `r`. A sub-step of the default
+  // policy keeps h rho <= substepBound at both of its ends: ln v (hence w^2's integrand and
+  // beta P / v), alpha / alpha0 and P / P_max change by at most that much, and for the explicit
+  // methods also the growth exponent (the exponential integrator is exact in it). The Gamma
+  // terms drop out once the channel is extinct, and once Gamma is invisible (below kVisible of
+  // the peak so far) the growth term only has to respect stability and positivity,
+  // h |k| <= half the smaller bound: a stiff decay costs accurate steps only while it is seen.
+  double variationRate(const LocalRates& r, double gamma) const {
+    if (!(gamma > 0.0)) return c.fieldLogRate(r.s);
+    double rho = r.variation;
+    if (traits.stiffnessLimited) {
+      const double stable = 0.5 * std::min(traits.stabilityBound, traits.positivityBound);
+      const double weight = gamma > kVisible * peakGamma ? 1.0 : traits.substepBound / stable;
+      rho += weight * std::abs(ode.saturatedRate(r.k, gamma));
+    }
     return rho;
   }
 
@@ -85,39 +98,50 @@ struct StrandSolver::March {
     return y;
   }
 
-  // Bookkeeping for every step actually taken.
-  void taken(double s, double h, const StrandState& y) {
+  // Takes the step [here.s, end.s] with `step` and does the bookkeeping: max h|k| (k at both
+  // ends, unsaturated: saturation never removes losses), and `unstable` when a live step ran
+  // beyond the stability bound on k < 0.
+  template <typename Step>
+  StrandState take(const StrandState& y, const LocalRates& end, Step&& step) {
+    const double h = end.s - here.s;
     ++d.substeps;
     --budget;
-    if (y.gamma <= 0.0) return;
-    d.maxTakenRate = std::max(d.maxTakenRate, h * maxAbsRate(s, h, y.gamma));
-    if (h * maxDecayRate(s, h, y.gamma) > traits.stabilityBound) d.unstable = true;
+    if (y.gamma > 0.0) {
+      d.maxTakenRate = std::max(d.maxTakenRate, h * std::max(std::abs(here.k), std::abs(end.k)));
+      if (h * std::max({0.0, -here.k, -end.k}) > traits.stabilityBound) d.unstable = true;
+    }
+    const StrandState next = sanitize(step(here.s, y, h), y);
+    peakGamma = std::max(peakGamma, next.gamma);
+    here = end;
+    return next;
   }
 
-  StrandState single(double s, const StrandState& y, double h) {
-    taken(s, h, y);
-    return sanitize(integratorStep(settings.integrator, ode, s, y, h), y);
+  StrandState fixedStep(double s, const StrandState& y, double h) const {
+    return integratorStep(settings.integrator, ode, s, y, h);
   }
 
-  // Default policy for fixed-step explicit integrators: split [s, s + h] into sub-steps with
-  // h_sub rho <= substepBound (MODEL.md section 3b).
-  StrandState substepped(double s, StrandState y, double h) {
-    const double end = s + h;
+  // Default policy for the fixed-step integrators: split [here.s, node.s] into sub-steps with
+  // h rho <= substepBound (MODEL.md section 3b).
+  StrandState substepped(StrandState y, const LocalRates& node) {
+    const double sEnd = node.s;
     const double bound = traits.substepBound;
-    while (s < end) {
-      double sub = end - s;
-      for (int i = 0; i < 4; ++i) {
-        const double rho = std::max({variationRate(s, y.gamma), variationRate(s + 0.5 * sub, y.gamma),
-                                     variationRate(s + sub, y.gamma)});
+    const double minStep = 1e-12 * (sEnd - here.s);
+    while (here.s < sEnd) {
+      double sub = sEnd - here.s;
+      LocalRates end = node;  // first try the rest of the interval
+      for (int i = 0; i < 4 && budget > 0; ++i) {
+        double rho = std::max(variationRate(here, y.gamma), variationRate(end, y.gamma));
+        // The exponential integrator takes k as constant within a step for the power integral:
+        // h |k(end) - k(start)| bounds the error of that model's exponent.
+        if (!traits.stiffnessLimited && y.gamma > 0.0)
+          rho += std::abs(ode.saturatedRate(end.k, y.gamma) - ode.saturatedRate(here.k, y.gamma));
         if (sub * rho <= bound) break;
-        sub = 0.9 * bound / rho;
+        sub = std::max(0.9 * bound / rho, minStep);  // (also when rho is not finite)
+        end = LocalRates::at(c, here.s + sub);
       }
-      if (budget <= 0) {
-        d.stepLimit = true;
-        sub = end - s;
-      }
-      y = single(s, y, sub);
-      s = sub >= end - s ? end : s + sub;
+      if (budget <= 0) d.stepLimit = true;
+      if (sub >= sEnd - here.s) end = node;  // land exactly on the node
+      y = take(y, end, [&](double s, const StrandState& x, double h) { return fixedStep(s, x, h); });
     }
     return y;
   }
@@ -137,20 +161,19 @@ struct StrandSolver::March {
     return std::isfinite(norm) ? norm : 1e10;
   }
 
-  StrandState adaptive(double s, StrandState y, double h) {
-    const double end = s + h;
+  StrandState adaptive(StrandState y, double sEnd) {
     const double minStep = 1e-14 * c.length;
     double step = adaptiveStep;
-    while (s < end) {
-      const bool last = step >= end - s || budget <= 0;
-      const double sub = last ? end - s : step;
+    while (here.s < sEnd) {
+      const bool last = step >= sEnd - here.s || budget <= 0;
+      const double sub = last ? sEnd - here.s : step;
       if (budget <= 0) d.stepLimit = true;
-      const EmbeddedStep trial = dormandPrinceStep(ode, s, y, sub);
+      const EmbeddedStep trial = dormandPrinceStep(ode, here.s, y, sub);
       const double err = errorNorm(trial.error, y, trial.solution);
       if (err <= 1.0 || sub <= minStep || budget <= 0) {
-        taken(s, sub, y);
-        y = sanitize(trial.solution, y);
-        s = last ? end : s + sub;
+        LocalRates end = LocalRates::at(c, last ? sEnd : here.s + sub);
+        if (last) end.s = sEnd;
+        y = take(y, end, [&](double, const StrandState&, double) { return trial.solution; });
       } else {
         ++d.rejectedSteps;
         --budget;
@@ -161,14 +184,16 @@ struct StrandSolver::March {
     return y;
   }
 
-  // One table interval [s, s + h].
-  StrandState advance(double s, const StrandState& y, double h) {
+  // One table interval [here.s, sEnd].
+  StrandState advance(const StrandState& y, double sEnd) {
     ++d.steps;
-    if (y.gamma > 0.0) d.maxStepRate = std::max(d.maxStepRate, h * maxAbsRate(s, h, y.gamma));
-    if (settings.integrator == Integrator::DormandPrince45) return adaptive(s, y, h);
-    const bool substep = settings.policy == StabilityPolicy::Default &&
-                         std::isfinite(traits.substepBound);
-    return substep ? substepped(s, y, h) : single(s, y, h);
+    const LocalRates end = LocalRates::at(c, sEnd);
+    if (y.gamma > 0.0)
+      d.maxStepRate = std::max(d.maxStepRate, (sEnd - here.s) * std::max(std::abs(here.k), std::abs(end.k)));
+    if (settings.integrator == Integrator::DormandPrince45) return adaptive(y, sEnd);
+    if (settings.policy == StabilityPolicy::Default && std::isfinite(traits.substepBound))
+      return substepped(y, end);
+    return take(y, end, [&](double s, const StrandState& x, double h) { return fixedStep(s, x, h); });
   }
 };
 
@@ -185,11 +210,12 @@ StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNo
   auto node = [&](int64_t i) { return length * static_cast<double>(i) / static_cast<double>(n); };
   StrandState y{coefficients_.rootCurrent, sqr(coefficients_.rootWidth), 0.0};
   y = m.sanitize(y, StrandState{0.0, 0.0, 0.0});
+  m.peakGamma = y.gamma;
   onNode(0, y);
   for (int64_t i = 0; i < n; ++i) {
     const double s0 = node(i), s1 = node(i + 1);
-    if (sEnd < s1) return sEnd > s0 ? m.advance(s0, y, sEnd - s0) : y;
-    y = m.advance(s0, y, s1 - s0);
+    if (sEnd < s1) return sEnd > s0 ? m.advance(y, sEnd) : y;
+    y = m.advance(y, s1);
     onNode(i + 1, y);
   }
   return y;
