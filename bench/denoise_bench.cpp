@@ -1,0 +1,92 @@
+// Time of the built-in denoiser on a 960x540 image with every buffer (docs/denoiser.md):
+//   build/bench/denoise_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "core/rng.h"
+#include "render/denoiser.h"
+
+namespace {
+
+// A frame like the viewport's: background sky in the top third, a floor receding in depth, a
+// wall of another albedo and normal, and a glowing diagonal strand crossing floor and sky.
+// Every pixel class, depth slope and noise level the filter distinguishes occurs in it.
+struct BenchFrame {
+  static constexpr int kWidth = 960, kHeight = 540;
+  std::vector<float> beauty, albedo, normal, depth, variance;
+  std::vector<uint32_t> sampleCount;
+
+  BenchFrame() {
+    const size_t pixels = size_t{kWidth} * kHeight;
+    beauty.resize(3 * pixels);
+    albedo.resize(3 * pixels);
+    normal.resize(3 * pixels);
+    depth.resize(pixels);
+    variance.resize(pixels);
+    sampleCount.assign(pixels, 16);
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) setPixel(x, y);
+  }
+
+  void setPixel(int x, int y) {
+    const size_t p = size_t(y) * kWidth + x;
+    // Distance of the pixel from the strand y = 0.4 x + 40, in pixels.
+    const double strandDistance = std::abs(0.4 * x - y + 40.0) / std::sqrt(1.16);
+    const double strandWidth = 4.0, strandRadius = strandWidth * std::sqrt(std::log(1e3));
+    float rgb[3] = {0, 0, 0}, a[3] = {0, 0, 0}, n[3] = {0, 0, 0};
+    float z = glow::kInfinity;
+    if (strandDistance < strandRadius) {
+      const double s = strandDistance / strandRadius;
+      n[0] = float(s), n[2] = float(-std::sqrt(1.0 - s * s));
+      z = float(3.0 - 0.01 * strandRadius * n[2]);
+      const double glowRadiance = 2.0 * std::exp(-glow::sqr(strandDistance / strandWidth));
+      rgb[0] = float(glowRadiance), rgb[1] = float(0.5 * glowRadiance),
+      rgb[2] = float(0.2 * glowRadiance);
+    } else if (y > kHeight / 3) {
+      const bool wall = x > 2 * kWidth / 3;
+      const float base[3] = {wall ? 0.7f : 0.5f, wall ? 0.3f : 0.5f, wall ? 0.2f : 0.45f};
+      const double irradiance = 0.3 + 0.6 * std::exp(-glow::sqr((x - 500.0) / 300.0));
+      for (int c = 0; c < 3; ++c) a[c] = base[c], rgb[c] = float(base[c] * irradiance);
+      (wall ? n[0] : n[1]) = -1.0f;
+      z = wall ? float(4.0 + 0.002 * y) : float(2.0 + 2000.0 / y);
+    }
+    glow::Pcg32 rng(glow::hashKey(2024, p));
+    const double sigma = 0.1 * std::sqrt(rgb[0] + rgb[1] + rgb[2] + 1e-3);
+    for (int c = 0; c < 3; ++c) {
+      const double gaussian = std::sqrt(-2.0 * std::log(1.0 - rng.nextDouble())) *
+                              std::cos(2.0 * glow::kPi * rng.nextDouble());
+      beauty[3 * p + c] = float(rgb[c] + sigma * gaussian);
+      albedo[3 * p + c] = a[c];
+      normal[3 * p + c] = n[c];
+    }
+    depth[p] = z;
+    variance[p] = float(sigma * sigma * (0.2126 * 0.2126 + 0.7152 * 0.7152 + 0.0722 * 0.0722));
+  }
+
+  glow::DenoiserInput input() const {
+    return {kWidth, kHeight, beauty, albedo, normal, depth, variance, sampleCount};
+  }
+};
+
+// One call of glow::denoise, allocating its buffers afresh.
+void BM_DenoiseOneShot(benchmark::State& state) {
+  const BenchFrame frame;
+  for (auto _ : state) benchmark::DoNotOptimize(glow::denoise(frame.input()));
+}
+BENCHMARK(BM_DenoiseOneShot)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A stream of frames through one glow::Denoiser, as the editor's viewport runs it.
+void BM_DenoiseReused(benchmark::State& state) {
+  const BenchFrame frame;
+  glow::Denoiser denoiser;
+  for (auto _ : state) benchmark::DoNotOptimize(denoiser.denoise(frame.input()).rgb.data());
+}
+BENCHMARK(BM_DenoiseReused)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

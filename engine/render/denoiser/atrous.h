@@ -1,0 +1,39 @@
+#pragma once
+// The levels of the edge-avoiding a-trous wavelet transform (Dammertz et al. 2010) with the
+// variance-driven edge-stopping functions and variance propagation of SVGF (Schied et al. 2017).
+#include <cstddef>
+#include <vector>
+
+#include "render/denoiser/guide.h"
+#include "render/denoiser/illumination.h"
+
+namespace glow::denoiser {
+
+// The inputs of one level's luminance weight, per pixel.
+struct LuminanceGuide {
+  std::vector<float> luminance;  // l_p of the level's illumination
+  // 1 / (sigma_l sqrt(g3x3(Var_p))), the luminance exponent per unit of luminance; 0 where the
+  // pixel holds no sample, whose luminance means nothing.
+  std::vector<float> scale;
+};
+
+// Working storage of filterLevels, kept by the caller so that a stream of images reuses it.
+struct AtrousBuffers {
+  Illumination filtered;
+  LuminanceGuide luminance;
+};
+
+// Level i convolves with the 5x5 B3-spline kernel h, its taps 2^i pixels apart, weighted by the
+// edge-stopping function w(p, q):
+//   c'(p)   = sum_q h(q) w(p,q) c(q) / sum_q h(q) w(p,q)
+//   Var'(p) = sum_q h(q)^2 w(p,q)^2 Var(q) / (sum_q h(q) w(p,q))^2
+//   w(p,q)  = exp(-|l_p - l_q| / (sigma_l sqrt(g3x3(Var_p)))          luminance (SVGF)
+//                 -|z_p - z_q| / (sigma_z |grad z_p| |p - q|)          depth (SVGF)
+//                 -(sigma_n / 2) |n_p - n_q|^2 - |a_p - a_q|^2 / sigma_a^2)   normal, albedo
+//             * [class p = class q] * [q holds a sample]
+// A pixel without a sample takes no luminance weight: it is filled from its neighbours.
+// Runs levels 0 .. settings.iterations - 1 over `illumination`, in place.
+void filterLevels(Illumination& illumination, const DenoiserGuide& guide,
+                  const DenoiserSettings& settings, AtrousBuffers& buffers);
+
+}  // namespace glow::denoiser

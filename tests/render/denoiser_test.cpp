@@ -1,0 +1,396 @@
+// The built-in denoiser (engine/render/denoiser.h) on synthetic films whose noise-free truth is
+// known: every expectation below is computed from that truth, not from the denoiser.
+#include "render/denoiser.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "core/error.h"
+#include "core/math.h"
+#include "core/rng.h"
+#include "render/denoiser/numerics.h"
+
+namespace glow {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// Rec. 709 luminance weights, as the film's variance is defined.
+constexpr double kLuminanceWeight[3] = {0.2126, 0.7152, 0.0722};
+
+// The buffers a DenoiserInput points into.
+struct Film {
+  int width = 0, height = 0;
+  std::vector<float> beauty, albedo, normal, depth, variance;
+  std::vector<uint32_t> sampleCount;
+
+  Film(int w, int h)
+      : width(w),
+        height(h),
+        beauty(3 * size_t(w) * h),
+        albedo(beauty.size()),
+        normal(beauty.size()),
+        depth(size_t(w) * h, kInf),
+        variance(depth.size()),
+        sampleCount(depth.size(), 16) {}
+
+  size_t index(int x, int y) const { return size_t(y) * width + x; }
+  DenoiserInput input() const {
+    return {width, height, beauty, albedo, normal, depth, variance, sampleCount};
+  }
+};
+
+double gaussian(Pcg32& rng) {  // Box-Muller; 1 - u keeps the logarithm finite
+  return std::sqrt(-2.0 * std::log(1.0 - rng.nextDouble())) *
+         std::cos(2.0 * kPi * rng.nextDouble());
+}
+
+// `truth` plus independent Gaussian noise of standard deviation sigma(pixel) on each channel,
+// with the variance of the luminance that noise implies.
+Film addNoise(const Film& truth, const std::function<double(size_t)>& sigma, uint64_t seed) {
+  Film noisy = truth;
+  double luminanceVariancePerSigma2 = 0.0;
+  for (double w : kLuminanceWeight) luminanceVariancePerSigma2 += w * w;
+  for (size_t p = 0; p < truth.depth.size(); ++p) {
+    Pcg32 rng(hashKey(seed, p));
+    const double s = sigma(p);
+    for (int c = 0; c < 3; ++c) noisy.beauty[3 * p + c] += float(s * gaussian(rng));
+    noisy.variance[p] = float(s * s * luminanceVariancePerSigma2);
+  }
+  return noisy;
+}
+
+double luminanceOf(const std::vector<float>& rgb, size_t p) {
+  return kLuminanceWeight[0] * rgb[3 * p] + kLuminanceWeight[1] * rgb[3 * p + 1] +
+         kLuminanceWeight[2] * rgb[3 * p + 2];
+}
+
+// Root-mean-square difference over the channels of the pixels `select` accepts.
+double rmse(const std::vector<float>& a, const std::vector<float>& b,
+            const std::function<bool(size_t)>& select) {
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t p = 0; p < a.size() / 3; ++p) {
+    if (!select(p)) continue;
+    for (int c = 0; c < 3; ++c) sum += sqr(double(a[3 * p + c]) - b[3 * p + c]);
+    count += 3;
+  }
+  return std::sqrt(sum / count);
+}
+
+bool anyPixel(size_t) { return true; }
+
+// ---- Three flat regions (test 1 and 2) ---------------------------------------------------
+
+// A wall facing the camera on the left; on the right a tilted plane above a floor, each with its
+// own albedo, normal, depth and light level, all under one smooth shading field.
+struct RegionScene {
+  static constexpr int kWidth = 192, kHeight = 128, kSplitX = 80, kSplitY = 64;
+  Film truth{kWidth, kHeight};
+  std::vector<int> region;  // 0, 1, 2 per pixel
+
+  RegionScene() : region(truth.depth.size()) {
+    const float albedo[3][3] = {{0.8f, 0.5f, 0.3f}, {0.2f, 0.4f, 0.7f}, {0.5f, 0.5f, 0.5f}};
+    const float normal[3][3] = {{0, 0, -1}, {0.6f, 0, -0.8f}, {0, -0.70710678f, -0.70710678f}};
+    const double light[3] = {1.0, 1.6, 0.7};
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const size_t p = truth.index(x, y);
+        const int r = x < kSplitX ? 0 : (y < kSplitY ? 1 : 2);
+        region[p] = r;
+        const double shading =
+            light[r] * (1.0 + 0.5 * std::sin(2 * kPi * x / 150.0) * std::cos(2 * kPi * y / 110.0));
+        const double tint[3] = {1.0, 0.95, 0.9};
+        for (int c = 0; c < 3; ++c) {
+          truth.albedo[3 * p + c] = albedo[r][c];
+          truth.normal[3 * p + c] = normal[r][c];
+          truth.beauty[3 * p + c] = float(albedo[r][c] * shading * tint[c]);
+        }
+        truth.depth[p] = r == 0 ? 5.0f : (r == 1 ? float(3.0 + 0.01 * x) : float(4.0 - 0.005 * y));
+      }
+  }
+
+  // Within `radius` pixels (Chebyshev) of a pixel of another region.
+  bool nearEdge(size_t p, int radius) const {
+    const int x = int(p % kWidth), y = int(p / kWidth);
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const int xq = x + dx, yq = y + dy;
+        if (xq >= 0 && yq >= 0 && xq < kWidth && yq < kHeight &&
+            region[truth.index(xq, yq)] != region[p])
+          return true;
+      }
+    return false;
+  }
+
+  // A 4-neighbour of pixel (x, y) in another region, if any.
+  std::optional<size_t> neighbourAcrossEdge(int x, int y) const {
+    const int offsets[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& [dx, dy] : offsets) {
+      const int xq = x + dx, yq = y + dy;
+      if (xq < 0 || yq < 0 || xq >= kWidth || yq >= kHeight) continue;
+      const size_t q = truth.index(xq, yq);
+      if (region[q] != region[truth.index(x, y)]) return q;
+    }
+    return std::nullopt;
+  }
+
+  // Shot-noise-like: standard deviation grows with the square root of the signal.
+  Film noisy(uint64_t seed) const {
+    return addNoise(
+        truth, [&](size_t p) { return 0.25 * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
+  }
+};
+
+TEST(Denoiser, ReducesNoiseWithoutBlurringRegionEdges) {
+  const RegionScene scene;
+  const Film noisy = scene.noisy(7);
+  const DenoisedImage denoised = denoise(noisy.input());
+  auto nearEdge = [&](size_t p) { return scene.nearEdge(p, 2); };
+
+  const double noisyError = rmse(noisy.beauty, scene.truth.beauty, anyPixel);
+  const double denoisedError = rmse(denoised.rgb, scene.truth.beauty, anyPixel);
+  const double noisyEdgeError = rmse(noisy.beauty, scene.truth.beauty, nearEdge);
+  const double denoisedEdgeError = rmse(denoised.rgb, scene.truth.beauty, nearEdge);
+  RecordProperty("rmse_ratio", std::to_string(noisyError / denoisedError));
+  RecordProperty("edge_rmse_ratio", std::to_string(noisyEdgeError / denoisedEdgeError));
+  // Measured: 7.5x overall, 4.4x within 2 pixels of an edge.
+  EXPECT_GT(noisyError / denoisedError, 5.0) << noisyError << " -> " << denoisedError;
+  EXPECT_GT(noisyEdgeError / denoisedEdgeError, 3.0)
+      << noisyEdgeError << " -> " << denoisedEdgeError;
+
+  // Light that crosses an edge shows as a bias along it, which the noise averages out of: per
+  // region and channel, the mean error of the region's pixels next to another region must stay
+  // below 10% of the mean contrast across those edges. (A filter blind to the edge would mix
+  // in about half of the contrast.)
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      double bias = 0.0, contrast = 0.0;
+      int count = 0;
+      for (int y = 0; y < RegionScene::kHeight; ++y)
+        for (int x = 0; x < RegionScene::kWidth; ++x) {
+          const size_t p = scene.truth.index(x, y);
+          const std::optional<size_t> across = scene.neighbourAcrossEdge(x, y);
+          if (scene.region[p] != r || !across) continue;
+          bias += denoised.rgb[3 * p + c] - scene.truth.beauty[3 * p + c];
+          contrast += std::abs(scene.truth.beauty[3 * *across + c] - scene.truth.beauty[3 * p + c]);
+          ++count;
+        }
+      EXPECT_LT(std::abs(bias), 0.1 * contrast)
+          << "region " << r << " channel " << c << ": mean bias " << bias / count
+          << ", mean contrast " << contrast / count;
+    }
+}
+
+TEST(Denoiser, KeepsAConvergedImage) {
+  const RegionScene scene;
+  Film converged = scene.truth;
+  for (float& v : converged.variance) v = 1e-10f;  // a converged render: almost no variance
+  const DenoisedImage denoised = denoise(converged.input());
+  double truthPower = 0.0;
+  for (float v : scene.truth.beauty) truthPower += double(v) * v;
+  const double relativeError = rmse(denoised.rgb, scene.truth.beauty, anyPixel) /
+                               std::sqrt(truthPower / scene.truth.beauty.size());
+  RecordProperty("relative_rmse", std::to_string(relativeError));
+  EXPECT_LT(relativeError, 0.01);
+}
+
+// ---- A glowing strand (test 3) -------------------------------------------------------------
+
+// A straight vertical strand of Gaussian cross-section exp(-r^2 / w^2) in front of a black
+// background. Pixels within the active region r < R = w sqrt(ln 1e3) (where the profile has
+// fallen to 1e-3) are glow pixels, as the film writes them: albedo zero, the normal and depth
+// of the level set r = R, a tube seen from the front. Outside, nothing is hit.
+struct StrandScene {
+  static constexpr int kWidth = 128, kHeight = 96;
+  static constexpr double kAxisX = 64.3, kWidthW = 4.0, kPeak = 2.0;
+  static constexpr double kPixelSize = 0.01, kAxisDepth = 3.0;  // world units
+  const double activeRadius = kWidthW * std::sqrt(std::log(1e3));
+  const double colour[3] = {1.0, 0.55, 0.25};
+  Film truth{kWidth, kHeight};
+
+  StrandScene() {
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const size_t p = truth.index(x, y);
+        const double r = offset(x);
+        const double profile = kPeak * std::exp(-sqr(r / kWidthW));
+        for (int c = 0; c < 3; ++c) truth.beauty[3 * p + c] = float(profile * colour[c]);
+        if (std::abs(r) >= activeRadius) continue;  // background: depth +inf, normal zero
+        const double s = r / activeRadius;
+        truth.normal[3 * p + 0] = float(s);
+        truth.normal[3 * p + 2] = float(-std::sqrt(1.0 - s * s));
+        truth.depth[p] = float(kAxisDepth - kPixelSize * activeRadius * std::sqrt(1.0 - s * s));
+      }
+  }
+
+  static double offset(int x) { return x + 0.5 - kAxisX; }
+
+  // w from the second moment of the luminance cross-section of each row (for exp(-r^2/w^2)
+  // the moment is w^2 / 2) over the active region, averaged over the rows.
+  double measuredWidth(const std::vector<float>& rgb) const {
+    double sumWidth = 0.0;
+    for (int y = 0; y < kHeight; ++y) {
+      double moment = 0.0, mass = 0.0;
+      for (int x = 0; x < kWidth; ++x) {
+        if (std::abs(offset(x)) >= activeRadius) continue;
+        const double l = luminanceOf(rgb, truth.index(x, y));
+        moment += sqr(offset(x)) * l;
+        mass += l;
+      }
+      sumWidth += std::sqrt(2.0 * moment / mass);
+    }
+    return sumWidth / kHeight;
+  }
+};
+
+// 10% of the peak on the axis, falling with the square root of the signal.
+Film noisyStrand(const StrandScene& scene) {
+  return addNoise(
+      scene.truth,
+      [&](size_t p) {
+        return 0.1 * std::sqrt(StrandScene::kPeak * luminanceOf(scene.truth.beauty, p));
+      },
+      11);
+}
+
+// The largest error on the background. There the truth is below 1e-3 of the peak; a filter
+// that let the strand's light across its edge would put a fair share of the peak there.
+double maxBackgroundError(const StrandScene& scene, const DenoisedImage& denoised) {
+  double error = 0.0;
+  for (size_t p = 0; p < scene.truth.depth.size(); ++p)
+    if (!std::isfinite(scene.truth.depth[p]))
+      for (int c = 0; c < 3; ++c)
+        error = std::max(error,
+                         std::abs(double(denoised.rgb[3 * p + c]) - scene.truth.beauty[3 * p + c]));
+  return error;
+}
+
+TEST(Denoiser, KeepsAGlowingStrandSharp) {
+  const StrandScene scene;
+  const Film noisy = noisyStrand(scene);
+  const DenoisedImage denoised = denoise(noisy.input());
+
+  const double truthWidth = scene.measuredWidth(scene.truth.beauty);
+  ASSERT_NEAR(truthWidth, StrandScene::kWidthW, 0.01 * StrandScene::kWidthW);  // the estimator
+  const double denoisedWidth = scene.measuredWidth(denoised.rgb);
+  RecordProperty("width_ratio", std::to_string(denoisedWidth / StrandScene::kWidthW));
+  EXPECT_NEAR(denoisedWidth, StrandScene::kWidthW, 0.05 * StrandScene::kWidthW);
+
+  auto glow = [&](size_t p) { return std::isfinite(scene.truth.depth[p]); };
+  const double noisyError = rmse(noisy.beauty, scene.truth.beauty, glow);
+  const double denoisedError = rmse(denoised.rgb, scene.truth.beauty, glow);
+  RecordProperty("glow_rmse_ratio", std::to_string(noisyError / denoisedError));
+  EXPECT_GT(noisyError / denoisedError, 3.0) << noisyError << " -> " << denoisedError;
+  EXPECT_LT(maxBackgroundError(scene, denoised), 2e-3 * StrandScene::kPeak);
+}
+
+// The class edge alone keeps the glow off the background: with every feature weight switched
+// off, glow and background are each blurred flat, but never into each other.
+TEST(Denoiser, NeverMixesGlowWithBackground) {
+  const StrandScene scene;
+  const DenoiserSettings blind{
+      .sigmaColor = kInf, .sigmaNormal = 0.0f, .sigmaAlbedo = kInf, .sigmaDepth = kInf};
+  const DenoisedImage denoised = denoise(noisyStrand(scene).input(), blind);
+  EXPECT_LT(maxBackgroundError(scene, denoised), 2e-3 * StrandScene::kPeak);
+}
+
+// ---- Robustness, determinism, contract (test 4) ----------------------------------------------
+
+TEST(Denoiser, NeverOutputsNonFiniteValues) {
+  const RegionScene scene;
+  Film film = scene.noisy(3);
+  // Single pixels deep inside the regions, each corrupt in its own way. A corrupt sample is
+  // filled from its neighbours; a corrupt guide (normal, albedo, depth) leaves the pixel's class
+  // or features unknown, so only finiteness is expected there.
+  struct Corruption {
+    int x, y;
+    bool sampleOnly;
+    std::function<void(size_t)> apply;
+  };
+  const std::vector<Corruption> corruptions = {
+      {20, 20, true, [&](size_t p) { film.beauty[3 * p] = kNaN; }},
+      {40, 100, true, [&](size_t p) { film.beauty[3 * p + 1] = kInf; }},
+      {120, 30, true, [&](size_t p) { film.beauty[3 * p + 2] = -kInf; }},
+      {150, 40, true, [&](size_t p) { film.variance[p] = kNaN; }},
+      {130, 100, true, [&](size_t p) { film.variance[p] = kInf; }},
+      {100, 110, true, [&](size_t p) { film.sampleCount[p] = 0; }},
+      {60, 60, false, [&](size_t p) { film.normal[3 * p] = kNaN; }},
+      {170, 90, false, [&](size_t p) { film.albedo[3 * p + 1] = kInf; }},
+      {30, 70, false, [&](size_t p) { film.depth[p] = kNaN; }},
+  };
+  for (const Corruption& corruption : corruptions)
+    corruption.apply(film.index(corruption.x, corruption.y));
+
+  const DenoisedImage denoised = denoise(film.input());
+  ASSERT_EQ(denoised.width, film.width);
+  ASSERT_EQ(denoised.height, film.height);
+  ASSERT_EQ(denoised.rgb.size(), film.beauty.size());
+  for (size_t i = 0; i < denoised.rgb.size(); ++i)
+    ASSERT_TRUE(std::isfinite(denoised.rgb[i])) << "value " << i;
+  for (const Corruption& corruption : corruptions) {
+    if (!corruption.sampleOnly) continue;
+    const size_t p = film.index(corruption.x, corruption.y);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(denoised.rgb[3 * p + c], scene.truth.beauty[3 * p + c], 0.05)
+          << corruption.x << ", " << corruption.y << " channel " << c;
+  }
+}
+
+TEST(Denoiser, IsBitIdenticalOnAnyThreadCount) {
+  const Film film = RegionScene().noisy(5);
+  auto denoiseOn = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return denoise(film.input()).rgb;
+  };
+  const std::vector<float> serial = denoiseOn(1), parallel = denoiseOn(2);
+  ASSERT_EQ(serial.size(), parallel.size());
+  EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0);
+}
+
+TEST(Denoiser, ReusedDenoiserMatchesOneShotCalls) {
+  const Film large = RegionScene().noisy(1);
+  const Film small = addNoise(
+      StrandScene().truth, [](size_t) { return 0.05; }, 2);
+  Denoiser denoiser;
+  for (const Film* film : {&large, &small, &large}) {
+    const std::vector<float> expected = denoise(film->input()).rgb;
+    const DenoisedImage& reused = denoiser.denoise(film->input());
+    ASSERT_EQ(reused.rgb.size(), expected.size());
+    EXPECT_EQ(std::memcmp(reused.rgb.data(), expected.data(), expected.size() * sizeof(float)), 0);
+  }
+}
+
+TEST(Denoiser, RejectsMismatchedBuffersAndSettings) {
+  Film film(8, 4);
+  film.depth.pop_back();
+  EXPECT_THROW(denoise(film.input()), GlowError);
+  const Film valid(8, 4);
+  EXPECT_THROW(denoise(valid.input(), {.iterations = 11}), GlowError);
+  EXPECT_THROW(denoise(valid.input(), {.sigmaColor = 0.0f}), GlowError);
+  EXPECT_THROW(denoise(valid.input(), {.sigmaNormal = kInf}), GlowError);
+  EXPECT_THROW(denoise(valid.input(), {.sigmaAlbedo = kNaN}), GlowError);
+  EXPECT_THROW(denoise(valid.input(), {.sigmaDepth = -1.0f}), GlowError);
+  EXPECT_NO_THROW(denoise(valid.input(), {.sigmaColor = kInf, .sigmaNormal = 0.0f}));
+}
+
+TEST(DenoiserNumerics, ExpNegativeMatchesStdExp) {
+  for (float x = 0.0f; x < denoiser::kExpCutoff; x += 0.01f)
+    ASSERT_NEAR(denoiser::expNegative(x), std::exp(-x), 3e-7 * std::exp(-x)) << x;
+  EXPECT_EQ(denoiser::expNegative(denoiser::kExpCutoff), 0.0f);
+  EXPECT_EQ(denoiser::expNegative(1e30f), 0.0f);
+  EXPECT_EQ(denoiser::expNegative(kInf), 0.0f);
+  EXPECT_EQ(denoiser::expNegative(kNaN), 0.0f);
+}
+
+}  // namespace
+}  // namespace glow
