@@ -5,5 +5,6 @@
 namespace glow::cli {
 
 void addStrandsCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace glow::cli

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"glow: look development of glow discharge (headless)"};
   app.require_subcommand(1);
   glow::cli::addStrandsCommand(app);
+  glow::cli::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,143 @@
+// glow render PRESET: progressive path tracing of a preset to an EXR (+ PNG), headless
+// (MODEL.md section 4, issue 4). Thin: parse, build the render scene, run passes, report, write.
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "commands.h"
+#include "core/error.h"
+#include "io/preset.h"
+#include "render/image_output.h"
+#include "render/renderer.h"
+
+namespace glow::cli {
+
+namespace {
+
+struct RenderOptions {
+  std::string preset, out, png;
+  std::optional<int64_t> spp;
+  std::optional<double> seconds;
+  std::string resolution;  // WxH
+  std::optional<int> threads;
+  std::optional<uint64_t> seed;
+  bool linearPng = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+void applyResolution(const std::string& text, RenderSettings& r) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw GlowError("--resolution: expected WxH with W and H in [1, 16384], got \"" + text + "\"");
+  r.width = w;
+  r.height = h;
+}
+
+// Progress on stderr: a redrawn bar on a terminal, a plain line per 10% otherwise (logs, farms).
+class Progress {
+ public:
+  explicit Progress(bool terminal) : terminal_(terminal) {}
+  void update(double fraction, int64_t spp, double seconds, double samplesPerSecond) {
+    fraction = std::min(1.0, fraction);
+    if (terminal_) {
+      const int width = 30, filled = static_cast<int>(fraction * width);
+      std::fprintf(stderr, "\r[%s%s] %3.0f%%  %lld spp  %.1f s  %.2f Msamples/s ", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), 100.0 * fraction, static_cast<long long>(spp), seconds,
+                   samplesPerSecond * 1e-6);
+      std::fflush(stderr);
+    } else if (static_cast<int>(fraction * 10) > lastDecile_) {
+      lastDecile_ = static_cast<int>(fraction * 10);
+      std::fprintf(stderr, "glow render: %3.0f%% %lld spp %.1f s %.2f Msamples/s\n", 100.0 * fraction,
+                   static_cast<long long>(spp), seconds, samplesPerSecond * 1e-6);
+    }
+  }
+  void finish() {
+    if (terminal_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool terminal_;
+  int lastDecile_ = -1;
+};
+
+void run(const RenderOptions& o) {
+  std::optional<tbb::global_control> threads;
+  if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
+
+  LoadedScene loaded = loadScene(o.preset);
+  Scene& scene = loaded.scene;
+  if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
+  if (o.seed) scene.render.seed = *o.seed;
+  // --time alone renders until the time is up (up to the preset's maximum sample count).
+  const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
+  scene.render.spp = targetSpp;
+
+  const Renderer renderer(buildRenderScene(scene, loaded.geometry), rendererOptions(scene.render));
+  Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
+
+  Progress progress(isatty(STDERR_FILENO));
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  int64_t done = 0;
+  uint64_t samples = 0;
+  while (done < targetSpp && !(o.seconds && elapsed() >= *o.seconds)) {
+    samples += renderer.renderPass(film, 1).samples;
+    ++done;
+    const double t = elapsed();
+    const double fraction = o.seconds && !o.spp ? t / *o.seconds : static_cast<double>(done) / targetSpp;
+    progress.update(o.seconds && o.spp ? std::max(fraction, t / *o.seconds) : fraction, done, t, samples / t);
+  }
+  progress.finish();
+  const double seconds = elapsed();
+
+  const FilmBuffers buffers = film.resolve();
+  const double exposure = exposureScale(scene.camera);
+  ExrOptions exr;
+  exr.exposureScale = exposure;
+  exr.presetJson = presetToText(scene);
+  exr.attributes = {{"glow:spp", std::to_string(done)},
+                    {"glow:render_seconds", std::to_string(seconds)},
+                    {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
+  writeExr(o.out, buffers, exr);
+  if (!o.png.empty())
+    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, {}});
+  if (film.rejectedSamples() > 0)
+    std::cerr << "glow render: note: " << film.rejectedSamples() << " samples were NaN or infinite and counted as black\n";
+  std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
+              static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
+              static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
+              o.png.empty() ? "" : " and ", o.png.c_str());
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Path-trace a preset (MODEL.md section 4) to a multi-channel EXR: beauty, albedo, normal, depth, "
+      "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
+  cmd->add_option("preset", o->preset, "Preset file (.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
+      ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
+  cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
+  cmd->add_option("-o,--out", o->out, "Output EXR")->required();
+  cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
+  cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace glow::cli

@@ -1,0 +1,139 @@
+#include "render/environment.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "render/sampling.h"
+
+namespace glow {
+
+Vec2 directionToLatLong(const Vec3& d) {
+  const double phi = std::atan2(d.x, -d.z);
+  const double theta = std::acos(std::clamp(d.y, -1.0, 1.0));
+  return Vec2(0.5 + phi / (2.0 * kPi), theta / kPi);
+}
+
+Vec3 latLongToDirection(const Vec2& uv) {
+  const double phi = 2.0 * kPi * (uv.x - 0.5), theta = kPi * uv.y;
+  const double sinTheta = std::sin(theta);
+  return Vec3(sinTheta * std::sin(phi), std::cos(theta), -sinTheta * std::cos(phi));
+}
+
+namespace {
+
+Vec3 rotateY(const Vec3& d, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return Vec3(c * d.x + s * d.z, d.y, -s * d.x + c * d.z);
+}
+
+// Image lookups are nearest-pixel, so the radiance is exactly the piecewise-constant function
+// the sampling distribution was built from (its pdf is then proportional to what it samples).
+Rgb lookup(const ImageEnvironment& e, const Vec2& uv) {
+  const int x = std::clamp(static_cast<int>(uv.x * e.width), 0, e.width - 1);
+  const int y = std::clamp(static_cast<int>(uv.y * e.height), 0, e.height - 1);
+  return e.pixels[static_cast<size_t>(y) * e.width + x];
+}
+
+}  // namespace
+
+ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> radiance, double rotationDeg) {
+  ImageEnvironment e;
+  e.width = width;
+  e.height = height;
+  e.pixels = std::move(radiance);
+  e.rotation = glm::radians(rotationDeg);
+  // Density over (u, v) proportional to the channel mean times sin(theta), the Jacobian of the
+  // lat-long map, so directions are drawn in proportion to radiance per solid angle.
+  std::vector<double> f(e.pixels.size());
+  for (int y = 0; y < height; ++y) {
+    const double sinTheta = std::sin(kPi * (y + 0.5) / height);
+    for (int x = 0; x < width; ++x) {
+      const Rgb& c = e.pixels[static_cast<size_t>(y) * width + x];
+      f[static_cast<size_t>(y) * width + x] = (c.x + c.y + c.z) / 3.0 * sinTheta;
+    }
+  }
+  e.distribution = std::make_shared<PiecewiseConstant2D>(f, width, height);
+  return e;
+}
+
+Environment makeEnvironment(const EnvironmentSettings& s, const std::string& imagePath) {
+  if (imagePath.empty()) return ConstantEnvironment{s.color * s.intensity};
+  auto in = OIIO::ImageInput::open(imagePath);
+  if (!in) throw GlowError("environment image " + imagePath + ": " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  const int w = spec.width, h = spec.height, nc = spec.nchannels;
+  if (w <= 0 || h <= 0 || nc <= 0) throw GlowError("environment image " + imagePath + ": empty image");
+  std::vector<float> data(static_cast<size_t>(w) * h * nc);
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
+    throw GlowError("environment image " + imagePath + ": " + in->geterror());
+  std::vector<Rgb> radiance(static_cast<size_t>(w) * h);
+  for (size_t i = 0; i < radiance.size(); ++i) {
+    const float* p = &data[i * nc];
+    Rgb c = nc >= 3 ? Rgb(p[0], p[1], p[2]) : Rgb(p[0]);
+    // Non-finite or negative texels would poison every path that sees them.
+    for (int k = 0; k < 3; ++k) c[k] = std::isfinite(c[k]) ? std::max(c[k], 0.0) : 0.0;
+    radiance[i] = c * s.intensity;
+  }
+  return makeImageEnvironment(w, h, std::move(radiance), s.rotation_deg);
+}
+
+namespace {
+
+struct Evaluator {
+  const Vec3& d;
+  Rgb operator()(const ConstantEnvironment& e) const { return e.radiance; }
+  Rgb operator()(const ImageEnvironment& e) const {
+    return lookup(e, directionToLatLong(rotateY(d, -e.rotation)));
+  }
+};
+
+struct Sampler2D {
+  const Vec2& u;
+  std::optional<EnvironmentSample> operator()(const ConstantEnvironment& e) const {
+    if (isBlack(e.radiance)) return std::nullopt;
+    return EnvironmentSample{sampleUniformSphere(u), e.radiance, kUniformSpherePdf};
+  }
+  std::optional<EnvironmentSample> operator()(const ImageEnvironment& e) const {
+    const PiecewiseConstant2D::Sample s = e.distribution->sample(u);
+    const double sinTheta = std::sin(kPi * s.uv.y);
+    if (s.pdf <= 0.0 || sinTheta <= 0.0) return std::nullopt;
+    // p(omega) = p(u, v) / (2 pi^2 sin theta) , the lat-long map's Jacobian
+    const double pdf = s.pdf / (2.0 * kPi * kPi * sinTheta);
+    return EnvironmentSample{rotateY(latLongToDirection(s.uv), e.rotation), lookup(e, s.uv), pdf};
+  }
+};
+
+struct Density {
+  const Vec3& d;
+  double operator()(const ConstantEnvironment& e) const { return isBlack(e.radiance) ? 0.0 : kUniformSpherePdf; }
+  double operator()(const ImageEnvironment& e) const {
+    const Vec2 uv = directionToLatLong(rotateY(d, -e.rotation));
+    const double sinTheta = std::sin(kPi * uv.y);
+    if (sinTheta <= 0.0) return 0.0;
+    return e.distribution->pdf(uv) / (2.0 * kPi * kPi * sinTheta);
+  }
+};
+
+}  // namespace
+
+Rgb evalEnvironment(const Environment& env, const Vec3& direction) {
+  return std::visit(Evaluator{direction}, env);
+}
+
+std::optional<EnvironmentSample> sampleEnvironment(const Environment& env, const Vec2& u) {
+  return std::visit(Sampler2D{u}, env);
+}
+
+double pdfEnvironment(const Environment& env, const Vec3& direction) {
+  return std::visit(Density{direction}, env);
+}
+
+bool isBlack(const Environment& env) {
+  if (const auto* c = std::get_if<ConstantEnvironment>(&env)) return isBlack(c->radiance);
+  return std::get<ImageEnvironment>(env).distribution->integral() <= 0.0;
+}
+
+}  // namespace glow

@@ -1,0 +1,58 @@
+#pragma once
+// Light from infinitely far away (scene/render_settings.h EnvironmentSettings): a constant
+// colour, or a lat-long HDR image read with OpenImageIO and importance-sampled through a 2D
+// piecewise-constant distribution over its pixels (pbrt-v4 section 12.5.2, ImageInfiniteLight).
+//
+// Lat-long convention (y up): image column u in [0,1) is the azimuth phi = 2 pi (u - 1/2) about
+// +y measured from -z towards +x, row v the polar angle theta = pi v from +y, so the image centre
+// is the -z direction and the top row the zenith. rotation_deg turns the image about +y.
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "render/distribution.h"
+#include "render/rgb.h"
+#include "scene/render_settings.h"
+
+namespace glow {
+
+struct ConstantEnvironment {
+  Rgb radiance{0.0};
+};
+
+struct ImageEnvironment {
+  int width = 0;
+  int height = 0;
+  std::vector<Rgb> pixels;  // radiance (intensity applied), row-major from the top row
+  double rotation = 0.0;    // radians about +y
+  // Shared so copying the environment (it lives in the RenderScene) is cheap.
+  std::shared_ptr<const PiecewiseConstant2D> distribution;
+};
+
+using Environment = std::variant<ConstantEnvironment, ImageEnvironment>;
+
+struct EnvironmentSample {
+  Vec3 wi{0.0};  // direction towards the environment
+  Rgb radiance{0.0};
+  double pdf = 0.0;  // solid angle
+};
+
+// `imagePath` is the resolved path of settings.image (empty for a constant colour).
+// Throws GlowError when the image cannot be read.
+Environment makeEnvironment(const EnvironmentSettings& settings, const std::string& imagePath);
+// An image environment from pixels already in memory (tests, procedural skies).
+ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> radiance, double rotationDeg);
+
+Rgb evalEnvironment(const Environment& env, const Vec3& direction);
+std::optional<EnvironmentSample> sampleEnvironment(const Environment& env, const Vec2& u);
+double pdfEnvironment(const Environment& env, const Vec3& direction);
+// True when the environment emits nothing, so light sampling can skip it.
+bool isBlack(const Environment& env);
+
+// The lat-long map of the convention above, exposed for the tests.
+Vec2 directionToLatLong(const Vec3& direction);  // (u, v) in [0,1]^2
+Vec3 latLongToDirection(const Vec2& uv);
+
+}  // namespace glow

@@ -1,0 +1,80 @@
+#pragma once
+// The film: per-pixel accumulators for the beauty and the denoiser's feature buffers
+// (DESIGN.md data flow: Renderer -> Film -> Denoiser / EXR). Sums are kept in double, so the
+// mean and the variance of the mean come from sum and sum of squares without drift even after
+// very many samples.
+//
+// Thread safety: a pixel is only ever written by one task at a time (the renderer gives each
+// tile to one task), and its samples arrive in sample-index order, so the film is the same
+// bit for bit whatever the thread count.
+#include <cstdint>
+#include <vector>
+
+#include "render/rgb.h"
+
+namespace glow {
+
+// What one camera sample contributes.
+struct PixelSample {
+  Rgb radiance{0.0};
+  Rgb albedo{0.0};          // first-hit albedo (zero on glow, see MODEL.md section 4)
+  Vec3 normal{0.0};         // first-hit world-space normal (zero where nothing was hit)
+  double depth = kInfinity; // camera distance to the first hit (+inf where nothing was hit)
+};
+
+// The resolved film, row-major from the top-left pixel, in the layout the denoiser and the
+// image writers take (3 floats per pixel for RGB and XYZ buffers, one otherwise).
+struct FilmBuffers {
+  int width = 0;
+  int height = 0;
+  std::vector<float> beauty;    // mean radiance, RGB
+  std::vector<float> albedo;    // mean first-hit albedo, RGB
+  std::vector<float> normal;    // mean first-hit normal, XYZ (not renormalised)
+  std::vector<float> depth;     // mean camera distance over the samples that hit; +inf if none
+  std::vector<float> variance;  // variance of the mean of the beauty's luminance, s^2 / N
+  std::vector<uint32_t> sampleCount;
+};
+
+class Film {
+ public:
+  Film(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // A sample whose radiance is NaN, infinite or negative is recorded as black and counted as
+  // rejected: it would otherwise bias the pixel for ever (an Inf never averages out).
+  void addSample(int x, int y, const PixelSample& sample);
+
+  uint32_t sampleCount(int x, int y) const { return pixel(x, y).count; }
+  Rgb mean(int x, int y) const;
+  // Variance of the mean of the luminance: the unbiased sample variance divided by N
+  // (0 with fewer than two samples).
+  double varianceOfMean(int x, int y) const;
+  uint64_t rejectedSamples() const;
+  uint64_t totalSamples() const;
+
+  FilmBuffers resolve() const;
+  void clear();
+
+ private:
+  struct Pixel {
+    Vec3 radianceSum{0.0};
+    double luminanceSum = 0.0;
+    double luminanceSqSum = 0.0;
+    Vec3 albedoSum{0.0};
+    Vec3 normalSum{0.0};
+    double depthSum = 0.0;
+    uint32_t depthCount = 0;
+    uint32_t count = 0;
+    uint32_t rejected = 0;
+  };
+  const Pixel& pixel(int x, int y) const { return pixels_[static_cast<size_t>(y) * width_ + x]; }
+  Pixel& pixel(int x, int y) { return pixels_[static_cast<size_t>(y) * width_ + x]; }
+
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<Pixel> pixels_;
+};
+
+}  // namespace glow

@@ -1,0 +1,40 @@
+#pragma once
+// Writing a film to disk (DESIGN.md "Files"): one multi-channel OpenEXR with the beauty and all
+// feature buffers plus the preset that made it, and a tone-mapped PNG for a quick look. Both are
+// written to a temporary file beside the target and renamed over it only when complete
+// (io/atomic_file.h), so a failed write (bad path, full disk) throws a GlowError naming the file
+// and leaves nothing under the final name.
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/film.h"
+#include "render/tonemap.h"
+
+namespace glow {
+
+struct ExrOptions {
+  double exposureScale = 1.0;  // applied to beauty and denoised, squared to the variance
+  std::string presetJson;      // stored as the "glow:preset" string attribute
+  // Extra string attributes ("glow:..." keys), e.g. render statistics.
+  std::vector<std::pair<std::string, std::string>> attributes;
+  // Denoised RGB (3 floats per pixel), written as denoised.R/G/B when not empty.
+  std::span<const float> denoised;
+};
+
+// Channels, in order: R G B A, albedo.R albedo.G albedo.B, normal.X normal.Y normal.Z, depth.Z,
+// variance, samplecount [, denoised.R denoised.G denoised.B]. All 32-bit float, ZIP-compressed.
+void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options);
+
+struct PngOptions {
+  double exposureScale = 1.0;
+  ToneCurve curve = ToneCurve::AcesFitted;
+  std::span<const float> image;  // RGB to show instead of the beauty (e.g. the denoised image)
+};
+
+void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options);
+
+inline constexpr const char* kPresetAttribute = "glow:preset";
+
+}  // namespace glow

@@ -1,0 +1,33 @@
+#pragma once
+// Everything the path tracer reads, built once per scene edit from the Scene value type (the
+// Renderer stage of DESIGN.md's data flow): the surface BVH, one BSDF per mesh, the camera, the
+// environment. Immutable once built, shared by the render threads.
+#include <memory>
+#include <vector>
+
+#include "render/bsdf.h"
+#include "render/camera.h"
+#include "render/embree_scene.h"
+#include "render/environment.h"
+#include "scene/scene.h"
+
+namespace glow {
+
+struct RenderScene {
+  int width = 0;
+  int height = 0;
+  Camera camera;
+  std::unique_ptr<EmbreeScene> surfaces;
+  std::vector<Bsdf> bsdfs;  // one per Scene::meshes entry, indexed by SurfaceHit::mesh
+  Environment environment = ConstantEnvironment{};
+};
+
+// The scene's meshes in world space. A transform with negative determinant mirrors the mesh, so
+// its triangles are re-wound to keep geometric normals pointing outwards.
+std::vector<TriangleMesh> worldMeshes(const Scene& scene, const SceneGeometry& geometry);
+
+// Resolution from scene.render. Throws GlowError for an unusable camera, an unknown metal or an
+// unreadable environment image.
+std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const SceneGeometry& geometry);
+
+}  // namespace glow

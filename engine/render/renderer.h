@@ -1,0 +1,59 @@
+#pragma once
+// Progressive rendering (DESIGN.md "Threading"): each pass adds N samples per pixel to a Film,
+// tile-parallel on TBB. A pass checks a cancel token before every tile, so the editor can abandon
+// it as soon as the scene's generation counter moves on. Sample values are keyed by
+// (seed, pixel, sample index, dimension) and every pixel's samples are added in index order by
+// one task, so the film is identical bit for bit on any number of threads.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "render/film.h"
+#include "render/path_tracer.h"
+#include "render/render_scene.h"
+#include "render/sampler.h"
+#include "scene/render_settings.h"
+
+namespace glow {
+
+struct RendererOptions {
+  IntegratorSettings integrator;
+  SamplerKind sampler = SamplerKind::Sobol;
+  uint64_t seed = 0;
+  int tileSize = 16;
+};
+
+// The options the preset's render settings ask for (max_depth, seed).
+RendererOptions rendererOptions(const RenderSettings& settings);
+
+// Cancelled once *generation differs from expected (a default token never cancels).
+struct CancelToken {
+  const std::atomic<uint64_t>* generation = nullptr;
+  uint64_t expected = 0;
+  bool cancelled() const { return generation && generation->load(std::memory_order_relaxed) != expected; }
+};
+
+struct PassResult {
+  bool completed = true;      // false: cancelled, some tiles did not get this pass's samples
+  uint64_t samples = 0;       // camera samples traced in this pass
+};
+
+class Renderer {
+ public:
+  Renderer(std::shared_ptr<const RenderScene> scene, RendererOptions options);
+
+  // Adds samplesPerPixel samples to every pixel of `film` (which must match the scene's
+  // resolution), continuing each pixel's sample sequence where it stopped.
+  PassResult renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel = {}) const;
+
+  const RenderScene& scene() const { return *scene_; }
+  const RendererOptions& options() const { return options_; }
+
+ private:
+  void renderTile(Film& film, int x0, int y0, int x1, int y1, int samplesPerPixel) const;
+
+  std::shared_ptr<const RenderScene> scene_;
+  RendererOptions options_;
+};
+
+}  // namespace glow

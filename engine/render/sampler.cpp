@@ -1,0 +1,86 @@
+#include "render/sampler.h"
+
+#include <array>
+
+namespace glow {
+
+namespace sobol {
+
+namespace {
+
+constexpr uint32_t reverseBits(uint32_t x) {
+  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+  return (x >> 16) | (x << 16);
+}
+
+// Direction numbers v_k = m_k 2^(32-k-1). Dimension 0: m_k = 1 (v_k a single bit). Dimension 1:
+// primitive polynomial x + 1 (degree s = 1, a = 0), m_1 = 1, recurrence
+// m_k = 2 m_{k-1} xor m_{k-1} (Bratley and Fox 1988; Joe and Kuo 2008, first row of their table).
+constexpr std::array<std::array<uint32_t, 32>, 2> makeDirections() {
+  std::array<std::array<uint32_t, 32>, 2> v{};
+  uint32_t m = 1;
+  for (int k = 0; k < 32; ++k) {
+    v[0][k] = 1u << (31 - k);
+    if (k > 0) m = (m << 1) ^ m;
+    v[1][k] = m << (31 - k);
+  }
+  return v;
+}
+constexpr auto kDirections = makeDirections();
+
+}  // namespace
+
+uint32_t sample(uint32_t index, int dimension) {
+  uint32_t x = 0;
+  for (int bit = 0; index != 0; ++bit, index >>= 1)
+    if (index & 1u) x ^= kDirections[dimension][bit];
+  return x;
+}
+
+uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) {
+  x = reverseBits(x);
+  // Each step only propagates lower (reversed) bits upwards, so digit i of the result depends on
+  // digits above it in the original: exactly the structure of an Owen scramble.
+  x ^= x * 0x3d20adeau;
+  x += seed;
+  x *= (seed >> 16) | 1u;
+  x ^= x * 0x05526c56u;
+  x ^= x * 0x53a22864u;
+  return reverseBits(x);
+}
+
+}  // namespace sobol
+
+namespace {
+
+constexpr double kToUnit = 1.0 / 4294967296.0;  // 2^-32: [0, 2^32) -> [0, 1)
+
+}  // namespace
+
+double SobolSampler::get1D() {
+  const uint64_t slot = hashKey(key_, dimension_++);
+  const uint32_t seed = static_cast<uint32_t>(slot);
+  const uint32_t index = sobol::nestedUniformScramble(index_, seed);
+  const uint32_t x = sobol::nestedUniformScramble(sobol::sample(index, 0), static_cast<uint32_t>(slot >> 32));
+  return x * kToUnit;
+}
+
+Vec2 SobolSampler::get2D() {
+  const uint64_t slot = hashKey(key_, dimension_++);
+  const uint32_t seed = static_cast<uint32_t>(slot);
+  const uint32_t index = sobol::nestedUniformScramble(index_, seed);
+  const uint64_t scramble = hashKey(slot);
+  const uint32_t x = sobol::nestedUniformScramble(sobol::sample(index, 0), static_cast<uint32_t>(scramble));
+  const uint32_t y = sobol::nestedUniformScramble(sobol::sample(index, 1), static_cast<uint32_t>(scramble >> 32));
+  return Vec2(x * kToUnit, y * kToUnit);
+}
+
+Sampler::Sampler(SamplerKind kind, uint64_t pixelKey, uint32_t sampleIndex)
+    : kind_(kind == SamplerKind::Sobol
+                ? std::variant<SobolSampler, IndependentSampler>(SobolSampler(pixelKey, sampleIndex))
+                : std::variant<SobolSampler, IndependentSampler>(IndependentSampler(pixelKey, sampleIndex))) {}
+
+}  // namespace glow
