@@ -51,6 +51,35 @@ struct DischargeSettings {
   double saturation = 20.0;      // K_max [-]: Gamma <= Gamma0 exp(K_max) (Raether-Meek)
   double intensityScale = 1.0e-9;  // c_x [J per ionising collision, renderer units]
   SolverSettings solver;
+
+  // Keys, ranges and units of the preset's "discharge" section (docs/preset.md). The ranges are
+  // physical, and they keep every product the solver forms finite: Gamma0 exp(K_max) c_x alpha L
+  // stays far below the double range. `gas` and `ion_density_profile` are checked by
+  // readDischarge (the gas against the gas library, the profile's knots for order).
+  template <class V> void visitFields(V&& v) {
+    v("gas", gas, "gas preset in resources/gases.json: colour, and alpha/eta when ionization is townsend");
+    v("ionization", ionization,
+      Choices<IonizationSource>{{{"townsend", IonizationSource::Townsend}, {"direct", IonizationSource::Direct}}},
+      "townsend: alpha0, kappa, eta from the gas's A, B at pressure and root_field; direct: as given");
+    v("pressure", pressure, Range{1e-3, 1e7}, "Pa: gas pressure p (townsend)");
+    v("root_field", rootField, Range{1e-3, 1e12}, "V/m: field F0 at the root (townsend)");
+    v("alpha0", alpha0, Range{0.0, 1e15}, "1/m: ionisation coefficient at the root (direct)");
+    v("kappa", kappa, Range{0.0, 1e3}, "B p / F0: how fast alpha falls with the field (direct)");
+    v("eta", eta, Range{0.0, 1e15}, "1/m: attachment coefficient (direct)");
+    v("beta", beta, Range{0.0, 1e-3}, "m^3/s: electron-ion recombination coefficient");
+    v("ion_density", ionDensity, Range{0.0, 1e30}, "1/m^3: positive ion density P (times the profile)");
+    v("diffusion", diffusion, Range{0.0, 1e6}, "m^2/s: transverse electron diffusion D");
+    v("drift_speed", driftSpeed, Range{1e-3, 3e8}, "m/s: electron drift speed v0 at the root");
+    v("field", field, Choices<FieldProfile>{{{"tip", FieldProfile::Tip}, {"uniform", FieldProfile::Uniform}}},
+      "tip: g(s) = (l / (l + s))^2 from a sharp point; uniform: a tube's positive column (l = infinity)");
+    v("falloff_length", falloffLength, Range{1e-9, 1e6}, "m: field falloff length l (tip)");
+    v("root_current", rootCurrent, Range{0.0, 1e30}, "electrons/s: Gamma0 at the root (renderer units)");
+    v("root_width", rootWidth, Range{1e-9, 1e3}, "m: Gaussian channel width w0 at the root");
+    v("cutoff", cutoff, Range{1e-12, 0.5}, "tau: the active region is r <= w sqrt(ln(1/tau))");
+    v("saturation", saturation, Range{0.0, 100.0}, "K_max: growth exponent cap, Gamma <= Gamma0 exp(K_max) (Raether-Meek ~20)");
+    v("intensity_scale", intensityScale, Range{0.0, 1e10}, "c_x: emitted energy per ionising collision (renderer units)");
+    v("solver", solver, "how the transport is integrated");
+  }
 };
 
 }  // namespace glow

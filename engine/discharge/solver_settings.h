@@ -6,6 +6,8 @@
 #include <optional>
 #include <string_view>
 
+#include "io/field_visitors.h"
+
 namespace glow {
 
 enum class Integrator {
@@ -32,6 +34,20 @@ struct SolverSettings {
   double tolerance = 1e-6;   // relative error per step of DormandPrince45
   EvaluationMode mode = EvaluationMode::Cached;
   StabilityPolicy policy = StabilityPolicy::Default;
+
+  template <class V> void visitFields(V&& v) {
+    v("integrator", integrator,
+      Choices<Integrator>{{{"euler", Integrator::ForwardEuler}, {"midpoint", Integrator::Midpoint},
+                           {"rk4", Integrator::RK4}, {"rk45", Integrator::DormandPrince45},
+                           {"exponential", Integrator::Exponential}}},
+      "scheme along s: euler (order 1, the paper's), midpoint (2), rk4 (4), rk45 (adaptive 5(4)), exponential");
+    v("steps", steps, Range{1, 1e6}, "table intervals along the strand (rk45: output nodes)");
+    v("tolerance", tolerance, Range{1e-12, 1e-1}, "relative error per step (rk45)");
+    v("mode", mode, Choices<EvaluationMode>{{{"cached", EvaluationMode::Cached}, {"pointwise", EvaluationMode::PointWise}}},
+      "cached: solve once, interpolate; pointwise: integrate from the root per lookup (the paper's)");
+    v("policy", policy, Choices<StabilityPolicy>{{{"default", StabilityPolicy::Default}, {"raw", StabilityPolicy::Raw}}},
+      "default: sub-step explicit integrators inside their stability bound; raw: exactly the steps asked, clamped and flagged");
+  }
 };
 
 // The names used by presets and the command line ("euler", "midpoint", "rk4", "rk45",

@@ -3,6 +3,7 @@
 //   v(key, number_field, Range, doc)   for double, int64_t, Vec2, Vec3
 //   v(key, field, doc)                 for bool, std::string and uint64_t seeds
 //   v(key, enum_field, Choices, doc)   for enumerations
+//   v(key, nested, doc)                for a nested settings struct (its own JSON object)
 // `doc` starts with the unit ("world units: ...") where there is one. FieldReader, FieldWriter and
 // FieldDocumenter turn that list into strict reading, complete writing and the preset reference,
 // so the key, range, default and meaning of a setting are written down in exactly one place.
@@ -12,6 +13,9 @@
 #include "io/json_reader.h"
 
 namespace glow {
+
+template <class T>
+concept HasFields = requires(T& t, int& visitor) { t.visitFields(visitor); };
 
 template <class E>
 struct Choices {
@@ -32,6 +36,14 @@ struct FieldReader {
   void operator()(const char* k, bool& f, const char*) { f = r.boolean(k, f); }
   void operator()(const char* k, std::string& f, const char*) { f = r.string(k, f); }
   void operator()(const char* k, uint64_t& f, const char*) { f = r.seed(k, f); }
+  template <class T>
+    requires HasFields<T>
+  void operator()(const char* k, T& f, const char*) {
+    ObjectReader sub = r.object(k);
+    FieldReader nested{sub};
+    f.visitFields(nested);
+    sub.finish();
+  }
   template <class E>
   void operator()(const char* k, E& f, const Choices<E>& c, const char*) {
     std::vector<std::string> allowed;
@@ -53,6 +65,15 @@ struct FieldWriter {
   void operator()(const char* k, const uint64_t& f, const char*) { j[k] = f; }
   template <class E>
   void operator()(const char* k, const E& f, const Choices<E>& c, const char*) { j[k] = c.nameOf(f); }
+  template <class T>
+    requires HasFields<T>
+  void operator()(const char* k, const T& f, const char*) {
+    Json sub = Json::object();
+    T copy = f;
+    FieldWriter nested{sub};
+    copy.visitFields(nested);
+    j[k] = sub;
+  }
 };
 
 // One row of the preset reference: what FieldDocumenter collects.
@@ -71,6 +92,18 @@ struct FieldDocumenter {
   void operator()(const char* k, const bool& f, const char* d) { rows.push_back({k, "boolean", "true, false", f ? "true" : "false", d}); }
   void operator()(const char* k, const std::string& f, const char* d) { rows.push_back({k, "string", "", Json(f).dump(), d}); }
   void operator()(const char* k, const uint64_t& f, const char* d) { rows.push_back({k, "integer", "[0, 2^64-1]", std::to_string(f), d}); }
+  template <class T>
+    requires HasFields<T>
+  void operator()(const char* k, const T& f, const char*) {
+    T copy = f;
+    std::vector<FieldDoc> nested;
+    FieldDocumenter inner{nested};
+    copy.visitFields(inner);
+    for (FieldDoc& row : nested) {
+      row.key = std::string(k) + "." + row.key;
+      rows.push_back(row);
+    }
+  }
   template <class E>
   void operator()(const char* k, const E& f, const Choices<E>& c, const char* d) {
     std::string names;

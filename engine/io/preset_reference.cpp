@@ -42,7 +42,7 @@ std::string presetReferenceMarkdown() {
          "| `camera` | object | [camera](#camera) |\n"
          "| `environment` | object | [environment](#environment) |\n"
          "| `render` | object | [render](#render) |\n"
-         "| `discharge` | object | scene-wide discharge settings, see [docs/preset-discharge.md](preset-discharge.md) |\n"
+         "| `discharge` | object | scene-wide discharge settings, [discharge](#discharge) |\n"
          "| `meshes` | array of objects | [meshes](#meshes) |\n"
          "| `strands` | array of objects | hand-drawn strands, [strands](#strands) |\n\n";
   out << "### camera\n\n";
@@ -51,6 +51,14 @@ std::string presetReferenceMarkdown() {
   table(out, documentFields(EnvironmentSettings{}));
   out << "### render\n\n";
   table(out, documentFields(RenderSettings{}));
+  out << "### discharge\n\nMODEL.md sections 2-3; SI units. The same keys form the per-mesh and per-strand "
+         "overrides.\n\n";
+  {
+    std::vector<FieldDoc> rows = documentFields(DischargeSettings{});
+    rows.push_back({"ion_density_profile", "array of [u, factor]", "u in [0, 1] strictly increasing, factor in [0, 1e+06]",
+                    "[]", "P(s) = ion_density * factor(s / L), piecewise linear; empty: constant"});
+    table(out, rows);
+  }
   out << "### meshes\n\nEach entry:\n\n"
          "| key | type | meaning |\n|---|---|---|\n"
          "| `name` | string | shown in the editor; default `\"mesh\"` |\n"

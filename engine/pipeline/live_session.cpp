@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "pipeline/scene_glow.h"
+#include "pipeline/sharpness_view.h"
 #include "render/renderer.h"
 
 namespace glow {
@@ -23,6 +25,27 @@ Scene previewOf(const Scene& scene, int divisor) {
 }
 
 }  // namespace
+
+SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<DischargeSettings>& settings) {
+  const auto t0 = Clock::now();
+  std::vector<DischargeSettings> converged = settings;
+  for (DischargeSettings& s : converged) {
+    s.solver.integrator = Integrator::DormandPrince45;
+    s.solver.tolerance = 1e-10;
+    s.solver.mode = EvaluationMode::Cached;
+    s.solver.policy = StabilityPolicy::Default;
+  }
+  GlowField reference = field;
+  reference.resolve(converged);
+  SolveAccuracy a;
+  a.referenceMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  for (size_t i = 0; i < field.strandCount(); ++i) {
+    const double ref = reference.strand(i).power(), got = field.strand(i).power();
+    if (ref > 0.0) a.relativeError = std::max(a.relativeError, std::abs(got - ref) / ref);
+  }
+  a.valid = true;
+  return a;
+}
 
 LiveSession::LiveSession(LiveSettings settings) : settings_(settings) { worker_ = std::thread([this] { run(); }); }
 
@@ -61,6 +84,11 @@ std::shared_ptr<const SceneStages> LiveSession::latestStages() const {
   return stages_;
 }
 
+std::shared_ptr<const SharpnessImage> LiveSession::latestSharpnessView() const {
+  std::lock_guard lock(mutex_);
+  return sharpness_;
+}
+
 LiveStatus LiveSession::status() const {
   std::lock_guard lock(mutex_);
   return status_;
@@ -88,7 +116,12 @@ void LiveSession::run() {
     LiveSettings settings;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || pending_ || (renderer && spp < settings_.maxSamples); });
+      const auto wantsSharpness = [&] {
+        return settings_.sharpnessView && stages && (!sharpness_ || sharpness_->generation != generation);
+      };
+      wake_.wait(lock, [&] {
+        return stop_ || pending_ || (renderer && spp < settings_.maxSamples) || wantsSharpness();
+      });
       if (stop_) return;
       settings = settings_;
       if (pending_) {
@@ -144,6 +177,17 @@ void LiveSession::run() {
       continue;  // re-check for a newer edit before the first full pass
     }
 
+    if (settings.sharpnessView && stages && (!latestSharpnessView() || latestSharpnessView()->generation != generation)) {
+      auto image = std::make_shared<SharpnessImage>();
+      image->generation = generation;
+      image->width = stages->render->width;
+      image->height = stages->render->height;
+      image->rgb = renderSharpnessView(*stages, image->width, image->height);
+      std::lock_guard lock(mutex_);
+      sharpness_ = image;
+    }
+    if (spp >= settings.maxSamples) continue;
+
     const auto t0 = Clock::now();
     const PassResult r = renderer->renderPass(*film, settings.samplesPerPass, CancelToken{&generation_, generation});
     if (!r.completed) continue;  // an edit arrived; its scene is pending
@@ -159,6 +203,13 @@ void LiveSession::run() {
     frame->film = film->resolve();
     if (settings.denoise) frame->denoised = denoiser.denoise(denoiserInput(frame->film)).rgb;
     publish(frame);
+    // After the first full pass, measure the solve against a converged one (once per physics).
+    if (status().accuracy.glowVersion != stages->glowVersion) {
+      SolveAccuracy a = estimateSolveAccuracy(*stages->glow, strandSettings(*stages->strands, resolveDischarge(stages->scene)));
+      a.glowVersion = stages->glowVersion;
+      std::lock_guard lock(mutex_);
+      status_.accuracy = a;
+    }
     if (spp >= settings.maxSamples) {
       std::lock_guard lock(mutex_);
       status_.converged = true;

@@ -22,6 +22,14 @@ struct LiveSettings {
   int samplesPerPass = 1;    // full-resolution passes add this many samples per pixel
   int64_t maxSamples = 4096; // accumulation stops here
   bool denoise = true;       // denoise every published full-resolution pass
+  bool sharpnessView = false; // also render the sharpness heat map (pipeline/sharpness_view.h)
+};
+
+// The sharpness heat map of one scene state, display-referred RGB.
+struct SharpnessImage {
+  uint64_t generation = 0;
+  int width = 0, height = 0;
+  std::vector<float> rgb;
 };
 
 // One published image: the film of a finished pass (and its denoised beauty).
@@ -35,6 +43,17 @@ struct LiveFrame {
   std::vector<float> denoised;  // RGB, empty when denoising is off or for the preview
 };
 
+// How far the chosen integrator and step count are from a converged solve of the same strands
+// (Dormand-Prince at tolerance 1e-10), measured on each strand's total emitted power: the
+// speed-versus-accuracy trade the editor shows next to the solver controls.
+struct SolveAccuracy {
+  bool valid = false;
+  double relativeError = 0.0;  // max over strands of |P - P_ref| / P_ref (strands with P_ref > 0)
+  double referenceMs = 0.0;    // time of the converged solve
+  uint64_t glowVersion = 0;
+};
+SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<DischargeSettings>& settings);
+
 struct LiveStatus {
   uint64_t submitted = 0;      // newest generation submitted
   uint64_t applied = 0;        // newest generation whose stages are built
@@ -43,6 +62,7 @@ struct LiveStatus {
   StageCounters counters;
   StageTimings timings;
   bool converged = false;      // maxSamples reached
+  SolveAccuracy accuracy;
 };
 
 class LiveSession {
@@ -60,6 +80,7 @@ class LiveSession {
   // The stages of the newest scene that built (strands, glow field, ... for overlays, export).
   std::shared_ptr<const SceneStages> latestStages() const;
   LiveStatus status() const;
+  std::shared_ptr<const SharpnessImage> latestSharpnessView() const;
 
  private:
   void run();
@@ -73,6 +94,7 @@ class LiveSession {
   bool stop_ = false;
   std::shared_ptr<const LiveFrame> frame_;
   std::shared_ptr<const SceneStages> stages_;
+  std::shared_ptr<const SharpnessImage> sharpness_;
   LiveStatus status_;
   std::thread worker_;
 };

@@ -35,12 +35,14 @@ std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceS
 
 StrandSet generateSceneStrands(const Scene& scene, const SceneGeometry& geometry) {
   StrandSet set;
+  set.sharpness.resize(scene.meshes.size());
   for (size_t m = 0; m < scene.meshes.size() && m < geometry.meshes.size(); ++m) {
     const SceneMesh& mesh = scene.meshes[m];
     if (mesh.strands.count == 0) continue;
     const TriangleMesh world = transformed(*geometry.meshes[m], mesh.transform.matrix());
-    const SurfaceSharpness sharpness = computeSharpness(world);
-    auto strands = generateMeshStrands(world, sharpness, mesh.strands, static_cast<int32_t>(m), set.messages);
+    auto sharpness = std::make_shared<const SurfaceSharpness>(computeSharpness(world));
+    set.sharpness[m] = sharpness;
+    auto strands = generateMeshStrands(world, *sharpness, mesh.strands, static_cast<int32_t>(m), set.messages);
     set.strands.insert(set.strands.end(), strands.begin(), strands.end());
   }
   const auto hand = explicitStrands(scene);

@@ -2,6 +2,7 @@
 // All strands of a scene: generated ones on every mesh with a strand count, plus the explicit
 // strands drawn by hand. First stage of the data flow after the Scene (DESIGN.md).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct Strand {
 struct StrandSet {
   std::vector<Strand> strands;
   std::vector<std::string> messages;  // what was skipped or fell back, for the user
+  // Per Scene::meshes entry: the world-space sharpness the roots were drawn from (null for
+  // meshes without strands). The editor's heat map shows it.
+  std::vector<std::shared_ptr<const SurfaceSharpness>> sharpness;
 };
 
 // Strands of one mesh. `worldMesh` is the mesh after its transform; `sharpness` its sharpness.

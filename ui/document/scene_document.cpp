@@ -1,0 +1,122 @@
+#include "document/scene_document.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/preset.h"
+
+namespace glow {
+
+namespace {
+std::string presetText(const Scene& s) { return presetToText(s); }
+}  // namespace
+
+SceneDocument::SceneDocument(Scene scene, std::string path) { reset(std::move(scene), std::move(path)); }
+
+bool SceneDocument::dirty() const { return presetText(scene_) != savedJson_; }
+
+Scene& SceneDocument::beginEdit() {
+  if (!before_) before_ = scene_;
+  return scene_;
+}
+
+void SceneDocument::commitEdit() {
+  if (!before_) return;
+  if (presetText(*before_) != presetText(scene_)) {
+    undo_.push_back(std::move(*before_));
+    if (undo_.size() > kMaxHistory) undo_.erase(undo_.begin());
+    redo_.clear();
+  }
+  before_.reset();
+}
+
+void SceneDocument::apply(const Scene& edited) {
+  commitEdit();
+  beginEdit();
+  scene_ = edited;
+  commitEdit();
+}
+
+void SceneDocument::undo() {
+  commitEdit();
+  if (undo_.empty()) return;
+  redo_.push_back(std::move(scene_));
+  scene_ = std::move(undo_.back());
+  undo_.pop_back();
+}
+
+void SceneDocument::redo() {
+  commitEdit();
+  if (redo_.empty()) return;
+  undo_.push_back(std::move(scene_));
+  scene_ = std::move(redo_.back());
+  redo_.pop_back();
+}
+
+void SceneDocument::reset(Scene scene, std::string path) {
+  scene_ = std::move(scene);
+  path_ = std::move(path);
+  savedJson_ = presetText(scene_);
+  before_.reset();
+  undo_.clear();
+  redo_.clear();
+}
+
+void SceneDocument::markSaved(Scene saved, std::string path) {
+  scene_ = std::move(saved);
+  path_ = std::move(path);
+  savedJson_ = presetText(scene_);
+}
+
+// ---- RecentFiles ---------------------------------------------------------------------------
+
+namespace {
+
+std::string recentPath() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path base = xdg && *xdg ? xdg : (home ? std::filesystem::path(home) / ".config" : ".");
+  return (base / "glow" / "recent.json").string();
+}
+
+constexpr size_t kMaxRecent = 10;
+
+}  // namespace
+
+RecentFiles RecentFiles::load() {
+  RecentFiles r;
+  try {
+    const auto j = nlohmann::json::parse(readTextFile(recentPath()));
+    for (const auto& p : j.value("presets", nlohmann::json::array())) r.presets_.push_back(p.get<std::string>());
+    for (const auto& p : j.value("meshes", nlohmann::json::array())) r.meshes_.push_back(p.get<std::string>());
+  } catch (const std::exception&) {
+    // No list yet, or an unreadable one: start empty (it is only a convenience).
+  }
+  return r;
+}
+
+void RecentFiles::add(const std::string& kind, const std::string& path) {
+  auto& list = kind == "meshes" ? meshes_ : presets_;
+  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  std::erase(list, absolute);
+  list.insert(list.begin(), absolute);
+  if (list.size() > kMaxRecent) list.resize(kMaxRecent);
+}
+
+const std::vector<std::string>& RecentFiles::list(const std::string& kind) const {
+  return kind == "meshes" ? meshes_ : presets_;
+}
+
+void RecentFiles::save() const {
+  try {
+    const std::string path = recentPath();
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    const nlohmann::json j{{"presets", presets_}, {"meshes", meshes_}};
+    writeFileAtomically(path, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+  } catch (const std::exception&) {
+    // Not being able to remember recent files must never stop the editor.
+  }
+}
+
+}  // namespace glow

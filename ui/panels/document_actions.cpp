@@ -1,0 +1,92 @@
+// Open, save, add, quit: the document-level actions, with the unsaved-changes prompt.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <filesystem>
+
+#include "io/preset.h"
+#include "panels/panels.h"
+
+namespace glow::ui {
+
+void commitWorkingScene(EditorContext& ctx, const Scene& working, bool changed) {
+  if (changed) ctx.document.beginEdit() = working;
+  // A drag or a text field is one undo step: it ends when no widget is active any more.
+  if (ctx.document.editing() && !ImGui::IsAnyItemActive()) ctx.document.commitEdit();
+}
+
+namespace {
+
+void openNow(EditorContext& ctx, const std::string& path) {
+  try {
+    // Loading validates the whole preset and reads every mesh before anything is replaced, so a
+    // bad file leaves the open scene exactly as it was.
+    LoadedScene loaded = loadScene(path);
+    ctx.document.reset(std::move(loaded.scene), path);
+    ctx.selection = {};
+    ctx.recent.add("presets", path);
+    ctx.recent.save();
+  } catch (const std::exception& e) {
+    ctx.reportError(std::string("Could not open the preset:\n") + e.what());
+  }
+}
+
+}  // namespace
+
+void openPreset(EditorContext& ctx, const std::string& path) {
+  if (ctx.document.dirty() && !ctx.scriptMode) {
+    ctx.pending = {PendingAction::Kind::Open, path};
+    return;
+  }
+  openNow(ctx, path);
+}
+
+bool savePreset(EditorContext& ctx, const std::string& path) {
+  try {
+    Scene saved = glow::savePreset(ctx.document.scene(), path);
+    ctx.document.markSaved(std::move(saved), path);
+    ctx.recent.add("presets", path);
+    ctx.recent.save();
+    return true;
+  } catch (const std::exception& e) {
+    ctx.reportError(std::string("Could not save the preset:\n") + e.what());
+    return false;
+  }
+}
+
+void addMeshFile(EditorContext& ctx, const std::string& path) {
+  Scene scene = ctx.document.scene();
+  SceneMesh mesh;
+  mesh.name = std::filesystem::path(path).stem().string();
+  mesh.source = MeshFile{std::filesystem::absolute(path).string()};
+  mesh.strands.count = 200;
+  scene.meshes.push_back(mesh);
+  // The live session reads the file; if it cannot, its error comes back and the edit is undone.
+  ctx.document.apply(scene);
+  ctx.selection = {Selection::Kind::Mesh, scene.meshes.size() - 1};
+  ctx.recent.add("meshes", path);
+  ctx.recent.save();
+}
+
+void requestQuit(EditorContext& ctx) {
+  if (ctx.document.dirty() && !ctx.scriptMode) ctx.pending = {PendingAction::Kind::Quit, ""};
+  else ctx.quitRequested = true;
+}
+
+void handleShortcuts(EditorContext& ctx) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) {
+    if (io.KeyShift) ctx.document.redo();
+    else ctx.document.undo();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) ctx.document.redo();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+    if (io.KeyShift || ctx.document.path().empty()) ctx.fileDialog = {FileDialog::Purpose::SavePresetAs, "scene.json", "", true};
+    else savePreset(ctx, ctx.document.path());
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) ctx.fileDialog = {FileDialog::Purpose::OpenPreset, "", "", true};
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit(ctx);
+}
+
+}  // namespace glow::ui

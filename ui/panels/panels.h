@@ -1,0 +1,31 @@
+#pragma once
+// The editor's panels, one function each (Polyscope style: a small app whose files show its
+// structure). Each draws into the current frame and edits the document through the context.
+#include "editor/editor_context.h"
+
+namespace glow::ui {
+
+// Layout of the main window: menu bar on top, outliner and properties on the sides, the viewport
+// in the middle, the status bar at the bottom (Blender's arrangement).
+struct WindowLayout {
+  float menuHeight = 0, statusHeight = 0, leftWidth = 0, rightWidth = 0, width = 0, height = 0;
+};
+
+void drawMenuBar(EditorContext& ctx);
+void drawOutliner(EditorContext& ctx, const WindowLayout& layout);
+void drawProperties(EditorContext& ctx, const WindowLayout& layout);
+void drawStatusBar(EditorContext& ctx, const WindowLayout& layout);
+void drawDialogs(EditorContext& ctx);
+
+// Document actions shared by menus, shortcuts, drag-and-drop and scripts.
+void openPreset(EditorContext& ctx, const std::string& path);   // asks first if dirty
+bool savePreset(EditorContext& ctx, const std::string& path);   // false (and an error) on failure
+void addMeshFile(EditorContext& ctx, const std::string& path);
+void requestQuit(EditorContext& ctx);
+void handleShortcuts(EditorContext& ctx);
+
+// The scene the panels edit this frame: a copy, written back (as one undo step per gesture) by
+// commitWorkingScene when a widget changed it.
+void commitWorkingScene(EditorContext& ctx, const Scene& working, bool changed);
+
+}  // namespace glow::ui

@@ -1,0 +1,144 @@
+// The properties pane (Houdini's parameter pane): the selected object's source, transform,
+// material, strands and discharge override, then the scene-wide sections.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "panels/discharge_panel.h"
+#include "panels/field_widgets.h"
+#include "panels/panels.h"
+
+namespace glow::ui {
+
+namespace {
+
+// A combo over the alternatives of a variant; switching kind starts from that kind's defaults.
+template <class Variant, size_t... I>
+bool variantCombo(const char* label, Variant& value, std::index_sequence<I...>) {
+  const char* current = std::visit([](const auto& k) { return std::decay_t<decltype(k)>::kName; }, value);
+  bool changed = false;
+  if (ImGui::BeginCombo(label, current)) {
+    auto item = [&](auto kind) {
+      if (ImGui::Selectable(decltype(kind)::kName, std::string(current) == decltype(kind)::kName) &&
+          std::string(current) != decltype(kind)::kName) {
+        value = kind;
+        changed = true;
+      }
+    };
+    (item(std::variant_alternative_t<I, Variant>{}), ...);
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+template <class Variant>
+bool editVariant(const char* label, Variant& value) {
+  bool changed = variantCombo(label, value, std::make_index_sequence<std::variant_size_v<Variant>>{});
+  changed |= std::visit([](auto& kind) { return editFields(kind); }, value);
+  return changed;
+}
+
+bool editMeshSource(SceneMesh& mesh) {
+  bool changed = false;
+  bool isFile = std::holds_alternative<MeshFile>(mesh.source);
+  if (ImGui::RadioButton("Procedural", !isFile) && isFile) {
+    mesh.source = ProceduralMesh{CubeMesh{}};
+    changed = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::RadioButton("File", isFile) && !isFile) {
+    mesh.source = MeshFile{""};
+    changed = true;
+  }
+  if (auto* file = std::get_if<MeshFile>(&mesh.source)) {
+    changed |= ImGui::InputText("Path", &file->path, ImGuiInputTextFlags_EnterReturnsTrue);
+    fieldTooltip("OBJ, OFF, PLY, STL or OM; relative to the preset. Press Enter to load.");
+  } else {
+    changed |= editVariant("Kind", std::get<ProceduralMesh>(mesh.source));
+  }
+  return changed;
+}
+
+bool editMesh(SceneMesh& mesh) {
+  bool changed = false;
+  changed |= ImGui::InputText("Name", &mesh.name);
+  if (ImGui::CollapsingHeader("Source", ImGuiTreeNodeFlags_DefaultOpen)) changed |= editMeshSource(mesh);
+  if (ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen)) {
+    changed |= editFields(mesh.transform);
+    // Non-zero scale: the preset reader rejects 0.
+    for (int i = 0; i < 3; ++i)
+      if (mesh.transform.scale[i] == 0.0) mesh.transform.scale[i] = 1e-3;
+  }
+  if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
+    changed |= editVariant("Type", mesh.material);
+    if (auto* c = std::get_if<ConductorMaterial>(&mesh.material)) {
+      const auto& names = metalNames();
+      if (std::find(names.begin(), names.end(), c->metal) == names.end()) c->metal = names.front();
+    }
+  }
+  if (ImGui::CollapsingHeader("Strands", ImGuiTreeNodeFlags_DefaultOpen)) changed |= editFields(mesh.strands);
+  return changed;
+}
+
+bool editStrand(ExplicitStrand& strand) {
+  bool changed = false;
+  if (ImGui::CollapsingHeader("Control points", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (int i = 0; i < 4; ++i) {
+      double lo = -1e6, hi = 1e6;
+      changed |= ImGui::DragScalarN(("P" + std::to_string(i)).c_str(), ImGuiDataType_Double, &strand.curve.p[i].x, 3, 0.01f,
+                                    &lo, &hi, "%.3f");
+    }
+    fieldTooltip("Cubic Bezier in world space; electrons start at P0 (the cathode)");
+  }
+  return changed;
+}
+
+}  // namespace
+
+void drawProperties(EditorContext& ctx, const WindowLayout& layout) {
+  ImGui::SetNextWindowPos(ImVec2(layout.width - layout.rightWidth, layout.menuHeight));
+  ImGui::SetNextWindowSize(ImVec2(layout.rightWidth, layout.height - layout.menuHeight - layout.statusHeight));
+  ImGui::Begin("Properties", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushItemWidth(-140);
+  Scene working = ctx.document.scene();
+  bool changed = false;
+  const Selection sel = ctx.selection;
+  if (sel.kind == Selection::Kind::Mesh && sel.index < working.meshes.size()) {
+    ImGui::PushID("mesh");
+    SceneMesh& mesh = working.meshes[sel.index];
+    changed |= editMesh(mesh);
+    changed |= drawDischargeOverride(ctx, working, mesh.discharge_override);
+    ImGui::PopID();
+  } else if (sel.kind == Selection::Kind::Strand && sel.index < working.strands.size()) {
+    ImGui::PushID("strand");
+    changed |= editStrand(working.strands[sel.index]);
+    changed |= drawDischargeOverride(ctx, working, working.strands[sel.index].discharge_override);
+    ImGui::PopID();
+  } else {
+    ImGui::TextDisabled("Select a mesh or strand in the Scene list.");
+  }
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::TextDisabled("Scene");
+  changed |= drawDischargeSection(ctx, working);
+  if (ImGui::CollapsingHeader("Camera")) changed |= editFields(working.camera);
+  if (ImGui::CollapsingHeader("Environment")) changed |= editFields(working.environment);
+  if (ImGui::CollapsingHeader("Render")) changed |= editFields(working.render);
+  if (ImGui::CollapsingHeader("Viewport", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int buffer = static_cast<int>(ctx.display.buffer);
+    if (ImGui::Combo("Display", &buffer, kDisplayNames, 6)) ctx.display.buffer = DisplayBuffer(buffer);
+    int curve = ctx.display.curve == ToneCurve::AcesFitted ? 0 : 1;
+    const char* curves[] = {"Filmic (ACES fitted)", "Linear"};
+    if (ImGui::Combo("Tone curve", &curve, curves, 2)) ctx.display.curve = curve == 0 ? ToneCurve::AcesFitted : ToneCurve::Linear;
+    const double lo = -20.0, hi = 20.0;
+    changed |= ImGui::SliderScalar("Exposure (ev)", ImGuiDataType_Double, &working.camera.exposure_ev, &lo, &hi, "%.2f");
+    ImGui::Checkbox("Strand overlay", &ctx.display.showStrands);
+    ImGui::SameLine();
+    ImGui::Checkbox("Roots", &ctx.display.showRoots);
+  }
+  drawDiagnostics(ctx);
+  ImGui::PopItemWidth();
+  ImGui::End();
+  commitWorkingScene(ctx, working, changed);
+}
+
+}  // namespace glow::ui
