@@ -49,6 +49,7 @@ struct EditorContext {
   GLFWwindow* window = nullptr;
   SceneDocument document;
   LiveSession* session = nullptr;
+  LiveSettings liveSettings;
   RecentFiles recent;
   Selection selection;
   ViewportDisplay display;
@@ -58,8 +59,11 @@ struct EditorContext {
   ExportRequest exportRequest;  // the export dialog's fields
   bool exportDialogOpen = false;
   std::vector<std::string> errors;  // shown in the error popup, oldest first
+  std::string lastMessage;          // the last informational message (an export finished)
+  std::string pngExportPath;        // set by the PNG dialog; the viewport writes it next frame
   bool quitRequested = false;       // closes without asking (after the prompt, or a script)
   bool scriptMode = false;
+  bool scriptExportStarted = false;
   uint64_t submittedGeneration = 0;
   std::string submittedText;        // the scene text last handed to the session
   std::vector<double> frameTimesMs; // UI frame times, for the scripted report

@@ -33,8 +33,8 @@ void openNow(EditorContext& ctx, const std::string& path) {
 
 }  // namespace
 
-void openPreset(EditorContext& ctx, const std::string& path) {
-  if (ctx.document.dirty() && !ctx.scriptMode) {
+void openPreset(EditorContext& ctx, const std::string& path, bool askIfDirty) {
+  if (askIfDirty && ctx.document.dirty() && !ctx.scriptMode) {
     ctx.pending = {PendingAction::Kind::Open, path};
     return;
   }

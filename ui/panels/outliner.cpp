@@ -26,12 +26,14 @@ void drawOutliner(EditorContext& ctx, const WindowLayout& layout) {
     const bool selected = ctx.selection.kind == Selection::Kind::Mesh && ctx.selection.index == i;
     const std::string label = scene.meshes[i].name + "##mesh" + std::to_string(i);
     if (ImGui::Selectable(label.c_str(), selected)) ctx.selection = {Selection::Kind::Mesh, i};
-    ImGui::SameLine(layout.leftWidth - 110);
-    ImGui::TextDisabled("%s", kindName(scene.meshes[i]));
+    if (ImGui::IsItemHovered()) {
+      const int64_t count = scene.meshes[i].strands.count;
+      ImGui::SetTooltip("%s mesh%s", kindName(scene.meshes[i]),
+                        count > 0 ? (", grows " + std::to_string(count) + " strands").c_str() : "");
+    }
     if (scene.meshes[i].strands.count > 0) {
-      ImGui::SameLine(layout.leftWidth - 40);
-      ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.25f, 1.0f), "%s", "*");
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("grows %lld strands", static_cast<long long>(scene.meshes[i].strands.count));
+      ImGui::SameLine(layout.leftWidth - 28);
+      ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.25f, 1.0f), "%s", "~");
     }
   }
   ImGui::Spacing();

@@ -18,7 +18,7 @@ void drawStatusBar(EditorContext& ctx, const WindowLayout& layout);
 void drawDialogs(EditorContext& ctx);
 
 // Document actions shared by menus, shortcuts, drag-and-drop and scripts.
-void openPreset(EditorContext& ctx, const std::string& path);   // asks first if dirty
+void openPreset(EditorContext& ctx, const std::string& path, bool askIfDirty = true);
 bool savePreset(EditorContext& ctx, const std::string& path);   // false (and an error) on failure
 void addMeshFile(EditorContext& ctx, const std::string& path);
 void requestQuit(EditorContext& ctx);

@@ -1,0 +1,240 @@
+#include "editor/editor_app.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "io/atomic_file.h"
+#include "io/preset.h"
+#include "panels/panels.h"
+#include "script/script_runner.h"
+#include "viewport/viewport.h"
+
+namespace glow::ui {
+
+namespace {
+
+std::vector<std::string> gDroppedPaths;  // filled by the GLFW drop callback, drained each frame
+
+void onDrop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) gDroppedPaths.emplace_back(paths[i]);
+}
+
+void applyStyle() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 0.0f;
+  s.FrameRounding = 3.0f;
+  s.GrabRounding = 3.0f;
+  s.FramePadding = ImVec2(6, 3);
+  s.ItemSpacing = ImVec2(8, 5);
+  s.WindowBorderSize = 0.0f;
+  ImVec4* c = s.Colors;
+  c[ImGuiCol_WindowBg] = ImVec4(0.16f, 0.16f, 0.17f, 1.0f);
+  c[ImGuiCol_MenuBarBg] = ImVec4(0.12f, 0.12f, 0.13f, 1.0f);
+  c[ImGuiCol_Header] = ImVec4(0.26f, 0.27f, 0.29f, 1.0f);
+  c[ImGuiCol_HeaderHovered] = ImVec4(0.33f, 0.34f, 0.37f, 1.0f);
+  c[ImGuiCol_HeaderActive] = ImVec4(0.86f, 0.48f, 0.20f, 0.8f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.22f, 0.22f, 0.24f, 1.0f);
+  c[ImGuiCol_SliderGrab] = ImVec4(0.95f, 0.55f, 0.25f, 1.0f);
+  c[ImGuiCol_SliderGrabActive] = ImVec4(1.0f, 0.65f, 0.3f, 1.0f);
+  c[ImGuiCol_CheckMark] = ImVec4(1.0f, 0.6f, 0.3f, 1.0f);
+  c[ImGuiCol_Button] = ImVec4(0.28f, 0.28f, 0.31f, 1.0f);
+  c[ImGuiCol_ButtonHovered] = ImVec4(0.36f, 0.36f, 0.40f, 1.0f);
+  c[ImGuiCol_PlotHistogram] = ImVec4(0.95f, 0.55f, 0.25f, 1.0f);
+}
+
+void loadFont() {
+  ImGuiIO& io = ImGui::GetIO();
+  for (const char* path : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"})
+    if (std::filesystem::exists(path) && io.Fonts->AddFontFromFileTTF(path, 15.0f)) return;
+  io.Fonts->AddFontDefault();
+}
+
+// The window as drawn, read back and written as a PNG (scripted screenshots, "Export viewport").
+void writeScreenshot(const std::string& path, int width, int height) {
+  std::vector<uint8_t> rgb(static_cast<size_t>(width) * height * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  const std::string temp = temporaryPathFor(path) + ".png";
+  auto out = OIIO::ImageOutput::create(temp);
+  if (!out || !out->open(temp, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8)))
+    throw GlowError("cannot write " + path + (out ? ": " + out->geterror() : ""));
+  // OpenGL rows start at the bottom.
+  const OIIO::stride_t row = static_cast<OIIO::stride_t>(width) * 3;
+  out->write_image(OIIO::TypeDesc::UINT8, rgb.data() + (height - 1) * row, OIIO::AutoStride, -row);
+  out->close();
+  commitTemporaryFile(temp, path);
+}
+
+std::string windowTitle(const EditorContext& ctx) {
+  const std::string name = ctx.document.path().empty() ? "untitled" : std::filesystem::path(ctx.document.path()).filename().string();
+  return "Glow - " + name + (ctx.document.dirty() ? " *" : "");
+}
+
+// Hands the document's scene to the worker when it changed; undoes an edit the worker could not
+// build (an unreadable mesh), so the scene stays as it was, and says why in the window.
+void syncSession(EditorContext& ctx, uint64_t& handledError) {
+  const std::string text = presetToText(ctx.document.scene());
+  if (text != ctx.submittedText) {
+    ctx.submittedText = text;
+    ctx.submittedGeneration = ctx.session->submit(ctx.document.scene());
+  }
+  const LiveStatus status = ctx.session->status();
+  if (!status.error.empty() && status.errorGeneration == ctx.submittedGeneration && handledError != status.errorGeneration) {
+    handledError = status.errorGeneration;
+    ctx.reportError(status.error);
+    ctx.document.commitEdit();
+    if (ctx.document.canUndo()) ctx.document.undo();
+  }
+}
+
+}  // namespace
+
+int runEditor(const EditorOptions& options) {
+  // Everything that can fail before a window exists fails here, on the command line.
+  const std::string presetPath = options.preset.empty() ? std::string(GLOW_RESOURCE_DIR) + "/default.json" : options.preset;
+  LoadedScene loaded;
+  try {
+    loaded = loadScene(presetPath);
+  } catch (const std::exception& e) {
+    std::cerr << "glow-editor: error: " << e.what() << "\n";
+    return 1;
+  }
+  std::optional<ScriptRunner> script;
+  if (!options.script.empty()) {
+    try {
+      script = ScriptRunner::load(options.script);
+    } catch (const std::exception& e) {
+      std::cerr << "glow-editor: error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+
+  if (!glfwInit()) {
+    std::cerr << "glow-editor: error: cannot initialise GLFW (no display? headless use: glow render)\n";
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "Glow", nullptr, nullptr);
+  if (!window) {
+    std::cerr << "glow-editor: error: cannot create an OpenGL 3.3 core window\n";
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  glfwSetDropCallback(window, onDrop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  applyStyle();
+  loadFont();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int exitCode = 0;
+  {
+    LiveSession session;
+    EditorContext ctx;
+    ctx.window = window;
+    ctx.session = &session;
+    ctx.recent = RecentFiles::load();
+    ctx.scriptMode = script.has_value();
+    ctx.document.reset(loaded.scene, options.preset);
+    if (!options.preset.empty()) {
+      ctx.recent.add("presets", options.preset);
+      ctx.recent.save();
+    }
+    Viewport viewport;
+    uint64_t handledError = 0;
+    std::string lastTitle;
+
+    while (!ctx.quitRequested) {
+      glfwWaitEventsTimeout(1.0 / 60.0);
+      const auto frameStart = std::chrono::steady_clock::now();
+      if (glfwWindowShouldClose(window)) {
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        requestQuit(ctx);
+      }
+      for (const std::string& path : gDroppedPaths) {
+        if (std::filesystem::path(path).extension() == ".json") openPreset(ctx, path);
+        else addMeshFile(ctx, path);
+      }
+      gDroppedPaths.clear();
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      int width = 0, height = 0;
+      glfwGetFramebufferSize(window, &width, &height);
+      WindowLayout layout;
+      layout.width = float(width);
+      layout.height = float(height);
+      layout.menuHeight = ImGui::GetFrameHeight();
+      layout.statusHeight = ImGui::GetFrameHeight() + 8;
+      layout.leftWidth = 240;
+      layout.rightWidth = 380;
+
+      drawMenuBar(ctx);
+      drawOutliner(ctx, layout);
+      drawProperties(ctx, layout);
+      viewport.draw(ctx, layout);
+      drawStatusBar(ctx, layout);
+      drawDialogs(ctx);
+      handleShortcuts(ctx);
+
+      std::string screenshot;
+      if (script) {
+        script->step(ctx, screenshot);
+        if (script->finished()) {
+          exitCode = script->exitCode();
+          ctx.quitRequested = true;
+        }
+      }
+      syncSession(ctx, handledError);
+      const std::string title = windowTitle(ctx);
+      if (title != lastTitle) glfwSetWindowTitle(window, (lastTitle = title).c_str());
+
+      ImGui::Render();
+      glViewport(0, 0, width, height);
+      glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (!ctx.pngExportPath.empty()) std::swap(screenshot, ctx.pngExportPath);
+      if (!screenshot.empty()) {
+        try {
+          writeScreenshot(screenshot, width, height);
+        } catch (const std::exception& e) {
+          ctx.reportError(e.what());
+        }
+        ctx.pngExportPath.clear();
+      }
+      ctx.frameTimesMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count());
+      glfwSwapBuffers(window);
+    }
+    ctx.exportJob.cancel();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exitCode;
+}
+
+}  // namespace glow::ui

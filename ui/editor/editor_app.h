@@ -1,0 +1,18 @@
+#pragma once
+// The editor's main loop: GLFW window, OpenGL 3.3 core, Dear ImGui; the live session on its
+// worker thread; panels, viewport and dialogs each frame; the optional script.
+#include <optional>
+#include <string>
+
+namespace glow::ui {
+
+struct EditorOptions {
+  std::string preset;      // empty: the default scene in resources/
+  std::string script;      // --script FILE
+  int width = 1600, height = 900;
+};
+
+// Returns the process exit code.
+int runEditor(const EditorOptions& options);
+
+}  // namespace glow::ui

@@ -1,0 +1,204 @@
+#include "script/script_runner.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "io/preset.h"
+#include "panels/panels.h"
+
+namespace glow::ui {
+
+namespace {
+
+const std::vector<std::string> kCommands = {"set", "display", "overlay", "select", "wait_passes", "wait_frames",
+                                            "wait_seconds", "screenshot", "save", "open", "undo", "redo",
+                                            "export", "log", "frame_times", "quit"};
+
+constexpr double kWaitTimeoutSeconds = 600.0;
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+}  // namespace
+
+ScriptRunner ScriptRunner::load(const std::string& path) {
+  ScriptRunner r;
+  r.file_ = path;
+  std::istringstream in(readTextFile(path));
+  std::string text;
+  size_t line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    text = text.substr(0, text.find('#'));
+    std::istringstream words(text);
+    Command c{line, {}};
+    std::string w;
+    while (words >> w) c.words.push_back(w);
+    if (c.words.empty()) continue;
+    // `set` keeps the rest of the line as one JSON value.
+    if (c.words[0] == "set" && c.words.size() > 3) {
+      const size_t at = text.find(c.words[1]) + c.words[1].size();
+      c.words = {"set", c.words[1], text.substr(at)};
+    }
+    if (std::find(kCommands.begin(), kCommands.end(), c.words[0]) == kCommands.end())
+      throw GlowError(path + ":" + std::to_string(line) + ": unknown command \"" + c.words[0] + "\"");
+    r.commands_.push_back(c);
+  }
+  return r;
+}
+
+void ScriptRunner::fail(const Command& c, const std::string& why) {
+  std::cerr << "glow-editor: script " << file_ << ":" << c.line << ": " << why << "\n";
+  exitCode_ = 1;
+  finished_ = true;
+}
+
+void ScriptRunner::step(EditorContext& ctx, std::string& screenshotPath) {
+  while (!finished_ && next_ < commands_.size()) {
+    const Command& c = commands_[next_];
+    bool done = false;
+    try {
+      done = run(ctx, c, screenshotPath);
+    } catch (const std::exception& e) {
+      fail(c, e.what());
+      return;
+    }
+    if (!done) return;
+    ++next_;
+    started_ = false;
+    if (!screenshotPath.empty()) return;  // capture this frame before going on
+  }
+  if (next_ >= commands_.size()) finished_ = true;
+}
+
+bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screenshotPath) {
+  const auto& w = c.words;
+  auto arg = [&](size_t i) -> const std::string& {
+    if (i >= w.size()) throw GlowError("\"" + w[0] + "\" needs more arguments");
+    return w[i];
+  };
+  const double now = glfwGetTime();
+  if (!started_) {
+    started_ = true;
+    waitUntil_ = now + (w[0] == "wait_seconds" ? std::stod(arg(1)) : kWaitTimeoutSeconds);
+    framesLeft_ = w[0] == "wait_frames" ? std::stoi(arg(1)) : 0;
+  }
+  const std::string& cmd = w[0];
+  if (cmd == "set") {
+    Json preset = presetToJson(ctx.document.scene());
+    const Json::json_pointer pointer(arg(1));
+    if (!preset.contains(pointer)) throw GlowError("no value at " + arg(1) + " in the preset");
+    preset[pointer] = Json::parse(arg(2));
+    ctx.document.apply(parsePreset(preset.dump(), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
+    return true;
+  }
+  if (cmd == "display") {
+    for (int i = 0; i < 6; ++i) {
+      std::string name = kDisplayNames[i];
+      std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+      if (name == arg(1)) {
+        ctx.display.buffer = DisplayBuffer(i);
+        return true;
+      }
+    }
+    throw GlowError("unknown display buffer \"" + arg(1) + "\"");
+  }
+  if (cmd == "overlay") {
+    ctx.display.showStrands = arg(1) == "on";
+    return true;
+  }
+  if (cmd == "select") {
+    ctx.selection = {arg(1) == "strand" ? Selection::Kind::Strand : Selection::Kind::Mesh, std::stoul(arg(2))};
+    return true;
+  }
+  if (cmd == "wait_passes") {
+    const auto frame = ctx.session->latestFrame();
+    const LiveStatus status = ctx.session->status();
+    if (status.errorGeneration == ctx.submittedGeneration && !status.error.empty()) throw GlowError(status.error);
+    if (frame && frame->generation == ctx.submittedGeneration && !frame->preview &&
+        (frame->samplesPerPixel >= std::stoi(arg(1)) || status.converged))
+      return true;
+    if (now > waitUntil_) throw GlowError("timed out waiting for " + arg(1) + " passes");
+    return false;
+  }
+  if (cmd == "wait_frames") return framesLeft_-- <= 0;
+  if (cmd == "wait_seconds") return now >= waitUntil_;
+  if (cmd == "screenshot") {
+    screenshotPath = arg(1);
+    return true;
+  }
+  if (cmd == "save") return savePreset(ctx, arg(1)) || (fail(c, "save failed"), true);
+  if (cmd == "open") {
+    openPreset(ctx, arg(1));
+    return true;
+  }
+  if (cmd == "undo") {
+    ctx.document.undo();
+    return true;
+  }
+  if (cmd == "redo") {
+    ctx.document.redo();
+    return true;
+  }
+  if (cmd == "export") {
+    if (!ctx.exportJob.running() && !ctx.scriptExportStarted) {
+      ExportRequest r;
+      r.path = arg(1);
+      r.samplesPerPixel = std::stoi(arg(2));
+      const std::string size = arg(3);
+      r.width = std::stoi(size.substr(0, size.find('x')));
+      r.height = std::stoi(size.substr(size.find('x') + 1));
+      const auto frame = ctx.session->latestFrame();
+      if (!frame || frame->generation != ctx.submittedGeneration) return false;  // stages of the newest edit
+      ctx.scriptExportStarted = ctx.exportJob.start(ctx.session->latestStages(), r);
+      return false;
+    }
+    if (ctx.exportJob.running()) return false;
+    ctx.scriptExportStarted = false;
+    if (!ctx.errors.empty()) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "log") {
+    const auto frame = ctx.session->latestFrame();
+    const LiveStatus status = ctx.session->status();
+    const Json line{{"label", arg(1)},
+                    {"generation", ctx.submittedGeneration},
+                    {"spp", frame ? frame->samplesPerPixel : 0},
+                    {"dirty", ctx.document.dirty()},
+                    {"errors", ctx.errors},
+                    {"pipeline_error", status.error},
+                    {"counters",
+                     {{"mesh_loads", status.counters.meshLoads},
+                      {"strand_builds", status.counters.strandBuilds},
+                      {"glow_solves", status.counters.glowSolves},
+                      {"render_builds", status.counters.renderBuilds}}}};
+    std::cout << line.dump() << std::endl;
+    return true;
+  }
+  if (cmd == "frame_times") {
+    const Json report{{"frames", ctx.frameTimesMs.size()},
+                      {"median_ms", percentile(ctx.frameTimesMs, 0.5)},
+                      {"p99_ms", percentile(ctx.frameTimesMs, 0.99)},
+                      {"max_ms", percentile(ctx.frameTimesMs, 1.0)}};
+    writeFileAtomically(arg(1), [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+    std::cout << "frame times " << report.dump() << std::endl;
+    return true;
+  }
+  if (cmd == "quit") {
+    ctx.quitRequested = true;
+    finished_ = true;
+    return true;
+  }
+  throw GlowError("unknown command " + cmd);
+}
+
+}  // namespace glow::ui
