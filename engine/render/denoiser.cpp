@@ -62,7 +62,7 @@ struct Workspace {
     validate(input);
     validate(settings);
     buildDenoiserGuide(input, settings, guide);
-    demodulate(input, illumination);
+    demodulate(input, guide, illumination);
     filterLevels(illumination, guide, settings, atrous);
     image.width = input.width;
     image.height = input.height;

@@ -9,18 +9,18 @@
 
 namespace glow::denoiser {
 
-// The inputs of one level's luminance weight, per pixel.
-struct LuminanceGuide {
-  std::vector<float> luminance;  // l_p of the level's illumination
+// The inputs of a level's luminance weight, per pixel.
+struct LevelGuide {
+  std::vector<float> luminance;  // l_p
   // 1 / (sigma_l sqrt(g3x3(Var_p))), the luminance exponent per unit of luminance; 0 where the
   // pixel holds no sample, whose luminance means nothing.
-  std::vector<float> scale;
+  std::vector<float> luminanceScale;
 };
 
 // Working storage of filterLevels, kept by the caller so that a stream of images reuses it.
 struct AtrousBuffers {
   Illumination filtered;
-  LuminanceGuide luminance;
+  LevelGuide levelGuide;
 };
 
 // Level i convolves with the 5x5 B3-spline kernel h, its taps 2^i pixels apart, weighted by the
@@ -30,7 +30,7 @@ struct AtrousBuffers {
 //   w(p,q)  = exp(-|l_p - l_q| / (sigma_l sqrt(g3x3(Var_p)))          luminance (SVGF)
 //                 -|z_p - z_q| / (sigma_z |grad z_p| |p - q|)          depth (SVGF)
 //                 -(sigma_n / 2) |n_p - n_q|^2 - |a_p - a_q|^2 / sigma_a^2)   normal, albedo
-//             * [class p = class q] * [q holds a sample]
+//             * [class of p = class of q's sample] (kNoSample where q holds none)
 // A pixel without a sample takes no luminance weight: it is filled from its neighbours.
 // Runs levels 0 .. settings.iterations - 1 over `illumination`, in place.
 void filterLevels(Illumination& illumination, const DenoiserGuide& guide,

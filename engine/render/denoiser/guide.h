@@ -15,6 +15,8 @@ namespace glow::denoiser {
 // section 3); mixing them with the surfaces or the black background behind them would smear the
 // strand's edge and bleed its colour.
 enum class PixelClass : int32_t { Background = 0, Glow = 1, Surface = 2 };
+// Stands for the class of a pixel without a sample: equal to no PixelClass, it lends no weight.
+inline constexpr int32_t kNoSample = -1;
 
 // Planes of one image, one value per pixel each, row-major.
 struct DenoiserGuide {

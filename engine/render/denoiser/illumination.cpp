@@ -24,7 +24,8 @@ bool isUsableSample(const DenoiserInput& input, size_t pixel) {
   return isUsable(input.variance[pixel]) && input.variance[pixel] >= 0.0f;
 }
 
-void demodulatePixel(const DenoiserInput& input, size_t p, Illumination& illumination) {
+void demodulatePixel(const DenoiserInput& input, const DenoiserGuide& guide, size_t p,
+                     Illumination& illumination) {
   const bool usable = isUsableSample(input, p);
   float factor[3];
   for (int c = 0; c < 3; ++c) {
@@ -36,16 +37,18 @@ void demodulatePixel(const DenoiserInput& input, size_t p, Illumination& illumin
   const float factorLuminance = luminance(factor[0], factor[1], factor[2]);
   illumination.variance[p] =
       usable ? input.variance[p] / (factorLuminance * factorLuminance) : 0.0f;
-  illumination.sampleWeight[p] = usable ? 1.0f : 0.0f;
+  illumination.sampleClass[p] = usable ? guide.pixelClass[p] : kNoSample;
 }
 
 }  // namespace
 
-void demodulate(const DenoiserInput& input, Illumination& illumination) {
+void demodulate(const DenoiserInput& input, const DenoiserGuide& guide,
+                Illumination& illumination) {
   const size_t width = static_cast<size_t>(input.width);
   illumination.resize(width * static_cast<size_t>(input.height));
   forEachRow(input.height, [&](int y) {
-    for (size_t p = y * width; p < (y + 1) * width; ++p) demodulatePixel(input, p, illumination);
+    for (size_t p = y * width; p < (y + 1) * width; ++p)
+      demodulatePixel(input, guide, p, illumination);
   });
 }
 

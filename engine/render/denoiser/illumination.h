@@ -5,10 +5,12 @@
 // back afterwards.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
 #include "render/denoiser.h"
+#include "render/denoiser/guide.h"
 
 namespace glow::denoiser {
 
@@ -21,20 +23,20 @@ inline float luminance(float r, float g, float b) {
 struct Illumination {
   std::array<std::vector<float>, 3> rgb;
   std::vector<float> variance;  // of the luminance of rgb's mean estimate
-  // 1 where the pixel holds a usable estimate, 0 where it is missing (never sampled or
-  // non-finite input): the factor of the pixel's weight as a neighbour.
-  std::vector<float> sampleWeight;
+  // The pixel's PixelClass where it holds a usable estimate, kNoSample where it is missing
+  // (never sampled, or non-finite input): the class a pixel must have to take light from it.
+  std::vector<int32_t> sampleClass;
 
   void resize(size_t pixels) {
     for (auto& plane : rgb) plane.resize(pixels);
     variance.resize(pixels);
-    sampleWeight.resize(pixels);
+    sampleClass.resize(pixels);
   }
 };
 
 // Overwrites `illumination` with the usable beauty of `input` divided by its albedo, reusing
-// its storage. Missing pixels get all zeros.
-void demodulate(const DenoiserInput& input, Illumination& illumination);
+// its storage. Missing pixels get zero colour and variance.
+void demodulate(const DenoiserInput& input, const DenoiserGuide& guide, Illumination& illumination);
 
 // Multiplies the albedo back in and writes interleaved RGB (3 floats per pixel).
 void remodulate(const Illumination& illumination, const DenoiserInput& input, std::span<float> rgb);

@@ -1,10 +1,22 @@
 #pragma once
-// Float helpers of the denoiser: which input values it trusts, and an exp() the compiler can
-// vectorise (the a-trous row loops evaluate one per tap, 65 million per 960x540 image).
+// Float helpers of the denoiser: which input values it trusts, an exp() the compiler can
+// vectorise (the a-trous row loops evaluate one per tap, 65 million per 960x540 image), and the
+// instruction sets those loops are compiled for.
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+
+// Marks a function whose loops are compiled for AVX-512, AVX2 and baseline x86-64, the widest
+// the CPU has being picked at load time (GCC/Clang function multi-versioning). Every variant
+// runs the same float operations per pixel in the same order; on one machine the result does not
+// depend on the thread count. Elsewhere, one baseline version.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GLOW_DENOISER_HOT_LOOP \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define GLOW_DENOISER_HOT_LOOP
+#endif
 
 namespace glow::denoiser {
 
