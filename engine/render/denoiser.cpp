@@ -39,7 +39,9 @@ void requireSetting(const char* key, double value, bool inRange, const char* ran
 
 // The ranges of docs/denoiser.md. Comparisons are written so that NaN fails them.
 void validate(const DenoiserSettings& s) {
-  requireSetting("iterations", s.iterations, s.iterations >= 0 && s.iterations <= 10, "[0, 10]");
+  requireSetting("iterations", s.iterations,
+                 s.iterations >= 0 && s.iterations <= kMaxDenoiserIterations,
+                 ("[0, " + std::to_string(kMaxDenoiserIterations) + "]").c_str());
   requireSetting("sigmaColor", s.sigmaColor, s.sigmaColor > 0.0f, "(0, +inf]");
   requireSetting("sigmaNormal", s.sigmaNormal,
                  s.sigmaNormal >= 0.0f && std::isfinite(s.sigmaNormal), "[0, +inf)");

@@ -27,11 +27,13 @@ struct DenoiserInput {
   std::span<const uint32_t> sampleCount;  // samples per pixel; 0 means the pixel holds no data
 };
 
+inline constexpr int kMaxDenoiserIterations = 10;
+
 // Every key, its default and its range are listed in docs/denoiser.md.
 struct DenoiserSettings {
   // A-trous levels; level i spaces its 5x5 taps 2^i pixels apart, so the filter reaches
   // 2 * (2^iterations - 1) pixels. 0 returns the beauty up to rounding, missing pixels as
-  // zero. Range [0, 10].
+  // zero. Range [0, kMaxDenoiserIterations].
   int iterations = 5;
   // SVGF's sigma_l: the luminance weight exp(-|l_p - l_q| / (sigma_l sqrt(g3x3(Var l_p))))
   // measures differences in standard deviations of the local, prefiltered variance.

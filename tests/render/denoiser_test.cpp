@@ -163,7 +163,7 @@ TEST(Denoiser, ReducesNoiseWithoutBlurringRegionEdges) {
   const double denoisedEdgeError = rmse(denoised.rgb, scene.truth.beauty, nearEdge);
   RecordProperty("rmse_ratio", std::to_string(noisyError / denoisedError));
   RecordProperty("edge_rmse_ratio", std::to_string(noisyEdgeError / denoisedEdgeError));
-  // Measured: 7.5x overall, 4.4x within 2 pixels of an edge.
+  // Measured: 8.4x overall, 6.7x within 2 pixels of an edge.
   EXPECT_GT(noisyError / denoisedError, 5.0) << noisyError << " -> " << denoisedError;
   EXPECT_GT(noisyEdgeError / denoisedEdgeError, 3.0)
       << noisyEdgeError << " -> " << denoisedEdgeError;
@@ -390,6 +390,18 @@ TEST(DenoiserNumerics, ExpNegativeMatchesStdExp) {
   EXPECT_EQ(denoiser::expNegative(1e30f), 0.0f);
   EXPECT_EQ(denoiser::expNegative(kInf), 0.0f);
   EXPECT_EQ(denoiser::expNegative(kNaN), 0.0f);
+}
+
+TEST(DenoiserNumerics, Bfloat16PairsKeepEightMantissaBits) {
+  Pcg32 rng(hashKey(17));
+  for (int i = 0; i < 1000; ++i) {
+    const float low = float(20.0 * rng.nextSigned()), high = float(20.0 * rng.nextSigned());
+    const uint32_t pair = denoiser::packBfloat16Pair(low, high);
+    ASSERT_NEAR(denoiser::lowBfloat16(pair), low, std::abs(low) / 256) << low;
+    ASSERT_NEAR(denoiser::highBfloat16(pair), high, std::abs(high) / 256) << high;
+  }
+  EXPECT_EQ(denoiser::lowBfloat16(denoiser::packBfloat16Pair(0.0f, 1.0f)), 0.0f);
+  EXPECT_EQ(denoiser::highBfloat16(denoiser::packBfloat16Pair(0.0f, 1.0f)), 1.0f);
 }
 
 }  // namespace

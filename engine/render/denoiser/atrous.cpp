@@ -37,28 +37,9 @@ struct TapRows {
   std::array<float, KernelSize> weight;     // the kernel's weight for the row, 0 outside
 };
 
-// A tap's column and whether it lies inside the image (1) or was clamped into it (0).
-struct TapColumn {
-  int x;
-  float inside;
-};
-
-// Calls pixel(x, column) for x in [0, width), where column(xq) gives the TapColumn of a tap in
-// column xq. Pixels at least `reach` columns from either side get an unclamped column, and with
-// all their taps at fixed offsets the compiler vectorises their loop. Always inlined, so that the
-// loop is compiled for the instruction set of its caller (see filterLevelRow).
-template <typename Pixel>
-[[gnu::always_inline]] inline void forEachPixelOfRow(int width, int reach, Pixel&& pixel) {
-  const auto clamped = [width](int xq) {
-    return TapColumn{std::clamp(xq, 0, width - 1), xq >= 0 && xq < width ? 1.0f : 0.0f};
-  };
-  const auto unclamped = [](int xq) { return TapColumn{xq, 1.0f}; };
-  const int interiorBegin = std::min(reach, width);
-  const int interiorEnd = std::max(interiorBegin, width - reach);
-  for (int x = 0; x < interiorBegin; ++x) pixel(x, clamped);
-#pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
-  for (int x = interiorBegin; x < interiorEnd; ++x) pixel(x, unclamped);
-  for (int x = interiorEnd; x < width; ++x) pixel(x, clamped);
+// 1 where column x + dx of a tap lies in the image, else 0 (see Plane for what such a tap reads).
+inline float insideRow(int x, int dx, int width) {
+  return keepIf(static_cast<unsigned>(x + dx) < static_cast<unsigned>(width), 1.0f);
 }
 
 // One row of updateLevelGuide. SVGF prefilters the variance with a 3x3 Gaussian so that single
@@ -67,17 +48,18 @@ GLOW_DENOISER_HOT_LOOP
 void updateLevelGuideRow(const Illumination& in, const DenoiserGuide& guide, float sigmaColor,
                          int y, LevelGuide& out) {
   const TapRows<3> rows(guide, y, 1, kGaussian3);
-  const ptrdiff_t row = static_cast<ptrdiff_t>(y) * guide.width;
-  forEachPixelOfRow(guide.width, 1, [&](int x, auto column) [[gnu::always_inline]] {
+  const int width = guide.width;  // a local: the stores below might alias guide.width
+  const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
+#pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
+  for (int x = 0; x < width; ++x) {
     const ptrdiff_t p = row + x;
     float weightSum = 0.0f, varianceSum = 0.0f;
 #pragma GCC unroll 3
     for (size_t j = 0; j < 3; ++j)
 #pragma GCC unroll 3
-      for (size_t i = 0; i < 3; ++i) {
-        const TapColumn tap = column(x + static_cast<int>(i) - 1);
-        const ptrdiff_t q = rows.start[j] + tap.x;
-        const float h = rows.weight[j] * kGaussian3[i] * tap.inside;
+      for (int i = 0; i < 3; ++i) {
+        const ptrdiff_t q = rows.start[j] + x + (i - 1);
+        const float h = rows.weight[j] * kGaussian3[i] * insideRow(x, i - 1, width);
         const float w = keepIf(guide.pixelClass[p] == in.sampleClass[q], h);
         weightSum += w;
         varianceSum += w * in.variance[q];
@@ -85,10 +67,10 @@ void updateLevelGuideRow(const Illumination& in, const DenoiserGuide& guide, flo
     // A sampled pixel's weight sum includes its own tap; the max guards the others.
     out.luminanceScale[p] = varianceSum / std::max(weightSum, kGaussian3[1] * kGaussian3[1]);
     out.luminance[p] = luminance(in.rgb[0][p], in.rgb[1][p], in.rgb[2][p]);
-  });
+  }
   // From variance to scale in a loop of its own: std::sqrt may set errno, a branch that would
   // keep the loop above from vectorising.
-  for (ptrdiff_t p = row; p < row + guide.width; ++p) {
+  for (ptrdiff_t p = row; p < row + width; ++p) {
     const float standardDeviation = std::sqrt(out.luminanceScale[p] + kVarianceFloor);
     const bool hasSample = in.sampleClass[p] != kNoSample;
     out.luminanceScale[p] = keepIf(hasSample, 1.0f / (sigmaColor * standardDeviation));
@@ -116,23 +98,28 @@ void filterLevelRow(const Illumination& in, const LevelGuide& level, const Denoi
       const float distance = static_cast<float>(step) * std::hypot(i - 2.0f, j - 2.0f);
       inverseDistance[j][i] = distance > 0.0f ? 1.0f / distance : 0.0f;
     }
-  const ptrdiff_t row = static_cast<ptrdiff_t>(y) * guide.width;
-
-  forEachPixelOfRow(guide.width, 2 * step, [&](int x, auto column) [[gnu::always_inline]] {
+  const int width = guide.width;  // a local: the stores below might alias guide.width
+  const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
+#pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
+  for (int x = 0; x < width; ++x) {
     const ptrdiff_t p = row + x;
     float weightSum = 0.0f, rSum = 0.0f, gSum = 0.0f, bSum = 0.0f, varianceSum = 0.0f;
 #pragma GCC unroll 5
     for (size_t j = 0; j < 5; ++j)
 #pragma GCC unroll 5
-      for (size_t i = 0; i < 5; ++i) {
-        const TapColumn tap = column(x + (static_cast<int>(i) - 2) * step);
-        const ptrdiff_t q = rows.start[j] + tap.x;
+      for (int i = 0; i < 5; ++i) {
+        const int dx = (i - 2) * step;
+        const ptrdiff_t q = rows.start[j] + x + dx;
         float exponent =
             std::abs(level.luminance[p] - level.luminance[q]) * level.luminanceScale[p] +
             std::abs(guide.depth[p] - guide.depth[q]) * guide.depthScale[p] * inverseDistance[j][i];
-#pragma GCC unroll 6
-        for (const std::vector<float>& f : guide.feature) exponent += (f[p] - f[q]) * (f[p] - f[q]);
-        const float h = rows.weight[j] * kB3Spline[i] * tap.inside;
+#pragma GCC unroll 3
+        for (const Plane<uint32_t>& pair : guide.featurePairs) {
+          const float low = lowBfloat16(pair[p]) - lowBfloat16(pair[q]);
+          const float high = highBfloat16(pair[p]) - highBfloat16(pair[q]);
+          exponent += low * low + high * high;
+        }
+        const float h = rows.weight[j] * kB3Spline[i] * insideRow(x, dx, width);
         const float w = keepIf(guide.pixelClass[p] == in.sampleClass[q], h * expNegative(exponent));
         weightSum += w;
         rSum += w * in.rgb[0][q];
@@ -149,7 +136,7 @@ void filterLevelRow(const Illumination& in, const LevelGuide& level, const Denoi
     out.variance[p] = varianceSum * inverseWeight * inverseWeight;
     const int32_t pixelClass = guide.pixelClass[p];  // loaded before the select: no branch
     out.sampleClass[p] = hasWeight ? pixelClass : kNoSample;
-  });
+  }
 }
 
 void filterLevel(const Illumination& in, const LevelGuide& level, const DenoiserGuide& guide,

@@ -1,9 +1,6 @@
 #pragma once
 // The levels of the edge-avoiding a-trous wavelet transform (Dammertz et al. 2010) with the
 // variance-driven edge-stopping functions and variance propagation of SVGF (Schied et al. 2017).
-#include <cstddef>
-#include <vector>
-
 #include "render/denoiser/guide.h"
 #include "render/denoiser/illumination.h"
 
@@ -11,10 +8,10 @@ namespace glow::denoiser {
 
 // The inputs of a level's luminance weight, per pixel.
 struct LevelGuide {
-  std::vector<float> luminance;  // l_p
+  Plane<float> luminance;  // l_p
   // 1 / (sigma_l sqrt(g3x3(Var_p))), the luminance exponent per unit of luminance; 0 where the
   // pixel holds no sample, whose luminance means nothing.
-  std::vector<float> luminanceScale;
+  Plane<float> luminanceScale;
 };
 
 // Working storage of filterLevels, kept by the caller so that a stream of images reuses it.

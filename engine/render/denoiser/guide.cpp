@@ -1,6 +1,7 @@
 #include "render/denoiser/guide.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -37,11 +38,14 @@ void setPixel(const DenoiserInput& input, const DenoiserSettings& settings, size
   if (hit && std::all_of(normal.begin(), normal.end(), isUsable))
     length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
   const float normalScale = length > 0.0f ? std::sqrt(0.5f * settings.sigmaNormal) / length : 0.0f;
+  std::array<float, 6> feature;
   for (int c = 0; c < 3; ++c) {
     const bool hasAlbedo = hit && isUsable(albedo[c]) && albedo[c] > 0.0f;
-    guide.feature[c][p] = normalScale > 0.0f ? normal[c] * normalScale : 0.0f;
-    guide.feature[3 + c][p] = hasAlbedo ? albedo[c] / settings.sigmaAlbedo : 0.0f;
+    feature[c] = normalScale > 0.0f ? normal[c] * normalScale : 0.0f;
+    feature[3 + c] = hasAlbedo ? albedo[c] / settings.sigmaAlbedo : 0.0f;
   }
+  for (int k = 0; k < 3; ++k)
+    guide.featurePairs[k][p] = packBfloat16Pair(feature[2 * k], feature[2 * k + 1]);
   guide.pixelClass[p] = static_cast<int32_t>(pixelClass);
   guide.depth[p] = hit ? input.depth[p] : 0.0f;
 }
@@ -73,7 +77,7 @@ void buildDenoiserGuide(const DenoiserInput& input, const DenoiserSettings& sett
   guide.width = input.width;
   guide.height = input.height;
   guide.pixelClass.resize(pixels);
-  for (auto& plane : guide.feature) plane.resize(pixels);
+  for (auto& plane : guide.featurePairs) plane.resize(pixels);
   guide.depth.resize(pixels);
   guide.depthScale.resize(pixels);
 

@@ -2,11 +2,10 @@
 // The edge-stopping features of the denoiser, derived once per image from the film's albedo,
 // normal and depth buffers: where the filter may exchange light between two pixels.
 #include <array>
-#include <cstddef>
 #include <cstdint>
-#include <vector>
 
 #include "render/denoiser.h"
+#include "render/denoiser/plane.h"
 
 namespace glow::denoiser {
 
@@ -18,18 +17,19 @@ enum class PixelClass : int32_t { Background = 0, Glow = 1, Surface = 2 };
 // Stands for the class of a pixel without a sample: equal to no PixelClass, it lends no weight.
 inline constexpr int32_t kNoSample = -1;
 
-// Planes of one image, one value per pixel each, row-major.
 struct DenoiserGuide {
   int width = 0;
   int height = 0;
-  std::vector<int32_t> pixelClass;  // PixelClass values
-  // Unit normal times sqrt(sigma_n / 2) and albedo over sigma_albedo: |f_p - f_q|^2 is the
-  // exponent of the normal and albedo weights together (see guide.cpp). Zero on background.
-  std::array<std::vector<float>, 6> feature;
-  std::vector<float> depth;  // camera distance on hits, 0 on background
+  Plane<int32_t> pixelClass;  // PixelClass values
+  // The features f = (unit normal times sqrt(sigma_n / 2), albedo over sigma_albedo), zero on
+  // background, as bfloat16 pairs (f0, f1), (f2, f3), (f4, f5): |f_p - f_q|^2 is the exponent of
+  // the normal and albedo weights together (see guide.cpp). Packed, because the a-trous tap
+  // loop is bound by the bytes it reads, and these are most of them.
+  std::array<Plane<uint32_t>, 3> featurePairs;
+  Plane<float> depth;  // camera distance on hits, 0 on background
   // 1 / (sigma_z |grad z_p|): SVGF's depth exponent per depth unit and pixel of tap distance;
   // 0 on background and when sigma_z is infinite.
-  std::vector<float> depthScale;
+  Plane<float> depthScale;
 };
 
 // Overwrites `guide` with the guide of `input`, reusing its storage.

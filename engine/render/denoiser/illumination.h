@@ -7,10 +7,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "render/denoiser.h"
 #include "render/denoiser/guide.h"
+#include "render/denoiser/plane.h"
 
 namespace glow::denoiser {
 
@@ -19,13 +19,12 @@ inline float luminance(float r, float g, float b) {
   return 0.2126f * r + 0.7152f * g + 0.0722f * b;
 }
 
-// Planes of one image, one float per pixel each, row-major.
 struct Illumination {
-  std::array<std::vector<float>, 3> rgb;
-  std::vector<float> variance;  // of the luminance of rgb's mean estimate
+  std::array<Plane<float>, 3> rgb;
+  Plane<float> variance;  // of the luminance of rgb's mean estimate
   // The pixel's PixelClass where it holds a usable estimate, kNoSample where it is missing
   // (never sampled, or non-finite input): the class a pixel must have to take light from it.
-  std::vector<int32_t> sampleClass;
+  Plane<int32_t> sampleClass;
 
   void resize(size_t pixels) {
     for (auto& plane : rgb) plane.resize(pixels);

@@ -31,6 +31,16 @@ inline float keepIf(bool keep, float value) {
   return std::bit_cast<float>(std::bit_cast<uint32_t>(value) & (0u - static_cast<uint32_t>(keep)));
 }
 
+// Two floats in one 32-bit word as bfloat16, a float's upper 16 bits (rounded to nearest): 8
+// mantissa bits, a relative resolution of 0.4%, for half the bytes. Unpacking is a shift or a
+// mask, which vectorises on every instruction set.
+inline uint32_t packBfloat16Pair(float low, float high) {
+  const auto rounded = [](float x) { return std::bit_cast<uint32_t>(x) + 0x8000u; };
+  return (rounded(low) >> 16) | (rounded(high) & 0xffff0000u);
+}
+inline float lowBfloat16(uint32_t pair) { return std::bit_cast<float>(pair << 16); }
+inline float highBfloat16(uint32_t pair) { return std::bit_cast<float>(pair & 0xffff0000u); }
+
 // Edge-stopping exponents above this give weights below 4e-11, under float resolution of the
 // centre tap's weight; they are cut to exactly zero, which also keeps the squared weights of
 // SVGF's variance sums out of the slow subnormal range.
