@@ -27,6 +27,7 @@ struct DenoiserInput {
   std::span<const uint32_t> sampleCount;  // samples per pixel; 0 means the pixel holds no data
 };
 
+// The most a-trous levels a DenoiserSettings may ask for (its last level's taps are 512 px apart).
 inline constexpr int kMaxDenoiserIterations = 10;
 
 // Every key, its default and its range are listed in docs/denoiser.md.
@@ -67,8 +68,8 @@ struct Workspace;
 }
 
 // The same filter for a stream of images, such as the editor's progressive passes: it keeps its
-// buffers (about 100 bytes per pixel) between calls instead of allocating them afresh, which
-// costs more than the filtering itself where page faults are slow (docs/denoiser.md).
+// buffers (about 85 bytes per pixel, and the image) between calls instead of allocating them
+// afresh, which can cost more than the filtering where page faults are slow (docs/denoiser.md).
 class Denoiser {
  public:
   Denoiser();

@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -343,6 +344,26 @@ TEST(Denoiser, NeverOutputsNonFiniteValues) {
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(denoised.rgb[3 * p + c], scene.truth.beauty[3 * p + c], 0.05)
           << corruption.x << ", " << corruption.y << " channel " << c;
+  }
+}
+
+// Taps beyond every edge, on images smaller than the filter's reach: a flat image stays flat.
+TEST(Denoiser, KeepsAFlatImageOfAnySizeFlat) {
+  for (const auto& [width, height] : {std::pair{1, 1}, {7, 3}, {3, 40}, {130, 2}}) {
+    Film film(width, height);
+    for (size_t p = 0; p < film.depth.size(); ++p) {
+      for (int c = 0; c < 3; ++c) {
+        film.beauty[3 * p + c] = 0.3f + 0.2f * c;
+        film.albedo[3 * p + c] = 0.5f;
+      }
+      film.normal[3 * p + 2] = -1.0f;
+      film.depth[p] = 2.0f;
+      film.variance[p] = 1e-2f;
+    }
+    const DenoisedImage denoised = denoise(film.input());
+    for (size_t i = 0; i < film.beauty.size(); ++i)
+      ASSERT_NEAR(denoised.rgb[i], film.beauty[i], 1e-6)
+          << width << "x" << height << " value " << i;
   }
 }
 

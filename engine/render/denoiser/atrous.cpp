@@ -21,8 +21,7 @@ constexpr std::array<float, 3> kGaussian3 = {1.0f / 4, 1.0f / 2, 1.0f / 4};
 constexpr float kVarianceFloor = 1e-10f;
 
 // Where the taps of a separable kernel, `step` pixels apart, fall around the pixels of row y.
-// Rows outside the image are clamped into it and weighted 0, so every pixel visits every tap in
-// the same order: its sums come out the same on any thread count.
+// Rows outside the image are clamped into it and weighted 0: the row loops have no cases.
 template <size_t KernelSize>
 struct TapRows {
   TapRows(const DenoiserGuide& guide, int y, int step, const std::array<float, KernelSize>& h) {

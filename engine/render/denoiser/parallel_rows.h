@@ -15,17 +15,19 @@ void forEachRow(int height, RowBody&& rowBody) {
   });
 }
 
-// Runs rowBody(y) for y in [0, height) on the worker pool, visiting rows a level's taps are
-// `stride` rows apart in the order 0, stride, 2 stride, ..., then 1, 1 + stride, ...: each row
-// then shares four of its five tap rows with the previous one, and they are still in cache.
+// forEachRow for a level whose taps are `stride` rows apart: rows are handed out in the order
+// 0, stride, 2 stride, ..., 1, 1 + stride, ..., so that each row shares four of its five tap
+// rows with the one before, which are still in cache.
 template <typename RowBody>
 void forEachRowInStrides(int height, int stride, RowBody&& rowBody) {
-  const int shortChain = height / stride, longChains = height % stride;  // rows per residue
-  const int longRows = longChains * (shortChain + 1);
+  // Rows y = residue + k stride; the first height % stride residues have one row more.
+  const int shortChain = height / stride, longChains = height % stride;
+  const int longChainRows = longChains * (shortChain + 1);
   forEachRow(height, [&](int t) {
+    const bool inLongChain = t < longChainRows;  // always so when shortChain is 0
     const int residue =
-        t < longRows ? t / (shortChain + 1) : longChains + (t - longRows) / shortChain;
-    const int k = t < longRows ? t % (shortChain + 1) : (t - longRows) % shortChain;
+        inLongChain ? t / (shortChain + 1) : longChains + (t - longChainRows) / shortChain;
+    const int k = inLongChain ? t % (shortChain + 1) : (t - longChainRows) % shortChain;
     rowBody(residue + k * stride);
   });
 }
