@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -152,7 +153,7 @@ struct RegionScene {
   }
 };
 
-TEST(Denoiser, ReducesNoiseWithoutBlurringRegionEdges) {
+TEST(Denoiser, ReducesNoise) {
   const RegionScene scene;
   const Film noisy = scene.noisy(7);
   const DenoisedImage denoised = denoise(noisy.input());
@@ -168,28 +169,38 @@ TEST(Denoiser, ReducesNoiseWithoutBlurringRegionEdges) {
   EXPECT_GT(noisyError / denoisedError, 5.0) << noisyError << " -> " << denoisedError;
   EXPECT_GT(noisyEdgeError / denoisedEdgeError, 3.0)
       << noisyEdgeError << " -> " << denoisedEdgeError;
+}
 
-  // Light that crosses an edge shows as a bias along it, which the noise averages out of: per
-  // region and channel, the mean error of the region's pixels next to another region must stay
-  // below 10% of the mean contrast across those edges. (A filter blind to the edge would mix
-  // in about half of the contrast.)
+// Light that crosses an edge shows as a bias along it. Per region and channel, the mean error of
+// the region's pixels next to another region, over several noise seeds (the residual noise of a
+// denoised image is correlated along the edge: one seed does not average it out), must stay
+// below 10% of the mean contrast across those edges. Measured: 3.5% at worst; 31% with the
+// normal, albedo and depth weights switched off.
+TEST(Denoiser, DoesNotBlurRegionEdges) {
+  const RegionScene scene;
+  constexpr int kSeeds = 8;
+  double bias[3][3] = {}, contrast[3][3] = {};
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const DenoisedImage denoised = denoise(scene.noisy(100 + seed).input());
+    for (int y = 0; y < RegionScene::kHeight; ++y)
+      for (int x = 0; x < RegionScene::kWidth; ++x) {
+        const size_t p = scene.truth.index(x, y);
+        const std::optional<size_t> across = scene.neighbourAcrossEdge(x, y);
+        if (!across) continue;
+        for (int c = 0; c < 3; ++c) {
+          bias[scene.region[p]][c] += denoised.rgb[3 * p + c] - scene.truth.beauty[3 * p + c];
+          contrast[scene.region[p]][c] +=
+              std::abs(scene.truth.beauty[3 * *across + c] - scene.truth.beauty[3 * p + c]);
+        }
+      }
+  }
+  double worstRatio = 0.0;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
-      double bias = 0.0, contrast = 0.0;
-      int count = 0;
-      for (int y = 0; y < RegionScene::kHeight; ++y)
-        for (int x = 0; x < RegionScene::kWidth; ++x) {
-          const size_t p = scene.truth.index(x, y);
-          const std::optional<size_t> across = scene.neighbourAcrossEdge(x, y);
-          if (scene.region[p] != r || !across) continue;
-          bias += denoised.rgb[3 * p + c] - scene.truth.beauty[3 * p + c];
-          contrast += std::abs(scene.truth.beauty[3 * *across + c] - scene.truth.beauty[3 * p + c]);
-          ++count;
-        }
-      EXPECT_LT(std::abs(bias), 0.1 * contrast)
-          << "region " << r << " channel " << c << ": mean bias " << bias / count
-          << ", mean contrast " << contrast / count;
+      EXPECT_LT(std::abs(bias[r][c]), 0.1 * contrast[r][c]) << "region " << r << " channel " << c;
+      worstRatio = std::max(worstRatio, std::abs(bias[r][c]) / contrast[r][c]);
     }
+  RecordProperty("edge_bias_per_contrast", std::to_string(worstRatio));
 }
 
 TEST(Denoiser, KeepsAConvergedImage) {
@@ -292,7 +303,9 @@ TEST(Denoiser, KeepsAGlowingStrandSharp) {
   const double denoisedError = rmse(denoised.rgb, scene.truth.beauty, glow);
   RecordProperty("glow_rmse_ratio", std::to_string(noisyError / denoisedError));
   EXPECT_GT(noisyError / denoisedError, 3.0) << noisyError << " -> " << denoisedError;
-  EXPECT_LT(maxBackgroundError(scene, denoised), 2e-3 * StrandScene::kPeak);
+  const double backgroundError = maxBackgroundError(scene, denoised);
+  RecordProperty("background_error_per_peak", std::to_string(backgroundError / StrandScene::kPeak));
+  EXPECT_LT(backgroundError, 2e-3 * StrandScene::kPeak);
 }
 
 // The class edge alone keeps the glow off the background: with every feature weight switched
@@ -302,7 +315,9 @@ TEST(Denoiser, NeverMixesGlowWithBackground) {
   const DenoiserSettings blind{
       .sigmaColor = kInf, .sigmaNormal = 0.0f, .sigmaAlbedo = kInf, .sigmaDepth = kInf};
   const DenoisedImage denoised = denoise(noisyStrand(scene).input(), blind);
-  EXPECT_LT(maxBackgroundError(scene, denoised), 2e-3 * StrandScene::kPeak);
+  const double backgroundError = maxBackgroundError(scene, denoised);
+  RecordProperty("background_error_per_peak", std::to_string(backgroundError / StrandScene::kPeak));
+  EXPECT_LT(backgroundError, 2e-3 * StrandScene::kPeak);
 }
 
 // ---- Robustness, determinism, contract (test 4) ----------------------------------------------
