@@ -39,7 +39,9 @@ void requireSetting(const char* key, double value, bool inRange, const char* ran
 
 // The ranges of docs/denoiser.md. Comparisons are written so that NaN fails them.
 void validate(const DenoiserSettings& s) {
-  requireSetting("iterations", s.iterations, s.iterations >= 0 && s.iterations <= 10, "[0, 10]");
+  requireSetting("iterations", s.iterations,
+                 s.iterations >= 0 && s.iterations <= kMaxDenoiserIterations,
+                 ("[0, " + std::to_string(kMaxDenoiserIterations) + "]").c_str());
   requireSetting("sigmaColor", s.sigmaColor, s.sigmaColor > 0.0f, "(0, +inf]");
   requireSetting("sigmaNormal", s.sigmaNormal,
                  s.sigmaNormal >= 0.0f && std::isfinite(s.sigmaNormal), "[0, +inf)");
@@ -62,7 +64,7 @@ struct Workspace {
     validate(input);
     validate(settings);
     buildDenoiserGuide(input, settings, guide);
-    demodulate(input, illumination);
+    demodulate(input, guide, illumination);
     filterLevels(illumination, guide, settings, atrous);
     image.width = input.width;
     image.height = input.height;

@@ -27,11 +27,14 @@ struct DenoiserInput {
   std::span<const uint32_t> sampleCount;  // samples per pixel; 0 means the pixel holds no data
 };
 
+// The most a-trous levels a DenoiserSettings may ask for (its last level's taps are 512 px apart).
+inline constexpr int kMaxDenoiserIterations = 10;
+
 // Every key, its default and its range are listed in docs/denoiser.md.
 struct DenoiserSettings {
   // A-trous levels; level i spaces its 5x5 taps 2^i pixels apart, so the filter reaches
   // 2 * (2^iterations - 1) pixels. 0 returns the beauty up to rounding, missing pixels as
-  // zero. Range [0, 10].
+  // zero. Range [0, kMaxDenoiserIterations].
   int iterations = 5;
   // SVGF's sigma_l: the luminance weight exp(-|l_p - l_q| / (sigma_l sqrt(g3x3(Var l_p))))
   // measures differences in standard deviations of the local, prefiltered variance.
@@ -65,8 +68,8 @@ struct Workspace;
 }
 
 // The same filter for a stream of images, such as the editor's progressive passes: it keeps its
-// buffers (about 100 bytes per pixel) between calls instead of allocating them afresh, which
-// costs more than the filtering itself where page faults are slow (docs/denoiser.md).
+// buffers (about 85 bytes per pixel, and the image) between calls instead of allocating them
+// afresh, which can cost more than the filtering where page faults are slow (docs/denoiser.md).
 class Denoiser {
  public:
   Denoiser();

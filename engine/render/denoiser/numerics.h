@@ -1,10 +1,22 @@
 #pragma once
-// Float helpers of the denoiser: which input values it trusts, and an exp() the compiler can
-// vectorise (the a-trous row loops evaluate one per tap, 65 million per 960x540 image).
+// Float helpers of the denoiser: which input values it trusts, an exp() the compiler can
+// vectorise (the a-trous row loops evaluate one per tap, 65 million per 960x540 image), and the
+// instruction sets those loops are compiled for.
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+
+// Marks a function whose loops are compiled for AVX-512, AVX2 and baseline x86-64, the widest
+// the CPU has being picked at load time (GCC/Clang function multi-versioning). Every variant
+// runs the same float operations per pixel in the same order; on one machine the result does not
+// depend on the thread count. Elsewhere, one baseline version.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GLOW_DENOISER_HOT_LOOP \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define GLOW_DENOISER_HOT_LOOP
+#endif
 
 namespace glow::denoiser {
 
@@ -18,6 +30,16 @@ inline bool isUsable(float x) { return std::abs(x) <= kMaxUsableValue; }
 inline float keepIf(bool keep, float value) {
   return std::bit_cast<float>(std::bit_cast<uint32_t>(value) & (0u - static_cast<uint32_t>(keep)));
 }
+
+// Two floats in one 32-bit word as bfloat16, a float's upper 16 bits (rounded to nearest): 8
+// mantissa bits, a relative resolution of 0.4%, for half the bytes. Unpacking is a shift or a
+// mask, which vectorises on every instruction set.
+inline uint32_t packBfloat16Pair(float low, float high) {
+  const auto rounded = [](float x) { return std::bit_cast<uint32_t>(x) + 0x8000u; };
+  return (rounded(low) >> 16) | (rounded(high) & 0xffff0000u);
+}
+inline float lowBfloat16(uint32_t pair) { return std::bit_cast<float>(pair << 16); }
+inline float highBfloat16(uint32_t pair) { return std::bit_cast<float>(pair & 0xffff0000u); }
 
 // Edge-stopping exponents above this give weights below 4e-11, under float resolution of the
 // centre tap's weight; they are cut to exactly zero, which also keeps the squared weights of
