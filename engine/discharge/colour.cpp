@@ -12,8 +12,6 @@ double lobe(double wavelength, double mean, double sigmaBelow, double sigmaAbove
   return std::exp(-0.5 * t * t);
 }
 
-double luminance(const Vec3& rgb) { return 0.2126 * rgb.x + 0.7152 * rgb.y + 0.0722 * rgb.z; }
-
 }  // namespace
 
 Vec3 cieColourMatching(double l) {
@@ -48,7 +46,7 @@ Vec2 chromaticity(const Vec3& xyz) {
 }
 
 Vec3 desaturateIntoGamut(const Vec3& rgb) {
-  const double y = luminance(rgb);
+  const double y = linearSrgbToXyz(rgb).y;  // luminance Y
   if (y <= 0.0) return Vec3(0.0);
   // rgb(t) = y + t (rgb - y); the largest t in [0, 1] with every component >= 0.
   double t = 1.0;
