@@ -52,7 +52,7 @@ TEST(Colour, GamutMappingKeepsLuminanceAndHue) {
   ASSERT_LT(std::min({raw.x, raw.y, raw.z}), 0.0);
   const Vec3 mapped = desaturateIntoGamut(raw);
   EXPECT_GE(std::min({mapped.x, mapped.y, mapped.z}), -1e-12);
-  EXPECT_NEAR(linearSrgbToXyz(mapped).y, xyz.y, 1e-9);
+  EXPECT_NEAR(linearSrgbToXyz(mapped).y, xyz.y, 1e-6 * xyz.y);  // the matrices have 7 digits
   const Vec2 white(0.3127, 0.3290);
   const Vec2 a = glm::normalize(chromaticity(xyz) - white);
   const Vec2 b = glm::normalize(chromaticity(linearSrgbToXyz(mapped)) - white);
