@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/error.h"
 #include "discharge/bounds.h"
 #include "discharge/discharge_settings.h"
 #include "discharge/gas.h"

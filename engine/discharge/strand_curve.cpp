@@ -62,8 +62,9 @@ double StrandCurve::parameterAt(double s) const {
   double a = static_cast<double>(j) / kArcIntervals, b = a + 1.0 / kArcIntervals;
   const double sa = arcTable_[j], sb = arcTable_[j + 1];
   double t = a + (b - a) * (s - sa) / std::max(sb - sa, 1e-300);
-  for (int iteration = 0; iteration < 20; ++iteration) {
+  for (int iteration = 0; iteration < 30; ++iteration) {
     const double f = arcLength(t) - s;
+    if (std::abs(f) <= 1e-15 * length()) return t;
     if (f > 0.0) b = t; else a = t;
     const double v = speed(t);
     double next = v > 0.0 ? t - f / v : 0.5 * (a + b);
