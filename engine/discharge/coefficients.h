@@ -57,6 +57,11 @@ struct StrandCoefficients {
   // |d P / ds| / P_max of the ion density's profile (zero when recombination is off).
   double fieldLogRate(double s) const { return 2.0 / (falloffLength + s); }
   double ionizationVariation(double s, double alpha) const;  // alpha = ionization(s)
+  // (ln alpha(s1) - ln alpha(s0)) / (s1 - s0) = -kappa ((1/g)(s1) - (1/g)(s0)) / (s1 - s0).
+  double ionizationLogSlope(double s0, double s1) const {
+    if (kappa == 0.0 || !(s1 > s0)) return 0.0;
+    return -kappa * (inverseFieldProfile(s1) - inverseFieldProfile(s0)) / (s1 - s0);
+  }
   double ionProfileVariation(double s) const;
 
   // Gamma_sat = Gamma0 exp(K_max): the saturated current (MODEL.md section 2, "Saturation").

@@ -93,7 +93,12 @@ void GlowField::resolve(std::span<const DischargeSettings> settings, const GasLi
     boxes[i] = strands_[i].bounds;
     bounds_.extend(boxes[i]);
   }
-  bvh_.build(boxes);
+  // The curves are those of the last build unless this is the first solve: refit the tree.
+  if (bvh_.itemCount() == boxes.size() && !boxes.empty()) {
+    bvh_.refit(boxes);
+  } else {
+    bvh_.build(boxes);
+  }
 }
 
 CurvePoint GlowField::closestPoint(size_t strand, const Vec3& x) const {

@@ -7,23 +7,34 @@ namespace glow {
 
 namespace {
 
-// substepBound = ((p+1)! * 5e-4)^(1/p) for the explicit methods, see IntegratorTraits.
+// substepBound for the explicit methods: the theta with |R(-theta) e^theta - 1| = 5e-4 theta,
+// solved numerically (the leading-term estimate ((p+1)! 5e-4)^(1/p) is 1e-3, 0.055, 0.49).
 const std::array<IntegratorTraits, 5> kTraits{{
-    /* ForwardEuler    */ {1, 1, 2.0, 1.0, 1.0e-3, true},
-    /* Midpoint        */ {2, 2, 2.0, kInfinity, 0.05477, true},
-    /* RK4             */ {4, 4, 2.785, kInfinity, 0.4949, true},
+    /* ForwardEuler    */ {1, 1, 2.0, 1.0, 0.9993e-3, true},
+    /* Midpoint        */ {2, 2, 2.0, kInfinity, 0.05367, true},
+    /* RK4             */ {4, 4, 2.785, kInfinity, 0.4503, true},
     /* DormandPrince45 */ {5, 7, 3.3, kInfinity, kInfinity, true},  // adaptive: error control
-    /* Exponential     */ {2, 3, kInfinity, kInfinity, 0.25, false},
+    /* Exponential     */ {2, 2, kInfinity, kInfinity, 0.5, false},
 }};
 
-// 3-point Gauss-Legendre on [0, 1]: nodes 1/2 -+ sqrt(15)/10 and 1/2, weights 5/18, 8/18, 5/18.
-constexpr std::array<double, 3> kGaussNodes{0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417};
-constexpr std::array<double, 3> kGaussWeights{5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+// 2-point Gauss-Legendre on [0, 1]: nodes 1/2 -+ sqrt(3)/6, weights 1/2. Exact for cubics, so
+// for the quadratic parts of k (beta P / v) and of 4 D / v; alpha's integral is accurate to
+// (h d ln alpha/ds)^4 / 4320, and the default policy keeps that product below 0.5.
+constexpr std::array<double, 2> kGaussNodes{0.5 - 0.28867513459481287, 0.5 + 0.28867513459481287};
 
 // phi1(z) = integral_0^1 e^{z t} dt = (e^z - 1) / z, the weight of a constant source.
-double phi1(double z) { return std::abs(z) < 1e-12 ? 1.0 + 0.5 * z : std::expm1(z) / z; }
+double phi1(double z) { return std::abs(z) < 1e-12 ? 1.0 + 0.5 * z : exponentialMinusOne(z) / z; }
 
 }  // namespace
+
+double exponentialMinusOne(double x) {
+  // |x| >= 0.3: e^x - 1 loses at most log2(e^0.3 / (e^0.3 - 1)) < 2 bits. Below, the Taylor
+  // series to x^14 / 14! (the next term is below 1e-20 |x|), in Horner form.
+  if (!(std::abs(x) < 0.3)) return std::exp(x) - 1.0;
+  double sum = 1.0;
+  for (int n = 14; n >= 2; --n) sum = 1.0 + sum * x / n;
+  return x * sum;
+}
 
 const IntegratorTraits& traitsOf(Integrator integrator) {
   return kTraits[static_cast<size_t>(integrator)];
@@ -76,39 +87,43 @@ EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState
 
 StrandState exponentialStep(const StrandOde& ode, double s, const StrandState& y, double h) {
   const StrandCoefficients& c = *ode.coefficients;
-  double growth = 0.0, widthGain = 0.0;
-  std::array<double, 3> alpha{};
-  for (int j = 0; j < 3; ++j) {
-    const double sj = s + kGaussNodes[j] * h;
-    alpha[j] = c.ionization(sj);
-    growth += kGaussWeights[j] * (alpha[j] - c.lossRate(sj));
-    widthGain += kGaussWeights[j] * c.widthRate(sj);
+  double growth = 0.0, alphaMean = 0.0, widthGain = 0.0;  // means over the step
+  for (double node : kGaussNodes) {
+    const double sj = s + node * h;
+    const double alpha = c.ionization(sj);
+    growth += 0.5 * (alpha - c.lossRate(sj));
+    alphaMean += 0.5 * alpha;
+    widthGain += 0.5 * c.widthRate(sj);
   }
   const double exponent = growth * h;  // integral of k over the step
   StrandState next{0.0, y.widthSq + widthGain * h, y.power};
   if (y.gamma <= 0.0) return next;
-  // alpha(t) ~ alpha_0 e^{a t} on [0, h], through the outer Gauss samples and the middle one:
-  // log-linear is exact for kappa = 0 and close to alpha0 exp(-kappa (1/g - 1)) everywhere.
-  // (A zero sample, alpha0 = 0 or underflow, falls back to the Gauss mean.)
-  double logSlope = 0.0, alphaStart = 0.0;
-  if (alpha[0] > 0.0 && alpha[2] > 0.0) {
-    logSlope = std::log(alpha[2] / alpha[0]) / ((kGaussNodes[2] - kGaussNodes[0]) * h);
-    alphaStart = alpha[1] * std::exp(-0.5 * logSlope * h);
-  } else {
-    alphaStart = kGaussWeights[0] * alpha[0] + kGaussWeights[1] * alpha[1] + kGaussWeights[2] * alpha[2];
-  }
-  // integral_0^T alpha Gamma dt with Gamma = Gamma_n e^{kbar t}: alpha_0 Gamma_n T phi1((a + kbar) T).
-  const double headroom = std::log(ode.gammaSat / y.gamma);  // >= 0: Gamma_n <= Gamma_sat
+  // The power integral of alpha Gamma over the step, in closed form. Growing (kbar >= 0, so
+  // loss <= alpha): alpha Gamma = dGamma/ds + loss Gamma, which makes it the rise of Gamma
+  // (exact) plus lossbar Gamma_n h phi1(K), small and smooth. Decaying: alpha ~ alpha(s) e^{a t}
+  // with a the chord slope of ln alpha, so a stiff decay weights alpha where the electrons are:
+  // alpha(s) Gamma_n h phi1(K + a h).
+  const double lossMean = alphaMean - growth;
   double emitted = 0.0;
-  if (exponent > headroom) {
-    // Grows to Gamma_sat at t = headroom / kbar, then stays there (the ceiling of strand_ode.h).
-    const double tSat = headroom / growth;
-    next.gamma = ode.gammaSat;
-    emitted = alphaStart * (y.gamma * tSat * phi1((logSlope + growth) * tSat) +
-                            ode.gammaSat * std::exp(logSlope * tSat) * (h - tSat) * phi1(logSlope * (h - tSat)));
-  } else {
+  if (exponent < 0.0) {
     next.gamma = y.gamma * std::exp(exponent);
-    emitted = alphaStart * y.gamma * h * phi1((logSlope + growth) * h);
+    emitted = c.ionization(s) * y.gamma * h * phi1(exponent + c.ionizationLogSlope(s, s + h) * h);
+  } else {
+    const double em1 = exponentialMinusOne(exponent);  // rise = Gamma_n (e^K - 1) keeps its digits
+    const double headroom = ode.gammaSat - y.gamma;
+    if (y.gamma * em1 <= headroom) {
+      next.gamma = y.gamma + y.gamma * em1;
+      emitted = y.gamma * em1 + lossMean * y.gamma * h * (exponent > 1e-12 ? em1 / exponent : 1.0);
+    } else {
+      // Reaches Gamma_sat at t = ln(Gamma_sat / Gamma_n) / kbar, then holds there (the ceiling of
+      // strand_ode.h) while alpha, log-linear, keeps emitting.
+      const double kSat = std::log(ode.gammaSat / y.gamma);
+      const double tSat = kSat / growth;
+      const double logSlope = c.ionizationLogSlope(s, s + h);
+      next.gamma = ode.gammaSat;
+      emitted = headroom + lossMean * y.gamma * tSat * phi1(kSat) +
+                c.ionization(s) * ode.gammaSat * std::exp(logSlope * tSat) * (h - tSat) * phi1(logSlope * (h - tSat));
+    }
   }
   next.power += c.intensityScale * std::max(0.0, emitted);
   return next;

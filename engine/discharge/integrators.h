@@ -19,10 +19,10 @@ struct IntegratorTraits {
   double positivityBound = kInfinity;
   // The default policy's bound on h rho per sub-step (strand_solver.cpp). For the explicit
   // methods it is chosen so that the relative error of R(z) against exp(z) is at most 5e-4 per
-  // e-fold: |z|^p / (p+1)! <= 5e-4, i.e. ((p+1)! 5e-4)^(1/p): Euler 1e-3, midpoint 0.055,
-  // RK4 0.49, well inside the stability and positivity bounds; over the 20 e-folds up to
+  // e-fold, |R(-theta) e^theta - 1| = 5e-4 theta: Euler 1.0e-3, midpoint 0.054, RK4 0.45,
+  // well inside the stability and positivity bounds; over the 20 e-folds up to
   // saturation that keeps Gamma within 1%. The exponential integrator is stable for any h|k|;
-  // its bound (0.25) only limits how much the coefficients (field, alpha, P, and k itself)
+  // its bound (0.5) only limits how much the coefficients (field, alpha, P, and k itself)
   // change within one step, so that its quadratures and the power integral stay accurate.
   double substepBound = kInfinity;
   // Whether the sub-step bound also covers |k| (explicit methods) or only the coefficients.
@@ -30,6 +30,10 @@ struct IntegratorTraits {
 };
 
 const IntegratorTraits& traitsOf(Integrator integrator);
+
+// e^x - 1 to a few ulp, several times faster than glibc's expm1 (the exponential integrator's
+// hot path).
+double exponentialMinusOne(double x);
 
 // y(s + h) by one step of a fixed-step method. For DormandPrince45 this is the fifth-order
 // solution of a single step (the adaptive loop is the solver's).
@@ -48,14 +52,16 @@ struct EmbeddedStep {
 };
 EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState& y, double h);
 
-// Exponential integrator, with 3-point Gauss-Legendre quadrature over the step:
+// Exponential integrator, with 2-point Gauss-Legendre quadrature over the step:
 //   Gamma_{n+1} = Gamma_n exp(h kbar),  kbar h = integral of k over the step (GL),
 //   w^2_{n+1} = w^2_n + integral of 4D/v (GL, exact for the tip field's quadratic),
-//   Q_{n+1} = Q_n + c_x Gamma_n alpha_n h phi1((a + kbar) h),  phi1(z) = (e^z - 1) / z,
-// with alpha ~ alpha_n e^{a t} log-linear through the GL samples: the power integral is then in
-// closed form, so a stiff decay weights alpha where the electrons actually are. The saturation ceiling is applied inside the step (Gamma
-// stops at Gamma_sat at t = ln(Gamma_sat / Gamma_n) / kbar). Exact for constant k and alpha,
-// positive and unconditionally stable.
+//   Q_{n+1} = Q_n + c_x integral of alpha Gamma over the step, in closed form through
+//   phi1(z) = (e^z - 1) / z: as (Gamma_{n+1} - Gamma_n) + lossbar Gamma_n h phi1(h kbar) where
+//   ionisation dominates (alpha Gamma = dGamma/ds + loss Gamma), else with alpha log-linear
+//   over the step, alpha(s_n) Gamma_n h phi1(h (kbar + d ln alpha/ds)).
+// The saturation ceiling is applied inside the step (Gamma stops at Gamma_sat at
+// t = ln(Gamma_sat / Gamma_n) / kbar). Exact for constant k and alpha, positive and
+// unconditionally stable.
 StrandState exponentialStep(const StrandOde& ode, double s, const StrandState& y, double h);
 
 }  // namespace glow

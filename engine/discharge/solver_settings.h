@@ -28,7 +28,9 @@ enum class StabilityPolicy {
 
 struct SolverSettings {
   Integrator integrator = Integrator::Exponential;
-  int64_t steps = 32;        // nodes of the table are s_n = n L / steps, n = 0..steps
+  // Table intervals: nodes s_n = n L / steps, n = 0..steps. The default policy sub-steps where
+  // the coefficients need it, so this sets the resolution of the table, not the accuracy.
+  int64_t steps = 16;
   double tolerance = 1e-6;   // relative error per step of DormandPrince45
   EvaluationMode mode = EvaluationMode::Cached;
   StabilityPolicy policy = StabilityPolicy::Default;

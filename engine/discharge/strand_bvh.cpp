@@ -15,6 +15,22 @@ void StrandBvh::build(std::span<const Bounds3> boxes) {
   if (!boxes.empty()) buildRange(boxes, 0, static_cast<uint32_t>(boxes.size()));
 }
 
+void StrandBvh::refit(std::span<const Bounds3> boxes) {
+  // Nodes are stored parent before children (depth first), so walking backwards visits the
+  // children of a node before the node itself.
+  for (size_t n = nodes_.size(); n-- > 0;) {
+    Node& node = nodes_[n];
+    Bounds3 box;
+    if (node.count > 0) {
+      for (uint32_t i = 0; i < node.count; ++i) box.extend(boxes[items_[node.first + i]]);
+    } else {
+      box.extend(nodes_[n + 1].box);
+      box.extend(nodes_[node.first].box);
+    }
+    node.box = box;
+  }
+}
+
 // Median split on the longest axis of the centres: depth stays log2(n), well under the
 // traversal stack of 64.
 uint32_t StrandBvh::buildRange(std::span<const Bounds3> boxes, uint32_t begin, uint32_t end) {

@@ -13,6 +13,10 @@ namespace glow {
 class StrandBvh {
  public:
   void build(std::span<const Bounds3> boxes);
+  // New boxes for the same items (a physics edit grows or shrinks them, the curves stay): keeps
+  // the tree and recomputes its boxes bottom-up.
+  void refit(std::span<const Bounds3> boxes);
+  size_t itemCount() const { return items_.size(); }
 
   // Calls visit(i) for every item whose box contains x.
   template <typename Visit>

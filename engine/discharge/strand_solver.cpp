@@ -11,12 +11,13 @@ namespace glow {
 // and the diagnostics of the (sub-)step that starts or ends there.
 struct LocalRates {
   double s = 0.0;
+  double alpha = 0.0;      // alpha(s)
   double k = 0.0;          // growth rate k(s), before saturation
   double variation = 0.0;  // fieldLogRate + ionizationVariation + ionProfileVariation
 
   static LocalRates at(const StrandCoefficients& c, double s) {
     const double alpha = c.ionization(s);
-    return {s, alpha - c.lossRate(s),
+    return {s, alpha, alpha - c.lossRate(s),
             c.fieldLogRate(s) + c.ionizationVariation(s, alpha) + c.ionProfileVariation(s)};
   }
 };
@@ -64,6 +65,12 @@ struct StrandSolver::March {
       rho += weight * std::abs(ode.saturatedRate(r.k, gamma));
     }
     return rho;
+  }
+
+  // min(1, loss / alpha): how much of the power integral the exponential integrator models.
+  static double lossShare(const LocalRates& r) {
+    const double loss = r.alpha - r.k;
+    return r.alpha > loss ? loss / r.alpha : 1.0;
   }
 
   // No NaN, Inf or negative density leaves the solver (MODEL.md section 3c).
@@ -131,10 +138,11 @@ struct StrandSolver::March {
       LocalRates end = node;  // first try the rest of the interval
       for (int i = 0; i < 4 && budget > 0; ++i) {
         double rho = std::max(variationRate(here, y.gamma), variationRate(end, y.gamma));
-        // The exponential integrator takes k as constant within a step for the power integral:
-        // h |k(end) - k(start)| bounds the error of that model's exponent.
+        // The exponential integrator takes k as constant within a step for the loss part of
+        // the power integral: h |k(end) - k(start)| loss / alpha bounds that model's error.
         if (!traits.stiffnessLimited && y.gamma > 0.0)
-          rho += std::abs(ode.saturatedRate(end.k, y.gamma) - ode.saturatedRate(here.k, y.gamma));
+          rho += 2.0 * std::abs(ode.saturatedRate(end.k, y.gamma) - ode.saturatedRate(here.k, y.gamma)) *
+                 std::max(lossShare(here), lossShare(end));
         if (sub * rho <= bound) break;
         sub = std::max(0.9 * bound / rho, minStep);  // (also when rho is not finite)
         end = LocalRates::at(c, here.s + sub);
@@ -205,18 +213,18 @@ StrandSolver::StrandSolver(const StrandCoefficients& coefficients, const SolverS
 template <typename OnNode>
 StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNode) const {
   March m(coefficients_, settings_, d);
-  const int64_t n = settings_.steps;
-  const double length = coefficients_.length;
-  auto node = [&](int64_t i) { return length * static_cast<double>(i) / static_cast<double>(n); };
+  const NodeGrid grid = nodeGrid();
+  const int64_t n = grid.intervals();
+  auto node = [&](int64_t i) { return grid.position(i); };
   StrandState y{coefficients_.rootCurrent, sqr(coefficients_.rootWidth), 0.0};
   y = m.sanitize(y, StrandState{0.0, 0.0, 0.0});
   m.peakGamma = y.gamma;
-  onNode(0, y);
+  onNode(0, y, m.here);
   for (int64_t i = 0; i < n; ++i) {
     const double s0 = node(i), s1 = node(i + 1);
     if (sEnd < s1) return sEnd > s0 ? m.advance(y, sEnd) : y;
     y = m.advance(y, s1);
-    onNode(i + 1, y);
+    onNode(i + 1, y, m.here);
   }
   return y;
 }
@@ -225,27 +233,25 @@ StrandSolution StrandSolver::solve() const {
   StrandSolution out;
   const StrandOde ode(coefficients_);
   std::vector<StrandNode> nodes(static_cast<size_t>(settings_.steps) + 1);
-  const double length = coefficients_.length;
-  const double n = static_cast<double>(settings_.steps);
-  march(length, out.diagnostics, [&](int64_t i, const StrandState& y) {
-    const double s = length * static_cast<double>(i) / n;
+  march(coefficients_.length, out.diagnostics, [&](int64_t i, const StrandState& y, const LocalRates& rates) {
     StrandNode& node = nodes[static_cast<size_t>(i)];
     node.gamma = y.gamma;
     node.widthSq = y.widthSq;
     node.power = y.power;
-    node.alpha = coefficients_.ionization(s);
-    node.rate = ode.saturatedRate(node.alpha - coefficients_.lossRate(s), y.gamma);
-    node.widthRate = coefficients_.widthRate(s);
-    node.powerDensity = coefficients_.intensityScale * node.alpha * y.gamma;
+    node.alpha = rates.alpha;
+    node.rate = ode.saturatedRate(rates.k, y.gamma);
+    node.widthRate = coefficients_.widthRate(rates.s);
+    node.powerDensity = coefficients_.intensityScale * rates.alpha * y.gamma;
   });
-  out.table = StrandTable(length, ode.gammaSat, std::move(nodes));
+  out.table = StrandTable(nodeGrid(), ode.gammaSat, std::move(nodes));
   return out;
 }
 
 StrandState StrandSolver::integrateTo(double s, StrandDiagnostics* diagnostics) const {
   StrandDiagnostics local;
   const double target = std::clamp(s, 0.0, coefficients_.length);
-  const StrandState y = march(target, diagnostics ? *diagnostics : local, [](int64_t, const StrandState&) {});
+  const StrandState y =
+      march(target, diagnostics ? *diagnostics : local, [](int64_t, const StrandState&, const LocalRates&) {});
   return y;
 }
 

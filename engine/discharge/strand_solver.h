@@ -20,12 +20,15 @@ class StrandSolver {
   StrandSolver() = default;
   StrandSolver(const StrandCoefficients& coefficients, const SolverSettings& settings);
 
-  // Cached mode: the state at all nodes s_n = n L / steps.
+  // Cached mode: the state at all nodes of nodeGrid().
   StrandSolution solve() const;
   // Point-wise mode: the state at s in [0, L], integrated from the root.
   StrandState integrateTo(double s, StrandDiagnostics* diagnostics = nullptr) const;
 
   const StrandCoefficients& coefficients() const { return coefficients_; }
+  NodeGrid nodeGrid() const {
+    return NodeGrid(coefficients_.length, coefficients_.falloffLength, settings_.steps);
+  }
   const SolverSettings& settings() const { return settings_; }
 
   // Gamma below extinction * Gamma0 is set to zero: e^-69 of the root is never visible, and
@@ -41,7 +44,7 @@ class StrandSolver {
  private:
   struct March;
 
-  // Calls onNode(n, state) at each node s_n <= sEnd, then returns the state at sEnd.
+  // Calls onNode(n, state, rates) at each node s_n <= sEnd, then returns the state at sEnd.
   template <typename OnNode>
   StrandState march(double sEnd, StrandDiagnostics& d, OnNode&& onNode) const;
 

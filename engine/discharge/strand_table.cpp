@@ -20,23 +20,22 @@ double clampedHermite(double t, double y0, double y1, double m0, double m1) {
 
 }  // namespace
 
-StrandTable::StrandTable(double length, double gammaSat, std::vector<StrandNode> nodes)
-    : length_(length), gammaSat_(gammaSat), nodes_(std::move(nodes)) {}
+StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes)
+    : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)) {}
 
-int64_t StrandTable::interval(double s, double* t) const {
-  const int64_t n = intervals();
-  const double x = std::clamp(s / length_, 0.0, 1.0) * static_cast<double>(n);
-  const int64_t i = std::min<int64_t>(n - 1, static_cast<int64_t>(x));
-  *t = std::clamp(x - static_cast<double>(i), 0.0, 1.0);
+int64_t StrandTable::interval(double s, double* t, double* h) const {
+  const int64_t i = grid_.interval(s);
+  const double s0 = grid_.position(i);
+  *h = grid_.position(i + 1) - s0;
+  *t = *h > 0.0 ? std::clamp((s - s0) / *h, 0.0, 1.0) : 0.0;
   return i;
 }
 
 StrandState StrandTable::at(double s) const {
-  double t = 0.0;
-  const int64_t i = interval(s, &t);
+  double t = 0.0, h = 0.0;
+  const int64_t i = interval(s, &t, &h);
   const StrandNode& a = nodes_[i];
   const StrandNode& b = nodes_[i + 1];
-  const double h = length_ / static_cast<double>(intervals());
   StrandState y;
   if (a.gamma > 0.0 && b.gamma > 0.0) {
     const double lnGamma =
@@ -52,42 +51,38 @@ StrandState StrandTable::at(double s) const {
 
 double StrandTable::powerCdf(double s) const {
   const double total = totalPower();
-  if (!(total > 0.0)) return std::clamp(s / length_, 0.0, 1.0);
-  double t = 0.0;
-  const int64_t i = interval(s, &t);
+  if (!(total > 0.0)) return std::clamp(s / length(), 0.0, 1.0);
+  double t = 0.0, h = 0.0;
+  const int64_t i = interval(s, &t, &h);
   return ((1.0 - t) * nodes_[i].power + t * nodes_[i + 1].power) / total;
 }
 
 double StrandTable::powerPdf(double s) const {
-  if (s < 0.0 || s > length_) return 0.0;
+  if (s < 0.0 || s > length()) return 0.0;
   const double total = totalPower();
-  if (!(total > 0.0)) return 1.0 / length_;
-  double t = 0.0;
-  const int64_t i = interval(s, &t);
-  const double h = length_ / static_cast<double>(intervals());
+  if (!(total > 0.0)) return 1.0 / length();
+  double t = 0.0, h = 0.0;
+  const int64_t i = interval(s, &t, &h);
   return (nodes_[i + 1].power - nodes_[i].power) / (h * total);
 }
 
 ArcLengthSample StrandTable::samplePower(double u) const {
   const double total = totalPower();
-  const int64_t n = intervals();
-  const double h = length_ / static_cast<double>(n);
-  if (!(total > 0.0)) return {u * length_, 1.0 / length_};
+  if (!(total > 0.0)) return {u * length(), 1.0 / length()};
   // First node with Q_i > u Q(L); the sample lies in the interval before it.
   const double target = u * total;
   const auto it = std::upper_bound(nodes_.begin(), nodes_.end(), target,
                                    [](double q, const StrandNode& node) { return q < node.power; });
-  const int64_t i = std::clamp<int64_t>((it - nodes_.begin()) - 1, 0, n - 1);
+  const int64_t i = std::clamp<int64_t>((it - nodes_.begin()) - 1, 0, intervals() - 1);
+  const double s0 = grid_.position(i), h = grid_.position(i + 1) - s0;
   const double dq = nodes_[i + 1].power - nodes_[i].power;
   const double t = dq > 0.0 ? std::clamp((target - nodes_[i].power) / dq, 0.0, 1.0) : 0.5;
-  return {std::min(length_, h * (static_cast<double>(i) + t)), dq / (h * total)};
+  return {std::min(length(), s0 + h * t), dq / (h * total)};
 }
 
-double StrandTable::widthSqBound(double s1) const {
-  const int64_t n = intervals();
-  const double x = std::clamp(s1 / length_, 0.0, 1.0) * static_cast<double>(n);
-  const int64_t i = std::min<int64_t>(n, static_cast<int64_t>(std::ceil(x)));
-  return nodes_[i].widthSq;
+double StrandTable::widthSqBound(double s) const {
+  const int64_t i = grid_.interval(s);
+  return s <= grid_.position(i) ? nodes_[i].widthSq : nodes_[i + 1].widthSq;
 }
 
 }  // namespace glow

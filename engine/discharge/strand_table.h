@@ -1,8 +1,9 @@
 #pragma once
-// A solved strand in cached mode (MODEL.md section 3): the state at the nodes s_n = n L / N and
+// A solved strand in cached mode (MODEL.md section 3): the state at the nodes of a NodeGrid and
 // dense output between them, plus the emitted-power CDF that light sampling inverts.
 #include <vector>
 
+#include "discharge/node_grid.h"
 #include "discharge/strand_state.h"
 
 namespace glow {
@@ -26,11 +27,13 @@ struct ArcLengthSample {
 class StrandTable {
  public:
   StrandTable() = default;
-  StrandTable(double length, double gammaSat, std::vector<StrandNode> nodes);
+  // nodes[n] holds the state at grid.position(n), n = 0..grid.intervals().
+  StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes);
 
-  double length() const { return length_; }
-  int64_t intervals() const { return static_cast<int64_t>(nodes_.size()) - 1; }
-  double nodePosition(int64_t n) const { return length_ * static_cast<double>(n) / intervals(); }
+  double length() const { return grid_.length(); }
+  int64_t intervals() const { return grid_.intervals(); }
+  double nodePosition(int64_t n) const { return grid_.position(n); }
+  const NodeGrid& grid() const { return grid_; }
   const std::vector<StrandNode>& nodes() const { return nodes_; }
 
   // Dense output. Gamma: cubic Hermite of ln Gamma with slopes k_sat (exact for constant k, and
@@ -39,7 +42,8 @@ class StrandTable {
   StrandState at(double s) const;
 
   // The light sampling distribution: Q(s) / Q(L) interpolated linearly between the nodes, so
-  // the density is piecewise constant, (Q_{n+1} - Q_n) / (h Q(L)), and inverting is exact.
+  // the density is piecewise constant, (Q_{n+1} - Q_n) / ((s_{n+1} - s_n) Q(L)), and inverting
+  // it is exact.
   double totalPower() const { return nodes_.empty() ? 0.0 : nodes_.back().power; }
   double powerCdf(double s) const;
   double powerPdf(double s) const;
@@ -50,10 +54,10 @@ class StrandTable {
   double widthSqBound(double s) const;
 
  private:
-  // Interval n holding s and the local coordinate t in [0, 1].
-  int64_t interval(double s, double* t) const;
+  // Interval n holding s, its width h and the local coordinate t in [0, 1].
+  int64_t interval(double s, double* t, double* h) const;
 
-  double length_ = 0.0;
+  NodeGrid grid_;
   double gammaSat_ = 0.0;
   std::vector<StrandNode> nodes_;
 };

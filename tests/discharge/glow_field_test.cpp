@@ -335,6 +335,12 @@ TEST(GlowField, ResolveIsDeterministicAndKeepsGeometry) {
     EXPECT_EQ(field.strand(i).curve.length(), before.strand(i).curve.length());
   }
   EXPECT_EQ(field.totalPower(), before.totalPower());
+  // The refitted tree answers like the one built from scratch.
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 x = randomPoint(rng, field.bounds());
+    EXPECT_EQ(field.emission(x), before.emission(x));
+    EXPECT_EQ(field.activeRegionDistance(x), before.activeRegionDistance(x));
+  }
 }
 
 TEST(GlowField, DegenerateStrandsAreSkipped) {
