@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "discharge/phi_functions.h"
+
 namespace glow {
 
 namespace {
@@ -22,19 +24,8 @@ const std::array<IntegratorTraits, 5> kTraits{{
 // (h d ln alpha/ds)^4 / 4320, and the default policy keeps that product below 0.5.
 constexpr std::array<double, 2> kGaussNodes{0.5 - 0.28867513459481287, 0.5 + 0.28867513459481287};
 
-// phi1(z) = integral_0^1 e^{z t} dt = (e^z - 1) / z, the weight of a constant source.
-double phi1(double z) { return std::abs(z) < 1e-12 ? 1.0 + 0.5 * z : exponentialMinusOne(z) / z; }
 
 }  // namespace
-
-double exponentialMinusOne(double x) {
-  // |x| >= 0.3: e^x - 1 loses at most log2(e^0.3 / (e^0.3 - 1)) < 2 bits. Below, the Taylor
-  // series to x^14 / 14! (the next term is below 1e-20 |x|), in Horner form.
-  if (!(std::abs(x) < 0.3)) return std::exp(x) - 1.0;
-  double sum = 1.0;
-  for (int n = 14; n >= 2; --n) sum = 1.0 + sum * x / n;
-  return x * sum;
-}
 
 const IntegratorTraits& traitsOf(Integrator integrator) {
   return kTraits[static_cast<size_t>(integrator)];

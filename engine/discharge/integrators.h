@@ -31,10 +31,6 @@ struct IntegratorTraits {
 
 const IntegratorTraits& traitsOf(Integrator integrator);
 
-// e^x - 1 to a few ulp, several times faster than glibc's expm1 (the exponential integrator's
-// hot path).
-double exponentialMinusOne(double x);
-
 // y(s + h) by one step of a fixed-step method. For DormandPrince45 this is the fifth-order
 // solution of a single step (the adaptive loop is the solver's).
 StrandState integratorStep(Integrator integrator, const StrandOde& ode, double s,

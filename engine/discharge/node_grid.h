@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "discharge/phi_functions.h"
+
 namespace glow {
 
 class NodeGrid {
@@ -24,7 +26,7 @@ class NodeGrid {
   double position(int64_t n) const {
     if (n >= intervals_) return length_;
     const double u = uEnd_ * static_cast<double>(n) / static_cast<double>(intervals_);
-    return uniform_ ? u : std::min(length_, falloff_ * std::expm1(u));
+    return uniform_ ? u : std::min(length_, falloff_ * exponentialMinusOne(u));
   }
 
   // The interval n with s in [s_n, s_{n+1}] (clamped to the strand).

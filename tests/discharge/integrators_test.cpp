@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "discharge/integrators.h"
+#include "discharge/phi_functions.h"
 
 namespace glow {
 namespace {
