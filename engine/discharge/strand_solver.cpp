@@ -34,7 +34,7 @@ struct StrandSolver::March {
   StrandOde ode;
   const IntegratorTraits& traits;
   double extinction;
-  double adaptiveStep;
+  double adaptiveStep = 0.0;
   int64_t budget = kMaxSubsteps;
   double peakGamma = 0.0;
   LocalRates here;  // rates at the current position
@@ -46,8 +46,12 @@ struct StrandSolver::March {
         ode(coefficients),
         traits(traitsOf(s.integrator)),
         extinction(kExtinction * coefficients.rootCurrent),
-        adaptiveStep(coefficients.length / static_cast<double>(s.steps)),
-        here(LocalRates::at(coefficients, 0.0)) {}
+        here(LocalRates::at(coefficients, 0.0)) {
+    // First trial step of the adaptive integrator: where the solution changes by about
+    // tolerance^(1/5) (its local error then sits near the tolerance), at most the strand.
+    const double rate = std::abs(here.k) + here.variation;
+    adaptiveStep = std::min(coefficients.length, std::pow(s.tolerance, 0.2) / std::max(rate, 1e-300));
+  }
 
   // rho: how fast the solution changes per unit length at `r`. A sub-step of the default
   // policy keeps h rho <= substepBound at both of its ends: ln v (hence w^2's integrand and
