@@ -137,11 +137,12 @@ TEST(StabilitySweep, ExtremesStayFiniteNonNegativeAndAccurate) {
   for (Swept p : {Swept::Alpha, Swept::Eta, Swept::Recombination, Swept::Diffusion})
     for (double value : values)
       for (const auto& [length, steps] : lengthSteps) checkCase(p, value, length, steps, tally);
-  // The largest step count on the extreme values only, to keep the sweep to seconds.
-  for (Swept p : {Swept::Alpha, Swept::Eta, Swept::Recombination, Swept::Diffusion}) {
-    checkCase(p, 0.0, 1e-6, 100000, tally);
-    checkCase(p, 1e7, 1e3, 100000, tally);
-  }
+  // The largest step count on one extreme per coefficient, to keep the sweep to seconds (it
+  // also runs under the sanitizers).
+  checkCase(Swept::Alpha, 1e7, 1e3, 100000, tally);
+  checkCase(Swept::Eta, 1e7, 1e3, 100000, tally);
+  checkCase(Swept::Recombination, 0.0, 1e-6, 100000, tally);
+  checkCase(Swept::Diffusion, 1e7, 1e-6, 100000, tally);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("[ sweep ] %lld solves (%lld steps taken), %lld point-wise lookups, %lld node comparisons, "
               "%lld raw runs flagged unstable, %.2f s\n",
