@@ -1,0 +1,121 @@
+// glow solve PRESET: solves every strand's discharge (MODEL.md sections 2-3) and writes the state
+// at every table node, with each strand's diagnostics, as CSV. Thin: parse, build the glow
+// field the renderer would see, write.
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+
+#include "commands.h"
+#include "discharge/glow_field.h"
+#include "io/atomic_file.h"
+#include "io/preset.h"
+#include "pipeline/scene_glow.h"
+#include "strands/strand_set.h"
+
+namespace glow::cli {
+
+void addSolveCommand(CLI::App& app);
+
+namespace {
+
+struct SolveOptions {
+  std::string preset, out;
+  std::optional<std::string> integrator, mode, policy;
+  std::optional<int64_t> steps;
+  std::optional<double> tolerance;
+};
+
+// The command line's choices replace the preset's on every strand (scene, mesh and strand
+// overrides alike), so one run compares one solver configuration.
+void applyOverrides(const SolveOptions& o, SolverSettings& s) {
+  if (o.integrator) s.integrator = *parseIntegrator(*o.integrator);
+  if (o.mode) s.mode = *parseEvaluationMode(*o.mode);
+  if (o.policy) s.policy = *parseStabilityPolicy(*o.policy);
+  if (o.steps) s.steps = *o.steps;
+  if (o.tolerance) s.tolerance = *o.tolerance;
+}
+
+constexpr const char* kHeader =
+    "strand,mesh,node,s,gamma,w,alpha,power,cumulative_power,active_radius,"
+    "integrator,mode,policy,steps,substeps,rejected_steps,clamped_steps,max_step_rate,max_taken_rate,"
+    "clamped,saturated,unstable,step_limit";
+
+// One row per strand and node. The state comes through GlowField::profile, so point-wise mode
+// really integrates from the root for every row, as the renderer's lookups would.
+void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& set) {
+  out << std::setprecision(std::numeric_limits<double>::max_digits10) << kHeader << "\n";
+  for (size_t i = 0; i < field.strandCount(); ++i) {
+    const GlowStrand& g = field.strand(i);
+    if (g.degenerate()) continue;
+    const SolverSettings& solver = g.solver.settings();
+    const StrandDiagnostics& d = g.diagnostics;
+    for (int64_t n = 0; n <= g.table.intervals(); ++n) {
+      const double s = g.table.nodePosition(n);
+      const StrandSample p = field.profile(i, s);
+      out << i << "," << set.strands[i].mesh << "," << n << "," << s << "," << p.gamma << "," << std::sqrt(p.widthSq)
+          << "," << p.alpha << "," << p.powerDensity << "," << p.power << "," << p.activeRadius << ","
+          << toString(solver.integrator) << "," << toString(solver.mode) << "," << toString(solver.policy) << ","
+          << d.steps << "," << d.substeps << "," << d.rejectedSteps << "," << d.clampedSteps << "," << d.maxStepRate
+          << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << ","
+          << d.stepLimit << "\n";
+    }
+  }
+}
+
+void run(const SolveOptions& o) {
+  const LoadedScene loaded = loadScene(o.preset);
+  const StrandSet set = generateSceneStrands(loaded.scene, loaded.geometry);
+  std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
+  for (GlowStrandInput& input : inputs) applyOverrides(o, input.settings.solver);
+  const GlowField field(inputs);
+
+  writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
+
+  StrandDiagnostics all;
+  int64_t flagged = 0, skipped = 0;
+  for (size_t i = 0; i < field.strandCount(); ++i) {
+    const StrandDiagnostics& d = field.strand(i).diagnostics;
+    all.merge(d);
+    flagged += d.clamped || d.unstable || d.stepLimit;
+    skipped += field.strand(i).degenerate();
+  }
+  for (const auto& msg : set.messages) std::cerr << "glow solve: note: " << msg << "\n";
+  if (skipped > 0) std::cerr << "glow solve: note: " << skipped << " zero-length strands skipped\n";
+  std::cout << "solved " << field.strandCount() - skipped << " strands, " << all.substeps << " steps taken; total power "
+            << field.totalPower() << "; max h|k| " << all.maxStepRate << "; flags: " << describeFlags(all) << " ("
+            << flagged << " strands clamped, unstable or out of budget)\n"
+            << "wrote " << o.out << "\n";
+}
+
+}  // namespace
+
+void addSolveCommand(CLI::App& app) {
+  auto o = std::make_shared<SolveOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve",
+      "Solve the discharge along every strand of a preset (MODEL.md sections 2-3) and write, per strand and "
+      "table node: s, Gamma, w, alpha, emitted power per unit length and cumulative, the active-region radius, "
+      "and the strand's solver diagnostics (steps taken, max h|k|, clamped / saturated / unstable / step-limit "
+      "flags) as CSV. Options replace the preset's solver settings on every strand.");
+  cmd->add_option("preset", o->preset, "Preset (.json)")->required();
+  cmd->add_option("--integrator", o->integrator,
+                  "euler (order 1), midpoint (2), rk4 (4), rk45 (adaptive Dormand-Prince 5(4)), exponential "
+                  "(exact for constant k, unconditionally stable)")
+      ->check(CLI::IsMember({"euler", "midpoint", "rk4", "rk45", "exponential"}));
+  cmd->add_option("--steps", o->steps, "Table intervals per strand")->check(CLI::Range(int64_t(1), int64_t(1'000'000)));
+  cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(CLI::Range(1e-12, 1e-1));
+  cmd->add_option("--mode", o->mode,
+                  "cached: solve once into a table and interpolate; pointwise: integrate from the root at every "
+                  "lookup (the paper's; every CSV row is such a lookup)")
+      ->check(CLI::IsMember({"cached", "pointwise"}));
+  cmd->add_option("--policy", o->policy,
+                  "default: sub-step explicit integrators back inside their stability and accuracy bounds; raw: "
+                  "exactly the asked steps, results clamped to finite non-negative values and flagged")
+      ->check(CLI::IsMember({"default", "raw"}));
+  cmd->add_option("--out", o->out, "Output CSV (written atomically)")->required();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace glow::cli

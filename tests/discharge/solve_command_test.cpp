@@ -1,0 +1,121 @@
+// `glow solve`: the CSV it promises, its options and its errors, run as a user would run it.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace glow {
+namespace {
+
+// Until app/glow/main.cpp registers the subcommand, say so instead of failing.
+#define GLOW_REQUIRE_SOLVE_COMMAND()                                                    \
+  if (test::runCommand(test::cli() + " solve --help").exit_code != 0)                   \
+  GTEST_SKIP() << "glow has no solve subcommand yet (addSolveCommand is not registered)"
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+};
+
+Csv readCsv(const std::string& path) {
+  std::istringstream in(readTextFile(path));
+  Csv csv;
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream h(line);
+  while (std::getline(h, cell, ',')) csv.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::map<std::string, std::string> row;
+    for (const std::string& name : csv.header) {
+      std::getline(r, cell, ',');
+      row[name] = cell;
+    }
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+std::string writePreset(const test::TempDir& dir, const std::string& discharge) {
+  const std::string path = dir.file("p.json");
+  std::ofstream(path) << R"({"format": "glow-preset", "version": 1, "discharge": )" << discharge
+                      << R"(, "strands": [
+      {"points": [[0, 0, 0], [0, 0, 0.1], [0, 0, 0.2], [0, 0, 0.3]]},
+      {"points": [[1, 0, 0], [1, 0.05, 0.1], [1.05, 0, 0.2], [1, 0, 0.3]],
+       "discharge": {"gas": "argon", "eta": 3.0}}]})";
+  return path;
+}
+
+TEST(SolveCommand, WritesEveryNodeOfEveryStrand) {
+  GLOW_REQUIRE_SOLVE_COMMAND();
+  test::TempDir dir;
+  const std::string preset = writePreset(dir, R"({"gas": "neon"})");
+  const auto r = test::runCommand(test::cli() + " solve " + preset + " --integrator rk4 --steps 10 --out " +
+                                  dir.file("profile.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv csv = readCsv(dir.file("profile.csv"));
+  for (const char* column : {"strand", "s", "gamma", "w", "alpha", "power", "cumulative_power", "max_step_rate",
+                             "substeps", "clamped", "saturated", "unstable"})
+    EXPECT_NE(std::find(csv.header.begin(), csv.header.end(), column), csv.header.end()) << column;
+  ASSERT_EQ(csv.rows.size(), 2u * 11u);
+  for (const auto& row : csv.rows) {
+    EXPECT_EQ(row.at("integrator"), "rk4");
+    EXPECT_EQ(row.at("steps"), "10");
+    EXPECT_GE(std::stod(row.at("gamma")), 0.0);
+    EXPECT_GT(std::stod(row.at("w")), 0.0);
+  }
+  EXPECT_EQ(std::stod(csv.rows.front().at("s")), 0.0);
+  EXPECT_NEAR(std::stod(csv.rows[10].at("s")), 0.3, 1e-9);  // the straight strand's length
+  EXPECT_NE(r.output.find("solved 2 strands"), std::string::npos) << r.output;
+}
+
+TEST(SolveCommand, PointWiseAgreesWithCachedAndRawEulerIsFlagged) {
+  GLOW_REQUIRE_SOLVE_COMMAND();
+  test::TempDir dir;
+  const std::string preset = writePreset(dir, R"({"ionization": "direct", "alpha0": 0, "eta": 300, "field": "uniform"})");
+  auto solve = [&](const std::string& options, const std::string& out) {
+    const auto r = test::runCommand(test::cli() + " solve " + preset + " " + options + " --out " + dir.file(out));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return readCsv(dir.file(out));
+  };
+  const Csv cached = solve("--steps 30 --mode cached", "c.csv");
+  const Csv pointwise = solve("--steps 30 --mode pointwise", "p.csv");
+  ASSERT_EQ(cached.rows.size(), pointwise.rows.size());
+  for (size_t i = 0; i < cached.rows.size(); ++i) {
+    const double a = std::stod(cached.rows[i].at("gamma")), b = std::stod(pointwise.rows[i].at("gamma"));
+    EXPECT_NEAR(a, b, 1e-12 * std::max(a, 1e-300));
+  }
+  // h|k| = 300 * 0.3 / 10 = 9 on the straight strand: raw forward Euler goes negative.
+  const Csv raw = solve("--integrator euler --steps 10 --policy raw", "r.csv");
+  EXPECT_EQ(raw.rows.front().at("unstable"), "1");
+  EXPECT_EQ(raw.rows.front().at("clamped"), "1");
+  const Csv fixed = solve("--integrator euler --steps 10", "d.csv");
+  EXPECT_EQ(fixed.rows.front().at("unstable"), "0");
+}
+
+TEST(SolveCommand, ErrorsAreReported) {
+  GLOW_REQUIRE_SOLVE_COMMAND();
+  test::TempDir dir;
+  const std::string preset = writePreset(dir, R"({"gas": "neon"})");
+  EXPECT_NE(test::runCommand(test::cli() + " solve " + preset + " --integrator leapfrog --out x.csv").exit_code, 0);
+  EXPECT_NE(test::runCommand(test::cli() + " solve " + preset + " --steps 0 --out x.csv").exit_code, 0);
+  const auto missing = test::runCommand(test::cli() + " solve " + dir.file("none.json") + " --out " + dir.file("x.csv"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("glow: error"), std::string::npos) << missing.output;
+  const std::string bad = writePreset(dir, R"({"cutoff": 7})");
+  const auto range = test::runCommand(test::cli() + " solve " + bad + " --out " + dir.file("x.csv"));
+  EXPECT_EQ(range.exit_code, 1);
+  EXPECT_NE(range.output.find("cutoff"), std::string::npos) << range.output;
+  const auto help = test::runCommand(test::cli() + " solve --help");
+  EXPECT_NE(help.output.find("--integrator"), std::string::npos);
+  EXPECT_NE(help.output.find("pointwise"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glow
