@@ -1,6 +1,9 @@
 // Speed and accuracy of the strand solver (MODEL.md section 3), reported in docs/solver.md.
 //  - BM_SolveStrand: one strand, every integrator and policy at 16..4096 steps, with the
 //    relative error of Gamma(L) against the closed form as the counter "error".
+//  - BM_SolveNeonStrand: the same for the default neon strand (Townsend alpha with kappa = 1, so
+//    no closed form): error of Gamma(L) and of the emitted power Q(L) against the exponential
+//    integrator at 2^16 steps.
 //  - BM_ResolveScene: re-solving every strand of a 10,000-strand scene in cached mode with the
 //    default settings, as a physics slider tick does (TBB over strands).
 #include <benchmark/benchmark.h>
@@ -11,6 +14,7 @@
 
 #include "../tests/discharge/closed_form.h"
 #include "core/rng.h"
+#include "discharge/coefficients.h"
 #include "discharge/glow_field.h"
 #include "discharge/strand_solver.h"
 
@@ -45,6 +49,36 @@ void solveArguments(benchmark::internal::Benchmark* b) {
       for (int64_t steps = 16; steps <= 4096; steps *= 4) b->Args({integrator, steps, policy});
 }
 BENCHMARK(BM_SolveStrand)->Apply(solveArguments)->Unit(benchmark::kMicrosecond);
+
+// A 20 cm strand with the default settings: neon at 10 Torr, 1 kV/cm at the root, l = 2 cm.
+StrandCoefficients neonStrand() {
+  const DischargeSettings defaults;
+  return resolveCoefficients(defaults, GasLibrary::builtin().find(defaults.gas), 0.2);
+}
+
+void BM_SolveNeonStrand(benchmark::State& state) {
+  const StrandCoefficients c = neonStrand();
+  SolverSettings reference;
+  reference.steps = 1 << 16;
+  reference.policy = StabilityPolicy::Raw;
+  static const StrandNode exact = StrandSolver(c, reference).solve().table.nodes().back();
+  SolverSettings settings;
+  settings.integrator = kIntegrators[state.range(0)];
+  settings.steps = state.range(1);
+  settings.policy = state.range(2) == 0 ? StabilityPolicy::Raw : StabilityPolicy::Default;
+  const StrandSolver solver(c, settings);
+  StrandSolution solution;
+  for (auto _ : state) {
+    solution = solver.solve();
+    benchmark::DoNotOptimize(solution.table.nodes().data());
+  }
+  const StrandNode& end = solution.table.nodes().back();
+  state.counters["error"] = std::abs(end.gamma - exact.gamma) / exact.gamma;
+  state.counters["power_error"] = std::abs(end.power - exact.power) / exact.power;
+  state.counters["substeps"] = static_cast<double>(solution.diagnostics.substeps);
+  state.SetLabel(std::string(toString(settings.integrator)) + "/" + std::string(toString(settings.policy)));
+}
+BENCHMARK(BM_SolveNeonStrand)->Apply(solveArguments)->Unit(benchmark::kMicrosecond);
 
 // 10,000 strands of 2..20 cm on a 1 m scene, neon with the default settings (Townsend
 // coefficients, tip field, exponential integrator, 32 steps, cached, default policy).
