@@ -1,0 +1,148 @@
+// Environments (render/environment.h): the lat-long map round trip, importance sampling of an
+// image against its pdf by chi-square, the pdf against the radiance it is built from, and an
+// HDR image read through OpenImageIO.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include "chi2.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "render/environment.h"
+
+namespace glow {
+namespace {
+
+using testing::chiSquareTest;
+
+TEST(LatLong, MapsDirectionsAndBack) {
+  Pcg32 rng(1);
+  for (int i = 0; i < 1000; ++i) {
+    const Vec2 uv(rng.nextDouble(), 0.01 + 0.98 * rng.nextDouble());
+    const Vec2 back = directionToLatLong(latLongToDirection(uv));
+    EXPECT_NEAR(back.x, uv.x, 1e-9);
+    EXPECT_NEAR(back.y, uv.y, 1e-9);
+  }
+  // The documented convention: image centre is -z, top row +y, u = 0.75 is +x.
+  const Vec3 centre = latLongToDirection(Vec2(0.5, 0.5));
+  EXPECT_NEAR(centre.z, -1.0, 1e-12);
+  EXPECT_NEAR(latLongToDirection(Vec2(0.3, 0.0)).y, 1.0, 1e-12);
+  EXPECT_NEAR(latLongToDirection(Vec2(0.75, 0.5)).x, 1.0, 1e-12);
+}
+
+// A small, very uneven sky: a bright sun-like texel, a gradient, and a black band.
+ImageEnvironment testSky(double rotationDeg) {
+  const int w = 16, h = 8;
+  std::vector<Rgb> px(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) px[y * w + x] = y == 5 ? Rgb(0.0) : Rgb(0.1 + x * 0.05, 0.2, 0.3 + y * 0.1);
+  px[2 * w + 11] = Rgb(200.0, 180.0, 150.0);
+  return makeImageEnvironment(w, h, std::move(px), rotationDeg);
+}
+
+// Rotation about +y, as EnvironmentSettings::rotation_deg is documented to turn the image.
+Vec3 rotateAboutY(const Vec3& d, double deg) {
+  const double c = std::cos(glm::radians(deg)), s = std::sin(glm::radians(deg));
+  return Vec3(c * d.x + s * d.z, d.y, -s * d.x + c * d.z);
+}
+
+TEST(EnvironmentSampling, ImageDensityMatchesPdfByChiSquare) {
+  // Bins are a 2 x 2 split of every texel in the image's own (u, v), so the expected mass of a
+  // bin, the integral of pdf(omega) d omega = pdf(omega(u, v)) 2 pi^2 sin(pi v) du dv, is an
+  // integral of a function that is smooth inside the bin.
+  const int nu = 32, nv = 16;
+  for (double rotation : {0.0, 73.0}) {
+    const Environment env = testSky(rotation);
+    const int n = 400000;
+    std::vector<double> observed(nu * nv, 0.0), expected(nu * nv, 0.0);
+    Pcg32 rng(2);
+    int pdfMismatches = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto s = sampleEnvironment(env, Vec2(rng.nextDouble(), rng.nextDouble()));
+      ASSERT_TRUE(s.has_value());
+      // The pdf of the sampled direction is the pdf the sampler reports, except where round-off
+      // puts a sample on a texel edge and the lookup lands in the neighbour.
+      if (std::abs(s->pdf - pdfEnvironment(env, s->wi)) > 1e-6 * s->pdf) ++pdfMismatches;
+      const Vec2 uv = directionToLatLong(rotateAboutY(s->wi, -rotation));
+      const int bu = std::min(static_cast<int>(uv.x * nu), nu - 1), bv = std::min(static_cast<int>(uv.y * nv), nv - 1);
+      observed[bv * nu + bu] += 1.0;
+    }
+    EXPECT_LT(pdfMismatches, n / 10000);
+    const int sub = 8;  // midpoint-rule nodes per bin side (the integrand is constant per bin)
+    double total = 0.0;
+    for (int bv = 0; bv < nv; ++bv)
+      for (int bu = 0; bu < nu; ++bu) {
+        double sum = 0.0;
+        for (int i = 0; i < sub; ++i)
+          for (int j = 0; j < sub; ++j) {
+            const Vec2 uv((bu + (i + 0.5) / sub) / nu, (bv + (j + 0.5) / sub) / nv);
+            const Vec3 w = rotateAboutY(latLongToDirection(uv), rotation);
+            sum += pdfEnvironment(env, w) * 2.0 * kPi * kPi * std::sin(kPi * uv.y);
+          }
+        expected[bv * nu + bu] = sum / (sub * sub) / (nu * nv) * n;
+        total += expected[bv * nu + bu];
+      }
+    EXPECT_NEAR(total, n, 1e-3 * n);
+    const auto r = chiSquareTest(observed, expected);
+    EXPECT_GT(r.pValue, 0.005) << "rotation " << rotation << ": " << r.describe();
+  }
+}
+
+TEST(EnvironmentSampling, PdfFollowsRadiance) {
+  // Texel (i, j) is drawn with probability proportional to mean(L) sin(theta_j) (theta_j its
+  // centre), then uniformly in (u, v): so pdf(omega) = mean(L) sin(theta_j) / (Z sin theta) and
+  // mean(L) / pdf = Z sin(theta) / sin(theta_j) for one constant Z.
+  const Environment env = testSky(0.0);
+  const int h = 8;
+  Pcg32 rng(3);
+  double Z = -1.0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto s = sampleEnvironment(env, Vec2(rng.nextDouble(), rng.nextDouble()));
+    const Vec2 uv = directionToLatLong(s->wi);
+    const double thetaCentre = kPi * (std::floor(uv.y * h) + 0.5) / h;
+    const double z = (s->radiance.x + s->radiance.y + s->radiance.z) / 3.0 / s->pdf * std::sin(thetaCentre) /
+                     std::sin(kPi * uv.y);
+    if (Z < 0) Z = z;
+    EXPECT_NEAR(z, Z, 1e-6 * Z);
+  }
+}
+
+TEST(EnvironmentSampling, ConstantEnvironmentIsUniformAndBlackIsSkipped) {
+  const Environment white = ConstantEnvironment{Rgb(2.0)};
+  const auto s = sampleEnvironment(white, Vec2(0.3, 0.7));
+  ASSERT_TRUE(s.has_value());
+  EXPECT_DOUBLE_EQ(s->pdf, 1.0 / (4.0 * kPi));
+  EXPECT_EQ(s->radiance, Rgb(2.0));
+  EXPECT_FALSE(isBlack(white));
+  const Environment black = ConstantEnvironment{Rgb(0.0)};
+  EXPECT_TRUE(isBlack(black));
+  EXPECT_FALSE(sampleEnvironment(black, Vec2(0.5)).has_value());
+}
+
+TEST(EnvironmentImage, ReadsAnHdrFileThroughOpenImageIO) {
+  const std::string path = (std::filesystem::temp_directory_path() / "glow_env_test.exr").string();
+  const int w = 8, h = 4;
+  std::vector<float> data(w * h * 3, 0.25f);
+  data[(1 * w + 6) * 3 + 0] = 40.0f;  // one red hot texel
+  {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, data.data()));
+    out->close();
+  }
+  EnvironmentSettings settings;
+  settings.image = path;
+  settings.intensity = 2.0;
+  const Environment env = makeEnvironment(settings, path);
+  const Vec3 hot = latLongToDirection(Vec2((6 + 0.5) / w, (1 + 0.5) / h));
+  EXPECT_NEAR(evalEnvironment(env, hot).x, 80.0, 1e-5);
+  EXPECT_NEAR(evalEnvironment(env, -hot).y, 0.5, 1e-6);
+  std::filesystem::remove(path);
+  EXPECT_THROW(makeEnvironment(settings, "/nonexistent/sky.hdr"), GlowError);
+}
+
+}  // namespace
+}  // namespace glow

@@ -1,0 +1,182 @@
+// The renderer as a whole (render/renderer.h, render/path_tracer.h): the white furnace, bit-for-bit
+// determinism across thread counts and pass sizes, cancellation, and the Monte Carlo convergence
+// rate against a high-sample reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "test_scenes.h"
+
+namespace glow {
+namespace {
+
+using testing::furnaceScene;
+using testing::materialsScene;
+using testing::render;
+
+TEST(WhiteFurnace, ConvexDiffuseObjectInAConstantEnvironmentReflectsItsAlbedo) {
+  // Every path leaving a convex object escapes, so each pixel on the sphere sees L = albedo *
+  // L_env exactly, and the background sees L_env: any bias in BSDF sampling, light sampling or
+  // their MIS weights shows as a departure from that.
+  for (const Rgb albedo : {Rgb(1.0), Rgb(0.5, 0.25, 0.8)}) {
+    for (LightStrategy strategy : {LightStrategy::Mis, LightStrategy::LightOnly, LightStrategy::BsdfOnly}) {
+      const Scene scene = furnaceScene(albedo, Rgb(1.0));
+      RendererOptions options = rendererOptions(scene.render);
+      options.integrator.lightStrategy = strategy;
+      const Film film = render(scene, 64, options);
+      // Per pixel: within five standard errors (edge pixels mix sphere and background, so
+      // between albedo and 1); over the sphere's central disk: the albedo to 0.5%.
+      Rgb centreSum(0.0);
+      int centreCount = 0;
+      for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+          const Rgb L = film.mean(x, y);
+          const double tol = 5.0 * std::sqrt(film.varianceOfMean(x, y)) + 1e-3;
+          for (int c = 0; c < 3; ++c) {
+            EXPECT_GE(L[c], albedo[c] - tol) << x << "," << y;
+            EXPECT_LE(L[c], 1.0 + tol) << x << "," << y;
+          }
+          if (sqr(x + 0.5 - film.width() / 2.0) + sqr(y + 0.5 - film.height() / 2.0) < sqr(film.width() / 5.0)) {
+            centreSum += L;
+            ++centreCount;
+          }
+        }
+      ASSERT_GT(centreCount, 0);
+      const Rgb centre = centreSum / static_cast<double>(centreCount);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(centre[c], albedo[c], 5e-3 * albedo[c]) << "strategy " << static_cast<int>(strategy);
+    }
+  }
+}
+
+bool identical(const Film& a, const Film& b) {
+  const FilmBuffers x = a.resolve(), y = b.resolve();
+  return x.beauty == y.beauty && x.albedo == y.albedo && x.normal == y.normal && x.variance == y.variance &&
+         x.sampleCount == y.sampleCount &&
+         std::equal(x.depth.begin(), x.depth.end(), y.depth.begin(), [](float p, float q) {
+           return p == q || (std::isinf(p) && std::isinf(q));
+         });
+}
+
+TEST(Determinism, SameImageBitForBitOnOneAndTwoThreads) {
+  const Scene scene = materialsScene();
+  RendererOptions options = rendererOptions(scene.render);
+  options.tileSize = 8;
+  const Film one = render(scene, 8, options, 8, 1);
+  const Film two = render(scene, 8, options, 8, 2);
+  EXPECT_TRUE(identical(one, two));
+}
+
+TEST(Determinism, PassSizeDoesNotChangeTheImage) {
+  // Progressive passes continue each pixel's sample sequence: 8 passes of 1 spp == 1 pass of 8.
+  const Scene scene = materialsScene(16, 12);
+  const RendererOptions options = rendererOptions(scene.render);
+  EXPECT_TRUE(identical(render(scene, 8, options, 1), render(scene, 8, options, 8)));
+}
+
+TEST(Determinism, SeedChangesTheNoiseNotTheImage) {
+  const Scene scene = materialsScene(16, 12);
+  RendererOptions a = rendererOptions(scene.render), b = a;
+  b.seed = a.seed + 1;
+  const Film fa = render(scene, 4, a), fb = render(scene, 4, b);
+  EXPECT_FALSE(identical(fa, fb));
+}
+
+TEST(Cancellation, AChangedGenerationStopsThePassBetweenTiles) {
+  const Scene scene = materialsScene(64, 64);
+  RendererOptions options = rendererOptions(scene.render);
+  options.tileSize = 8;
+  const Renderer renderer(testing::build(scene), options);
+  Film film(64, 64);
+  std::atomic<uint64_t> generation{5};
+  // Already stale: no tile runs.
+  const PassResult stale = renderer.renderPass(film, 4, CancelToken{&generation, 4});
+  EXPECT_FALSE(stale.completed);
+  EXPECT_EQ(stale.samples, 0u);
+  EXPECT_EQ(film.totalSamples(), 0u);
+  // Current: the whole pass runs.
+  const PassResult current = renderer.renderPass(film, 1, CancelToken{&generation, 5});
+  EXPECT_TRUE(current.completed);
+  EXPECT_EQ(film.totalSamples(), 64u * 64u);
+}
+
+// RMSE of a film's beauty against a reference image.
+double rmse(const Film& film, const FilmBuffers& reference) {
+  const FilmBuffers f = film.resolve();
+  double sum = 0.0;
+  for (size_t i = 0; i < f.beauty.size(); ++i) sum += sqr(f.beauty[i] - reference.beauty[i]);
+  return std::sqrt(sum / f.beauty.size());
+}
+
+// Least-squares slope of log(rmse) against log(N).
+double logLogSlope(const std::vector<double>& n, const std::vector<double>& e) {
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < n.size(); ++i) {
+    mx += std::log(n[i]);
+    my += std::log(e[i]);
+  }
+  mx /= n.size();
+  my /= n.size();
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < n.size(); ++i) {
+    sxy += (std::log(n[i]) - mx) * (std::log(e[i]) - my);
+    sxx += sqr(std::log(n[i]) - mx);
+  }
+  return sxy / sxx;
+}
+
+TEST(Convergence, RmseFallsAsTheInverseSquareRootOfTheSampleCount) {
+  // Multi-bounce light transport is high-dimensional, where Monte Carlo error falls as N^-1/2
+  // whatever the point set; the reference uses another seed so its own noise is independent.
+  const Scene scene = materialsScene(24, 18);
+  RendererOptions options = rendererOptions(scene.render);
+  RendererOptions referenceOptions = options;
+  referenceOptions.seed = 12345;
+  const FilmBuffers reference = render(scene, 2048, referenceOptions).resolve();
+  const Renderer renderer(testing::build(scene), options);
+  Film film(24, 18);
+  std::vector<double> counts, errors;
+  int done = 0;
+  for (int n : {4, 8, 16, 32, 64, 128}) {
+    renderer.renderPass(film, n - done);
+    done = n;
+    counts.push_back(n);
+    errors.push_back(rmse(film, reference));
+  }
+  const double slope = logLogSlope(counts, errors);
+  EXPECT_NEAR(slope, -0.5, 0.1) << "errors " << errors[0] << " ... " << errors.back();
+}
+
+TEST(Film, RejectsNonFiniteSamplesAndCountsThem) {
+  Film film(2, 1);
+  PixelSample bad;
+  bad.radiance = Rgb(std::nan(""), 1.0, 1.0);
+  film.addSample(0, 0, bad);
+  bad.radiance = Rgb(INFINITY, 0.0, 0.0);
+  film.addSample(0, 0, bad);
+  PixelSample good;
+  good.radiance = Rgb(2.0, 4.0, 6.0);
+  film.addSample(0, 0, good);
+  EXPECT_EQ(film.rejectedSamples(), 2u);
+  EXPECT_EQ(film.sampleCount(0, 0), 3u);
+  EXPECT_EQ(film.mean(0, 0), Rgb(2.0 / 3.0, 4.0 / 3.0, 2.0));
+  const FilmBuffers b = film.resolve();
+  for (float v : b.beauty) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_TRUE(std::isinf(b.depth[0]));
+}
+
+TEST(Film, VarianceIsTheVarianceOfTheMean) {
+  Film film(1, 1);
+  const double values[] = {1.0, 2.0, 4.0, 7.0};
+  for (double v : values) {
+    PixelSample s;
+    s.radiance = Rgb(v);  // luminance v
+    film.addSample(0, 0, s);
+  }
+  // Sample variance of {1, 2, 4, 7} is 7, over N = 4.
+  EXPECT_NEAR(film.varianceOfMean(0, 0), 7.0 / 4.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace glow
