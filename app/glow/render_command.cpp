@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "io/preset.h"
+#include "render/glow_scene.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
 
@@ -81,7 +82,10 @@ void run(const RenderOptions& o) {
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
 
-  const Renderer renderer(buildRenderScene(scene, loaded.geometry), rendererOptions(scene.render));
+  std::vector<std::string> messages;
+  auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
+  for (const std::string& m : messages) std::cerr << "glow render: note: " << m << "\n";
+  const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
   Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
 
   Progress progress(isatty(STDERR_FILENO));

@@ -107,10 +107,12 @@ class GlowField {
   EmissionSample sampleEmission(double uStrand, double uArc, const Vec2& uDisc) const;
   // The density, per unit volume, with which sampleEmission proposes x: the mixture over strands.
   double emissionPdf(const Vec3& x) const;
+  // The density with which sampleEmission proposes x from strand `strand`, selection
+  // probability included: the EmissionSample::pdf of that strand's points.
+  double strandPdf(size_t strand, const Vec3& x) const;
   double strandSelectionProbability(size_t strand) const;
 
  private:
-  double strandPdf(size_t strand, const Vec3& x) const;
   bool beyondEnds(const GlowStrand& g, const CurvePoint& p, const Vec3& x) const;
 
   std::vector<GlowStrand> strands_;

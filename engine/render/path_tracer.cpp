@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/frame.h"
+#include "render/glow_level_set.h"
 #include "render/sampling.h"
 
 namespace glow {
@@ -13,17 +14,23 @@ namespace {
 // dimension slot always feeds the same decision (better stratification than drawing on demand).
 struct VertexSamples {
   Vec2 environment;
+  Vec2 glowStrandArc;  // strand by power, s by the power CDF
+  Vec2 glowDisc;       // r and the angle in the Gaussian cross-section
   double lobe;
   Vec2 direction;
   double roulette;
+  double line;  // the line integral of the ray leaving this vertex
 };
 
 VertexSamples drawVertexSamples(Sampler& sampler) {
   VertexSamples s;
   s.environment = sampler.get2D();
+  s.glowStrandArc = sampler.get2D();
+  s.glowDisc = sampler.get2D();
   s.lobe = sampler.get1D();
   s.direction = sampler.get2D();
   s.roulette = sampler.get1D();
+  s.line = sampler.get1D();
   return s;
 }
 
@@ -35,7 +42,25 @@ struct Vertex {
   Vec3 wo;  // local
 };
 
+// How the previous vertex chose the current ray: what the emission found along it is weighted by.
+struct LastScatter {
+  bool specular = true;  // the camera counts as specular: it sees emission at full weight
+  double pdf = 0.0;      // solid-angle density of the sampled direction
+};
+
 bool usesLightSampling(LightStrategy s) { return s != LightStrategy::BsdfOnly; }
+
+// How much of the emission found by a BSDF-sampled ray counts: all of it after a specular
+// bounce (no light sampling could have found it), else the MIS weight of BSDF sampling.
+double bsdfRayWeight(LightStrategy strategy, const LastScatter& last, double lightPdf) {
+  if (last.specular) return 1.0;
+  switch (strategy) {
+    case LightStrategy::Mis: return powerHeuristic(last.pdf, lightPdf);
+    case LightStrategy::LightOnly: return 0.0;
+    case LightStrategy::BsdfOnly: return 1.0;
+  }
+  return 1.0;
+}
 
 // Next-event estimation of the environment: L_e(wi) f |cos| V / p_light(wi), MIS-weighted
 // against the BSDF's density for the same direction.
@@ -50,16 +75,52 @@ Rgb sampleEnvironmentLight(const RenderScene& scene, const Vertex& v, const Vec2
   return f * ls->radiance * (weight / ls->pdf);
 }
 
-// How much of the emission found by a BSDF-sampled ray counts: all of it after a specular
-// bounce (no light sampling could have found it), else the MIS weight of BSDF sampling.
-double bsdfRayWeight(LightStrategy strategy, bool afterSpecular, double bsdfPdf, double lightPdf) {
-  if (afterSpecular) return 1.0;
-  switch (strategy) {
-    case LightStrategy::Mis: return powerHeuristic(bsdfPdf, lightPdf);
-    case LightStrategy::LightOnly: return 0.0;
-    case LightStrategy::BsdfOnly: return 1.0;
+// Next-event estimation of the glow (glow_light.h): a point x by emitted power, a shadow ray,
+// f |cos| e(x) / (|x - o|^2 p(x)), MIS-weighted against the BSDF strategy's volume density.
+Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSamples& u, LightStrategy strategy) {
+  const GlowLight& glow = *scene.glow;
+  const auto es = glow.sampleEmission(u.glowStrandArc, u.glowDisc);
+  if (!es || isBlack(es->emission)) return Rgb(0.0);
+  // The ray BSDF sampling would have traced towards x starts at the same offset origin.
+  const Vec3 origin = offsetRayOrigin(v.hit.position, v.hit.geometricNormal, es->position - v.hit.position);
+  const Vec3 toX = es->position - origin;
+  const double distance = glm::length(toX);
+  if (!(distance > 0.0)) return Rgb(0.0);
+  const Vec3 dir = toX / distance;
+  const Vec3 wi = v.frame.toLocal(dir);
+  const Rgb f = evalBsdf(v.bsdf, v.wo, wi) * std::abs(wi.z);
+  if (isBlack(f)) return Rgb(0.0);
+  if (scene.surfaces->occluded(Ray{origin, dir, distance * (1.0 - 1e-7)})) return Rgb(0.0);
+  const double weight = strategy == LightStrategy::Mis
+                            ? glow.lightSampleWeight(*es, Ray{origin, dir, kInfinity}, distance, pdfBsdf(v.bsdf, v.wo, wi))
+                            : 1.0;
+  return f * es->emission * (weight / (distance * distance * es->pdf));
+}
+
+// The glow's emission along `ray` up to tEnd, weighted as the ray was chosen.
+Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u, const LastScatter& last,
+                 LightStrategy strategy) {
+  if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(ray, tEnd, u);
+  if (strategy == LightStrategy::LightOnly) return Rgb(0.0);
+  return scene.glow->lineIntegral(ray, tEnd, u, last.pdf);
+}
+
+// The first hit's feature buffers (MODEL.md section 4): the glow's level set where the camera
+// ray enters an active region before any surface, else the surface's albedo and normal.
+void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, PixelSample& out) {
+  const double tEnd = hit ? hit->t : kInfinity;
+  if (scene.glow) {
+    if (const auto g = traceActiveRegion(*scene.glow, ray, tEnd)) {
+      out.albedo = Rgb(0.0);
+      out.normal = g->normal;
+      out.depth = g->t;
+      return;
+    }
   }
-  return 1.0;
+  if (!hit) return;
+  out.albedo = bsdfAlbedo(scene.bsdfs[hit->mesh]);
+  out.normal = hit->shadingNormal;
+  out.depth = hit->t;
 }
 
 }  // namespace
@@ -69,40 +130,36 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
   PixelSample out;
   Rgb L(0.0), beta(1.0);
   Ray ray = cameraRay;
-  bool afterSpecular = true;  // the camera "bounce" is specular: it sees emission at full weight
-  double bsdfPdf = 0.0;
+  LastScatter last;
+  double lineU = sampler.get1D();
+  const LightStrategy strategy = settings.lightStrategy;
 
   for (int depth = 0;; ++depth) {
     const std::optional<SurfaceHit> hit = scene.surfaces->intersect(ray);
+    if (scene.glow) L += beta * glowAlongRay(scene, ray, hit ? hit->t : kInfinity, lineU, last, strategy);
+    if (depth == 0) recordFeatures(scene, ray, hit, out);
     if (!hit) {
       const Rgb Le = evalEnvironment(scene.environment, ray.direction);
-      if (!isBlack(Le)) {
-        const double w = bsdfRayWeight(settings.lightStrategy, afterSpecular, bsdfPdf,
-                                       pdfEnvironment(scene.environment, ray.direction));
-        L += beta * Le * w;
-      }
+      if (!isBlack(Le)) L += beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(scene.environment, ray.direction));
       break;
-    }
-    const Bsdf& bsdf = scene.bsdfs[hit->mesh];
-    if (depth == 0) {
-      out.albedo = bsdfAlbedo(bsdf);
-      out.normal = hit->shadingNormal;
-      out.depth = hit->t;
     }
     if (depth >= settings.maxDepth) break;
 
+    const Bsdf& bsdf = scene.bsdfs[hit->mesh];
     const Frame frame = Frame::fromZ(hit->shadingNormal);
     const Vertex v{*hit, bsdf, frame, frame.toLocal(-ray.direction)};
     const VertexSamples u = drawVertexSamples(sampler);
 
-    if (!isSpecular(bsdf) && usesLightSampling(settings.lightStrategy))
-      L += beta * sampleEnvironmentLight(scene, v, u.environment, settings.lightStrategy);
+    if (!isSpecular(bsdf) && usesLightSampling(strategy)) {
+      L += beta * sampleEnvironmentLight(scene, v, u.environment, strategy);
+      if (scene.glow) L += beta * sampleGlowLight(scene, v, u, strategy);
+    }
 
     const std::optional<BsdfSample> bs = sampleBsdf(bsdf, v.wo, u.lobe, u.direction);
     if (!bs || isBlack(bs->f) || !(bs->pdf > 0.0)) break;
     beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
-    afterSpecular = bs->specular;
-    bsdfPdf = bs->pdf;
+    last = LastScatter{bs->specular, bs->pdf};
+    lineU = u.line;
     ray = spawnRay(hit->position, hit->geometricNormal, frame.toWorld(bs->wi));
 
     // Russian roulette (pbrt-v4 section 13.4.4): continue with probability min(1, max beta),

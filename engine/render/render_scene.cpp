@@ -19,7 +19,8 @@ std::vector<TriangleMesh> worldMeshes(const Scene& scene, const SceneGeometry& g
   return meshes;
 }
 
-std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const SceneGeometry& geometry) {
+std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const SceneGeometry& geometry,
+                                                    std::shared_ptr<const GlowField> glow) {
   auto rs = std::make_shared<RenderScene>();
   rs->width = static_cast<int>(scene.render.width);
   rs->height = static_cast<int>(scene.render.height);
@@ -31,6 +32,7 @@ std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const Sc
   const std::string image =
       scene.environment.image.empty() ? std::string() : resolvePresetPath(scene, scene.environment.image);
   rs->environment = makeEnvironment(scene.environment, image);
+  if (glow && glow->totalPower() > 0.0) rs->glow = std::make_shared<GlowLight>(std::move(glow));
   return rs;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// Everything the path tracer reads, built once per scene edit from the Scene value type (the
-// Renderer stage of DESIGN.md's data flow): the surface BVH, one BSDF per mesh, the camera, the
-// environment. Immutable once built, shared by the render threads.
+// Everything the path tracer reads, built once per scene edit from the Scene value type and the
+// solved GlowField (the Renderer stage of DESIGN.md's data flow): the surface BVH, one BSDF per
+// mesh, the camera, the environment, the glow. Immutable once built, shared by the threads.
 #include <memory>
 #include <vector>
 
@@ -9,6 +9,7 @@
 #include "render/camera.h"
 #include "render/embree_scene.h"
 #include "render/environment.h"
+#include "render/glow_light.h"
 #include "scene/scene.h"
 
 namespace glow {
@@ -20,14 +21,16 @@ struct RenderScene {
   std::unique_ptr<EmbreeScene> surfaces;
   std::vector<Bsdf> bsdfs;  // one per Scene::meshes entry, indexed by SurfaceHit::mesh
   Environment environment = ConstantEnvironment{};
+  std::shared_ptr<const GlowLight> glow;  // null: the scene has no (emitting) glow
 };
 
 // The scene's meshes in world space. A transform with negative determinant mirrors the mesh, so
 // its triangles are re-wound to keep geometric normals pointing outwards.
 std::vector<TriangleMesh> worldMeshes(const Scene& scene, const SceneGeometry& geometry);
 
-// Resolution from scene.render. Throws GlowError for an unusable camera, an unknown metal or an
-// unreadable environment image.
-std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const SceneGeometry& geometry);
+// Resolution from scene.render; `glow` is the solved GlowField of the scene (or null for none).
+// Throws GlowError for an unusable camera, an unknown metal or an unreadable environment image.
+std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const SceneGeometry& geometry,
+                                                    std::shared_ptr<const GlowField> glow = nullptr);
 
 }  // namespace glow

@@ -16,28 +16,42 @@ constexpr uint32_t reverseBits(uint32_t x) {
   return (x >> 16) | (x << 16);
 }
 
-// Direction numbers v_k = m_k 2^(32-k-1). Dimension 0: m_k = 1 (v_k a single bit). Dimension 1:
-// primitive polynomial x + 1 (degree s = 1, a = 0), m_1 = 1, recurrence
-// m_k = 2 m_{k-1} xor m_{k-1} (Bratley and Fox 1988; Joe and Kuo 2008, first row of their table).
-constexpr std::array<std::array<uint32_t, 32>, 2> makeDirections() {
-  std::array<std::array<uint32_t, 32>, 2> v{};
+// Direction numbers v_k = m_k 2^(32-k-1). Dimension 0: m_k = 1 (v_k a single bit), so the
+// dimension is the bit reversal of the index (van der Corput). Dimension 1: primitive polynomial
+// x + 1 (degree s = 1, a = 0), m_1 = 1, recurrence m_k = 2 m_{k-1} xor m_{k-1} (Bratley and Fox
+// 1988; the first row of Joe and Kuo 2008's table).
+constexpr std::array<uint32_t, 32> makeDimension1() {
+  std::array<uint32_t, 32> v{};
   uint32_t m = 1;
   for (int k = 0; k < 32; ++k) {
-    v[0][k] = 1u << (31 - k);
     if (k > 0) m = (m << 1) ^ m;
-    v[1][k] = m << (31 - k);
+    v[k] = m << (31 - k);
   }
   return v;
 }
-constexpr auto kDirections = makeDirections();
+
+// The generator-matrix product x = sum over set bits k of the index of v_k, one byte at a time:
+// table[b][byte] is the XOR of the direction numbers of the set bits of `byte` at byte b.
+constexpr std::array<std::array<uint32_t, 256>, 4> makeByteTables() {
+  const auto v = makeDimension1();
+  std::array<std::array<uint32_t, 256>, 4> t{};
+  for (int b = 0; b < 4; ++b)
+    for (int byte = 0; byte < 256; ++byte) {
+      uint32_t x = 0;
+      for (int bit = 0; bit < 8; ++bit)
+        if (byte & (1 << bit)) x ^= v[8 * b + bit];
+      t[b][byte] = x;
+    }
+  return t;
+}
+constexpr auto kDimension1Tables = makeByteTables();
 
 }  // namespace
 
 uint32_t sample(uint32_t index, int dimension) {
-  uint32_t x = 0;
-  for (int bit = 0; index != 0; ++bit, index >>= 1)
-    if (index & 1u) x ^= kDirections[dimension][bit];
-  return x;
+  if (dimension == 0) return reverseBits(index);
+  const auto& t = kDimension1Tables;
+  return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
 }
 
 uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) {

@@ -1,0 +1,23 @@
+#pragma once
+// The glow's surface for the denoiser's feature buffers (MODEL.md section 4, supplement section
+// 3): where a camera ray enters an active region before it reaches a surface, the normal buffer
+// holds the normal of the level set r = R(s) there and the albedo buffer zero, so the denoiser
+// sees the glow as an object with a crisp silhouette instead of smearing it into what lies behind.
+#include <optional>
+
+#include "render/glow_light.h"
+
+namespace glow {
+
+struct GlowSurfaceHit {
+  double t = 0.0;       // ray distance to the level set
+  Vec3 normal{0.0};     // unit normal of the level set, facing out of the active region
+};
+
+// Sphere tracing of f(x) = min over strands of (r(x) - R(s(x))), the distance to the curve minus
+// the active radius (Hart 1996). f is not a distance function (R varies along s), so each step is
+// f / (1 + |R'(s)|), which never passes the level set. Only strands whose capsules the ray enters
+// before tEnd are considered, from the first capsule entry on.
+std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const Ray& ray, double tEnd);
+
+}  // namespace glow

@@ -1,0 +1,71 @@
+#include "render/glow_light.h"
+
+#include <cmath>
+
+#include "render/glow_line_sampler.h"
+#include "render/sampling.h"
+
+namespace glow {
+
+namespace {
+
+// Cranley-Patterson rotation by the golden ratio: the k-th crossing of a ray gets its own
+// uniform number from one sampler dimension, each still uniform on [0, 1).
+double rotated(double u, size_t k) {
+  const double v = u + 0.6180339887498949 * static_cast<double>(k);
+  return v - std::floor(v);
+}
+
+}  // namespace
+
+GlowLight::GlowLight(std::shared_ptr<const GlowField> field) : field_(std::move(field)), accel_(*field_) {}
+
+Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const SegmentCrossing> sameStrand,
+                                const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
+  SegmentCrossing c = crossing;
+  // A ray that will be MIS-weighted samples the whole crossing, so its density does not depend
+  // on where the ray ends (light sampling cannot know that); points past the end count zero.
+  // Camera and specular rays clip to the end so no sample is wasted behind the surface.
+  if (!bsdfPdf) c.t1 = std::min(c.t1, tEnd);
+  if (!(c.t1 > c.t0)) return Rgb(0.0);
+  const TruncatedNormal density = segmentLineDensity(*field_, c, ray);
+  const double t = density.sample(u);
+  if (t > tEnd || !ownsPoint(c, sameStrand, t)) return Rgb(0.0);
+  const double pdf = density.pdf(t);
+  if (!(pdf > 0.0)) return Rgb(0.0);
+  const Vec3 x = ray.at(t);
+  if (!accel_.mayEmit(c.strand, x)) return Rgb(0.0);
+  const Rgb e = field_->strandEmission(c.strand, x);
+  if (isBlack(e)) return Rgb(0.0);
+  double weight = 1.0;
+  if (bsdfPdf && t > 0.0) weight = powerHeuristic(*bsdfPdf * pdf / (t * t), field_->strandPdf(c.strand, x));
+  return e * (weight / pdf);
+}
+
+Rgb GlowLight::lineIntegral(const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
+  thread_local std::vector<SegmentCrossing> crossings;
+  accel_.crossings(ray, tEnd, crossings);
+  Rgb sum(0.0);
+  // Crossings come sorted by strand: estimate each strand's group with its ownership rule.
+  for (size_t begin = 0, end = 0; begin < crossings.size(); begin = end) {
+    while (end < crossings.size() && crossings[end].strand == crossings[begin].strand) ++end;
+    const std::span<const SegmentCrossing> sameStrand(crossings.data() + begin, end - begin);
+    for (size_t k = begin; k < end; ++k)
+      sum += crossingEstimate(crossings[k], sameStrand, ray, tEnd, rotated(u, k), bsdfPdf);
+  }
+  return sum;
+}
+
+std::optional<EmissionSample> GlowLight::sampleEmission(const Vec2& u0, const Vec2& u1) const {
+  if (!emits()) return std::nullopt;
+  EmissionSample s = field_->sampleEmission(u0.x, u0.y, u1);
+  if (!(s.pdf > 0.0) || !isFinite(s.emission)) return std::nullopt;
+  return s;
+}
+
+double GlowLight::lightSampleWeight(const EmissionSample& sample, const Ray& ray, double t, double bsdfPdf) const {
+  const double linePdf = lineSamplingPdf(*field_, accel_, static_cast<uint32_t>(sample.strand), ray, t);
+  return powerHeuristic(sample.pdf, bsdfPdf * linePdf / (t * t));
+}
+
+}  // namespace glow

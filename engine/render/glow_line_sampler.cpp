@@ -1,0 +1,93 @@
+#include "render/glow_line_sampler.h"
+
+#include <algorithm>
+
+namespace glow {
+
+namespace {
+
+// Closest approach of the ray o + t d (|d| = 1) to the line c + tau T (|T| = 1): the ray
+// parameter and the line parameter.
+struct LineApproach {
+  double t = 0.0;
+  double tau = 0.0;
+  double sinTheta = 0.0;  // |d x T|
+};
+
+LineApproach approachLine(const Ray& ray, const Vec3& c, const Vec3& T) {
+  const Vec3 w0 = ray.origin - c;
+  const double b = glm::dot(ray.direction, T);
+  const double dd = glm::dot(ray.direction, w0), e = glm::dot(T, w0);
+  const double denom = 1.0 - b * b;
+  LineApproach a;
+  a.sinTheta = std::sqrt(std::max(0.0, denom));
+  if (denom < 1e-12) {  // parallel: any point; take the foot of c on the ray
+    a.t = -dd;
+    a.tau = 0.0;
+  } else {
+    a.t = (b * e - dd) / denom;
+    a.tau = (e - b * dd) / denom;
+  }
+  return a;
+}
+
+}  // namespace
+
+SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray) {
+  const GlowStrand& g = field.strand(crossing.strand);
+  const CubicBezier& bezier = g.curve.bezier();
+  const double ta = static_cast<double>(crossing.segment) / GlowStrand::kBoundSegments;
+  const double tb = static_cast<double>(crossing.segment + 1) / GlowStrand::kBoundSegments;
+  // Start from the chord of the segment, then move along the curve to where its tangent line
+  // passes closest to the ray (two Newton-like steps: the segments are gently curved).
+  const Vec3 pa = bezier.position(ta), pb = bezier.position(tb);
+  const double chord = glm::length(pb - pa);
+  double tc = 0.5 * (ta + tb);
+  if (chord > 0.0) tc = ta + std::clamp(approachLine(ray, pa, (pb - pa) / chord).tau / chord, 0.0, 1.0) * (tb - ta);
+  LineApproach a;
+  Vec3 c = bezier.position(tc);
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const Vec3 d = bezier.derivative(tc);
+    const double speed = glm::length(d);
+    if (!(speed > 0.0)) break;
+    a = approachLine(ray, c, d / speed);
+    if (iteration == 2) break;
+    tc = std::clamp(tc + a.tau / speed, ta, tb);
+    c = bezier.position(tc);
+  }
+  SegmentApproach out;
+  out.t = a.t;
+  out.sinTheta = a.sinTheta;
+  out.distance = glm::length(ray.at(a.t) - (c + a.tau * glm::normalize(bezier.derivative(tc))));
+  if (!std::isfinite(out.distance)) out.distance = glm::length(ray.at(a.t) - c);
+  // Arc length by linear interpolation inside the segment: sigma only needs a good guess, and
+  // the guess is a deterministic function of the ray, which is all the pdf needs.
+  const double f = (tc - ta) / (tb - ta);
+  const double s = (1.0 - f) * g.segmentArcLength[crossing.segment] + f * g.segmentArcLength[crossing.segment + 1];
+  out.widthSq = g.table.at(s).widthSq;
+  return out;
+}
+
+TruncatedNormal segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray) {
+  const SegmentApproach a = approachSegment(field, crossing, ray);
+  // sigma = w / (sqrt 2 |sin theta|); a ray along the strand sees a nearly flat profile.
+  const double sigma = std::sqrt(0.5 * a.widthSq) / std::max(a.sinTheta, 1e-6);
+  return TruncatedNormal(crossing.t0, crossing.t1, a.t, sigma);
+}
+
+bool ownsPoint(const SegmentCrossing& crossing, std::span<const SegmentCrossing> strandCrossings, double t) {
+  if (!(t >= crossing.t0 && t <= crossing.t1)) return false;
+  for (const SegmentCrossing& other : strandCrossings)
+    if (other.segment < crossing.segment && t >= other.t0 && t <= other.t1) return false;
+  return true;
+}
+
+double lineSamplingPdf(const GlowField& field, const GlowAccel& accel, uint32_t strand, const Ray& ray, double t) {
+  thread_local std::vector<SegmentCrossing> crossings;
+  accel.strandCrossings(strand, ray, crossings);
+  for (const SegmentCrossing& c : crossings)
+    if (ownsPoint(c, crossings, t)) return segmentLineDensity(field, c, ray).pdf(t);
+  return 0.0;
+}
+
+}  // namespace glow

@@ -1,0 +1,45 @@
+#pragma once
+// Where a ray's sample of the glow goes (MODEL.md section 4: "sample along the ray where the
+// Gaussian profile puts the light, the ray's closest approach to the strand").
+//
+// A ray crossing strand i meets the capsules of several of its segments (glow_accel.h); crossing k
+// owns the points of its interval [t0_k, t1_k] that no lower-numbered segment of the same strand
+// covers, so the crossings partition the ray and the strand's line integral is the sum of one
+// integral per crossing:
+//     integral e_i(x(t)) dt = sum_k integral_{t0_k}^{t1_k} [k owns t] e_i(x(t)) dt.
+// Each is estimated with one sample from a truncated normal centred on the ray's closest approach
+// to the segment, sigma = w / (sqrt 2 |sin theta|) (truncated_normal.h). The density is a pure
+// function of (strand, segment, ray), so next-event estimation can ask what density the line
+// sampler would have given its point (the MIS weights of glow_light.h).
+#include <cstdint>
+#include <span>
+
+#include "discharge/glow_field.h"
+#include "render/glow_accel.h"
+#include "render/ray.h"
+#include "render/truncated_normal.h"
+
+namespace glow {
+
+// Where a ray passes closest to one strand segment: found on the tangent line of the curve at the
+// point nearest the ray (from the segment's chord, refined twice).
+struct SegmentApproach {
+  double t = 0.0;         // ray parameter of the closest approach
+  double distance = 0.0;  // closest distance between the ray's line and the curve (approximately)
+  double sinTheta = 0.0;  // sine of the angle between the ray and the tangent there
+  double widthSq = 0.0;   // w^2 of the channel there
+};
+SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray);
+
+// The line sampler of one crossing on [t0, t1].
+TruncatedNormal segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray);
+
+// True when t belongs to `crossing` under the ownership rule above; `strandCrossings` are all
+// crossings of the same strand on this ray.
+bool ownsPoint(const SegmentCrossing& crossing, std::span<const SegmentCrossing> strandCrossings, double t);
+
+// The density with which the line sampler of strand `strand` proposes the point at t on `ray`
+// (crossing intervals unclipped beyond the origin, as for MIS-weighted rays), 0 if none covers t.
+double lineSamplingPdf(const GlowField& field, const GlowAccel& accel, uint32_t strand, const Ray& ray, double t);
+
+}  // namespace glow
