@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -12,6 +13,13 @@ namespace {
 
 bool isValidRadiance(const Rgb& c) {
   return isFinite(c) && c.x >= 0.0 && c.y >= 0.0 && c.z >= 0.0;
+}
+
+// The buffers are float: a finite double beyond float's range saturates instead of becoming
+// infinite (a variance of 1e60 is absurd, but it must not be an Inf in the EXR).
+float toFloat(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return static_cast<float>(std::clamp(v, -kMax, kMax));
 }
 
 }  // namespace
@@ -84,12 +92,12 @@ FilmBuffers Film::resolve() const {
       const Pixel& p = pixels_[i];
       const double inv = p.count ? 1.0 / p.count : 0.0;
       for (int c = 0; c < 3; ++c) {
-        b.beauty[3 * i + c] = static_cast<float>(p.radianceSum[c] * inv);
-        b.albedo[3 * i + c] = static_cast<float>(p.albedoSum[c] * inv);
-        b.normal[3 * i + c] = static_cast<float>(p.normalSum[c] * inv);
+        b.beauty[3 * i + c] = toFloat(p.radianceSum[c] * inv);
+        b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);
+        b.normal[3 * i + c] = toFloat(p.normalSum[c] * inv);
       }
-      b.depth[i] = p.depthCount ? static_cast<float>(p.depthSum / p.depthCount) : INFINITY;
-      b.variance[i] = static_cast<float>(varianceOfMean(x, y));
+      b.depth[i] = p.depthCount ? toFloat(p.depthSum / p.depthCount) : INFINITY;
+      b.variance[i] = toFloat(varianceOfMean(x, y));
       b.sampleCount[i] = p.count;
     }
   return b;

@@ -23,7 +23,8 @@ struct PixelSample {
 };
 
 // The resolved film, row-major from the top-left pixel, in the layout the denoiser and the
-// image writers take (3 floats per pixel for RGB and XYZ buffers, one otherwise).
+// image writers take (3 floats per pixel for RGB and XYZ buffers, one otherwise). Finite values
+// beyond float's range saturate at its largest value; only depth is ever infinite (no hit).
 struct FilmBuffers {
   int width = 0;
   int height = 0;

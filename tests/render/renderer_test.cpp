@@ -32,11 +32,10 @@ TEST(WhiteFurnace, ConvexDiffuseObjectInAConstantEnvironmentReflectsItsAlbedo) {
       for (int y = 0; y < film.height(); ++y)
         for (int x = 0; x < film.width(); ++x) {
           const Rgb L = film.mean(x, y);
+          // The film's variance is the luminance's, so the per-pixel bound is on luminance.
           const double tol = 5.0 * std::sqrt(film.varianceOfMean(x, y)) + 1e-3;
-          for (int c = 0; c < 3; ++c) {
-            EXPECT_GE(L[c], albedo[c] - tol) << x << "," << y;
-            EXPECT_LE(L[c], 1.0 + tol) << x << "," << y;
-          }
+          EXPECT_GE(luminance(L), luminance(albedo) - tol) << x << "," << y;
+          EXPECT_LE(luminance(L), 1.0 + tol) << x << "," << y;
           if (sqr(x + 0.5 - film.width() / 2.0) + sqr(y + 0.5 - film.height() / 2.0) < sqr(film.width() / 5.0)) {
             centreSum += L;
             ++centreCount;

@@ -1,0 +1,394 @@
+// The glow in the renderer (MODEL.md section 4): the line integral against its closed form, the
+// light a diffuse plane receives against quadrature of the emission over the volume, the three
+// light strategies against each other, the line sampler's density by chi-square and against the
+// density light sampling assumes for it, the level-set feature buffers, and extreme discharge
+// settings without a non-finite pixel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "chi2.h"
+#include "core/rng.h"
+#include "glow_scenes.h"
+#include "render/glow_line_sampler.h"
+#include "render/truncated_normal.h"
+
+namespace glow {
+namespace {
+
+using testing::axialEmission;
+using testing::buildGlowScene;
+using testing::constantStrandSettings;
+using testing::straightCurve;
+
+Film renderFilm(const std::shared_ptr<const RenderScene>& scene, int spp, RendererOptions options) {
+  const Renderer renderer(scene, options);
+  Film film(scene->width, scene->height);
+  renderer.renderPass(film, spp);
+  return film;
+}
+
+// Gauss-Legendre nodes and weights on [-1, 1] (Golub-Welsch would do; Newton on P_n suffices).
+void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  x.assign(n, 0.0);
+  w.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1.0);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::abs(dz) < 1e-15) break;
+    }
+    x[i] = z;
+    w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+  }
+}
+
+TEST(GlowLineIntegral, StraightStrandUnderAnOrthographicCameraMatchesTheClosedForm) {
+  // Strand along x at the origin, camera looking down -z: a pixel at height y sees
+  //   integral e dt = axial * integral exp(-(y^2 + t^2) / w^2) dt over |t| <= sqrt(R^2 - y^2)
+  //                 = axial * sqrt(pi) w erf(sqrt(R^2 - y^2) / w) exp(-y^2 / w^2),
+  // which is sqrt(pi) w exp(-r0^2 / w^2) * axial up to the cut-off's erf (within 1% for
+  // r0 < 0.7 R at tau = 1e-3). Pixels are box-filtered, so the expectation is averaged over
+  // the pixel's footprint.
+  const DischargeSettings d = constantStrandSettings(0.05);
+  Scene scene;
+  scene.camera.projection = Projection::Orthographic;
+  scene.camera.position = Vec3(0, 0, 5);
+  scene.camera.target = Vec3(0, 0, 0);
+  scene.camera.ortho_height = 0.4;
+  scene.render.width = 8;
+  scene.render.height = 40;
+  scene.discharge = d;
+  scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-1, 0, 0), Vec3(1, 0, 0))});
+  const auto g = buildGlowScene(scene);
+  ASSERT_TRUE(g.render->glow);
+  const Film film = renderFilm(g.render, 1024, rendererOptions(scene.render));
+
+  const double w = d.rootWidth, R = w * std::sqrt(std::log(1.0 / d.cutoff));
+  const Rgb colour = g.field->colour(0);
+  auto truncated = [&](double y) {
+    return std::abs(y) >= R ? 0.0
+                            : std::sqrt(kPi) * w * std::erf(std::sqrt(R * R - y * y) / w) * std::exp(-y * y / (w * w));
+  };
+  auto untruncated = [&](double y) { return std::sqrt(kPi) * w * std::exp(-y * y / (w * w)); };
+  std::vector<double> gx, gw;
+  gaussLegendre(48, gx, gw);
+  const double pixel = scene.camera.ortho_height / scene.render.height;
+  int compared = 0;
+  for (int j = 0; j < film.height(); ++j) {
+    const double yTop = 0.5 * scene.camera.ortho_height - j * pixel;
+    double exact = 0.0, plain = 0.0;
+    for (size_t q = 0; q < gx.size(); ++q) {
+      const double y = yTop - pixel * 0.5 * (gx[q] + 1.0);
+      exact += 0.5 * gw[q] * truncated(y);
+      plain += 0.5 * gw[q] * untruncated(y);
+    }
+    const double yCentre = yTop - 0.5 * pixel;
+    const double nearest = std::abs(yCentre) - 0.5 * pixel, farthest = std::abs(yCentre) + 0.5 * pixel;
+    for (int i = 0; i < film.width(); ++i) {
+      const Rgb L = film.mean(i, j);
+      for (int c = 0; c < 3; ++c) {
+        const double expected = axialEmission(d) * colour[c] * exact;
+        if (farthest < R) {
+          // Inside the active region: within 1%.
+          EXPECT_NEAR(L[c], expected, 0.01 * expected) << "row " << j << " channel " << c;
+        } else if (nearest > R) {
+          EXPECT_EQ(L[c], 0.0) << "row " << j;
+        } else {
+          // The cut-off r = R crosses the pixel: the pixel's jittered rays estimate how much of
+          // it is inside, a discontinuity no line sampler can smooth; looser.
+          EXPECT_NEAR(L[c], expected, 0.1 * expected) << "row " << j << " channel " << c;
+        }
+        if (farthest < 0.7 * R && colour[c] > 0.0) {
+          EXPECT_NEAR(L[c], axialEmission(d) * colour[c] * plain, 0.01 * axialEmission(d) * colour[c] * plain);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 30);
+}
+
+// A straight strand at height h over a diffuse floor, seen from straight above.
+Scene stripOverFloor(int size) {
+  Scene scene;
+  scene.camera.projection = Projection::Orthographic;
+  scene.camera.position = Vec3(0, 3, 0);
+  scene.camera.target = Vec3(0, 0, 0);
+  scene.camera.up = Vec3(0, 0, -1);
+  scene.camera.ortho_height = 2.0;
+  scene.render.width = scene.render.height = size;
+  scene.render.max_depth = 1;  // the floor's direct light: the irradiance of the test
+  scene.discharge = constantStrandSettings(0.03);
+  scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-0.5, 0.3, 0), Vec3(0.5, 0.3, 0))});
+  scene.meshes.push_back(testing::sceneMesh("floor", PlaneMesh{Vec2(4, 4), 0}, DiffuseMaterial{Rgb(0.6)}));
+  return scene;
+}
+
+// E(p) = integral over the active region of e(x) cos(theta_p) / |x - p|^2 dV, by Gauss-Legendre
+// in (s, r, phi) with dV = r dr dphi ds (straight strand): independent of the renderer's code.
+double quadratureIrradiance(const DischargeSettings& d, const Vec3& p, double height) {
+  const double w = d.rootWidth, R = w * std::sqrt(std::log(1.0 / d.cutoff));
+  std::vector<double> gx, gw;
+  gaussLegendre(24, gx, gw);
+  double sum = 0.0;
+  for (size_t a = 0; a < gx.size(); ++a) {
+    const double x = 0.5 * gx[a];  // s over [-0.5, 0.5]
+    for (size_t b = 0; b < gx.size(); ++b) {
+      const double r = 0.5 * R * (gx[b] + 1.0);
+      const double e = axialEmission(d) * std::exp(-r * r / (w * w));
+      for (size_t c = 0; c < gx.size(); ++c) {
+        const double phi = kPi * (gx[c] + 1.0);
+        const Vec3 q(x, height + r * std::cos(phi), r * std::sin(phi));
+        const Vec3 v = q - p;
+        const double dist2 = glm::dot(v, v);
+        const double cosTheta = v.y / std::sqrt(dist2);
+        sum += gw[a] * 0.5 * gw[b] * 0.5 * R * gw[c] * kPi * e * r * std::max(cosTheta, 0.0) / dist2;
+      }
+    }
+  }
+  return sum;
+}
+
+struct StrategyEstimate {
+  double mean = 0.0;
+  double standardError = 0.0;
+};
+
+TEST(GlowLighting, FloorIrradianceMatchesQuadratureAndStrategiesAgree) {
+  const int size = 16;
+  const Scene scene = stripOverFloor(size);
+  const auto g = buildGlowScene(scene);
+  const DischargeSettings& d = scene.discharge;
+  const double albedo = 0.6;
+  const Rgb colour = g.field->colour(0);
+  // Pixels whose camera ray passes the strand far outside its active region, so they hold only
+  // reflected light: L = albedo / pi * E(p) * colour.
+  std::vector<std::pair<int, int>> pixels;
+  for (int j = 0; j < size; ++j)
+    for (int i = 2; i < size - 2; ++i) {
+      const double z = -1.0 + (j + 0.5) * 2.0 / size;  // image rows run along +z (up = -z)
+      if (std::abs(z) > 0.25 && std::abs(z) < 0.8) pixels.push_back({i, j});
+    }
+  ASSERT_GT(pixels.size(), 50u);
+  // Expected value at each pixel: E averaged over its footprint (3 x 3 Gauss points).
+  std::vector<double> expectations;
+  for (const auto& [i, j] : pixels) {
+    const double px = 2.0 / size;
+    const double x0 = -1.0 + i * px, z0 = -1.0 + j * px;
+    const double gp[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
+    const double gwt[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+    double E = 0.0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        E += gwt[a] * gwt[b] * quadratureIrradiance(d, Vec3(x0 + gp[a] * px, 0.0, z0 + gp[b] * px), 0.3);
+    expectations.push_back(luminance(albedo / kPi * E * colour));
+  }
+
+  StrategyEstimate estimates[3];
+  const LightStrategy strategies[3] = {LightStrategy::Mis, LightStrategy::LightOnly, LightStrategy::BsdfOnly};
+  for (int k = 0; k < 3; ++k) {
+    RendererOptions options = rendererOptions(scene.render);
+    options.integrator.lightStrategy = strategies[k];
+    const Film film = renderFilm(g.render, 256, options);
+    double sum = 0.0, var = 0.0;
+    for (size_t p = 0; p < pixels.size(); ++p) {
+      const auto [i, j] = pixels[p];
+      const double expected = expectations[p];
+      const double measured = luminance(film.mean(i, j));
+      if (strategies[k] != LightStrategy::BsdfOnly) {
+        EXPECT_NEAR(measured, expected, 4.0 * std::sqrt(film.varianceOfMean(i, j)) + 5e-3 * expected) << i << "," << j;
+      }
+      sum += measured / expected;
+      var += film.varianceOfMean(i, j) / (expected * expected);
+    }
+    estimates[k].mean = sum / pixels.size();
+    estimates[k].standardError = std::sqrt(var) / pixels.size();
+    // Over all the pixels, the mean ratio to the quadrature is 1 within 2% for the strategies
+    // that sample the light (BSDF sampling alone is far noisier: checked against them below).
+    if (strategies[k] != LightStrategy::BsdfOnly) {
+      EXPECT_NEAR(estimates[k].mean, 1.0, 0.02) << "strategy " << k;
+    }
+    std::printf("strategy %d: mean ratio to quadrature %.5f +- %.5f\n", k, estimates[k].mean, estimates[k].standardError);
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      const double se = std::hypot(estimates[a].standardError, estimates[b].standardError);
+      EXPECT_LT(std::abs(estimates[a].mean - estimates[b].mean), 3.0 * se)
+          << "strategies " << a << " and " << b << ": " << estimates[a].mean << " vs " << estimates[b].mean
+          << " (standard errors " << estimates[a].standardError << ", " << estimates[b].standardError << ")";
+    }
+  // The point of light sampling: MIS is much less noisy than BSDF sampling alone.
+  EXPECT_LT(estimates[0].standardError, 0.5 * estimates[2].standardError);
+}
+
+TEST(TruncatedNormal, SamplesMatchTheDensityByChiSquare) {
+  struct Config {
+    double a, b, mu, sigma;
+  };
+  const Config configs[] = {{-1, 1, 0, 0.2}, {-1, 3, 0.5, 0.05}, {2, 3, 0, 0.4}, {-5, -4, 0, 0.3}, {0, 1, 0.5, 50}};
+  for (const Config& c : configs) {
+    const TruncatedNormal density(c.a, c.b, c.mu, c.sigma);
+    const int bins = 40, n = 100000;
+    std::vector<double> observed(bins, 0.0), expected(bins, 0.0);
+    Pcg32 rng(4);
+    for (int i = 0; i < n; ++i) {
+      const double t = density.sample(rng.nextDouble());
+      ASSERT_GE(t, c.a);
+      ASSERT_LE(t, c.b);
+      observed[std::min(bins - 1, static_cast<int>((t - c.a) / (c.b - c.a) * bins))] += 1.0;
+    }
+    double total = 0.0;
+    for (int k = 0; k < bins; ++k) {
+      // Simpson on each bin.
+      const double lo = c.a + (c.b - c.a) * k / bins, hi = c.a + (c.b - c.a) * (k + 1) / bins;
+      double sum = 0.0;
+      const int m = 64;
+      for (int q = 0; q <= m; ++q) {
+        const double wq = (q == 0 || q == m) ? 1.0 : (q % 2 ? 4.0 : 2.0);
+        sum += wq * density.pdf(lo + (hi - lo) * q / m);
+      }
+      expected[k] = sum * (hi - lo) / (3.0 * m) * n;
+      total += expected[k];
+    }
+    EXPECT_NEAR(total, n, 1e-6 * n);
+    const auto r = testing::chiSquareTest(observed, expected);
+    EXPECT_GT(r.pValue, 0.002) << c.a << " " << c.b << " " << c.mu << " " << c.sigma << ": " << r.describe();
+  }
+  for (double p : {1e-300, 1e-12, 0.01, 0.3, 0.5, 0.9, 1.0 - 1e-10})
+    EXPECT_NEAR(normalCdf(inverseNormalCdf(p)), p, 1e-12 * std::max(p, 1e-3)) << p;
+}
+
+TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
+  // The MIS weights of light sampling evaluate lineSamplingPdf for a point: it must be the
+  // density with which the line integral's per-crossing sampling (with the ownership rule)
+  // lands there. A curved strand seen along a ray that crosses several of its capsules.
+  Scene scene;
+  DischargeSettings d = constantStrandSettings(0.04);
+  scene.discharge = d;
+  scene.strands.push_back(
+      ExplicitStrand{CubicBezier{{Vec3(-0.6, 0, 0), Vec3(-0.2, 0.3, 0.1), Vec3(0.2, -0.3, -0.1), Vec3(0.6, 0.05, 0)}}});
+  scene.render.width = scene.render.height = 4;
+  const auto g = buildGlowScene(scene);
+  const GlowAccel& accel = g.render->glow->accel();
+  const Ray ray{Vec3(-0.8, 0.02, 0.5), glm::normalize(Vec3(1.4, 0.0, -1.0)), kInfinity};
+  std::vector<SegmentCrossing> crossings;
+  accel.crossings(ray, kInfinity, crossings);
+  ASSERT_GE(crossings.size(), 2u);
+  double lo = kInfinity, hi = 0.0;
+  for (const auto& c : crossings) {
+    lo = std::min(lo, c.t0);
+    hi = std::max(hi, c.t1);
+  }
+  const int bins = 50, n = 200000;
+  std::vector<double> observed(bins, 0.0), expected(bins, 0.0);
+  Pcg32 rng(8);
+  for (const auto& c : crossings) {
+    const TruncatedNormal density = segmentLineDensity(*g.field, c, ray);
+    for (int i = 0; i < n; ++i) {
+      const double t = density.sample(rng.nextDouble());
+      if (!ownsPoint(c, crossings, t)) continue;
+      observed[std::min(bins - 1, static_cast<int>((t - lo) / (hi - lo) * bins))] += 1.0;
+    }
+  }
+  for (int k = 0; k < bins; ++k) {
+    const int m = 200;
+    double sum = 0.0;
+    for (int q = 0; q < m; ++q) {
+      const double t = lo + (hi - lo) * (k + (q + 0.5) / m) / bins;
+      sum += lineSamplingPdf(*g.field, accel, 0, ray, t);
+    }
+    expected[k] = sum / m * (hi - lo) / bins * n;
+  }
+  const auto r = testing::chiSquareTest(observed, expected);
+  EXPECT_GT(r.pValue, 0.001) << r.describe();
+}
+
+TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
+  // Orthographic view of a straight strand in front of a white wall: pixels whose ray enters
+  // the active region hold albedo 0, the level-set normal (facing the camera on the axis) and
+  // the distance to r = R; the others the wall's albedo and normal.
+  Scene scene;
+  scene.camera.projection = Projection::Orthographic;
+  scene.camera.position = Vec3(0, 0, 5);
+  scene.camera.target = Vec3(0, 0, 0);
+  scene.camera.ortho_height = 0.4;
+  scene.render.width = 4;
+  scene.render.height = 40;
+  scene.discharge = constantStrandSettings(0.05);
+  scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-1, 0, 0), Vec3(1, 0, 0))});
+  Transform wall;
+  wall.translate = Vec3(0, 0, -1);
+  wall.rotate_deg = Vec3(90, 0, 0);  // the plane's +y normal turned to +z
+  scene.meshes.push_back(testing::sceneMesh("wall", PlaneMesh{Vec2(10, 10), 0}, DiffuseMaterial{Rgb(0.9)}, wall));
+  const auto g = buildGlowScene(scene);
+  const FilmBuffers b = renderFilm(g.render, 4, rendererOptions(scene.render)).resolve();
+  const double R = 0.05 * std::sqrt(std::log(1000.0));
+  for (int j = 0; j < 40; ++j) {
+    const double y = 0.2 - (j + 0.5) * 0.01;
+    const size_t i = static_cast<size_t>(j) * 4 + 1;
+    if (std::abs(y) < R - 0.006) {
+      EXPECT_EQ(b.albedo[3 * i], 0.0f) << j;
+      // Normal of the cylinder r = R at height y: (0, y/R, sqrt(1 - y^2/R^2)), averaged over the
+      // pixel; depth 5 - sqrt(R^2 - y^2).
+      EXPECT_NEAR(b.normal[3 * i + 1], y / R, 0.05) << j;
+      EXPECT_GT(b.normal[3 * i + 2], 0.0f) << j;
+      EXPECT_NEAR(b.depth[i], 5.0 - std::sqrt(R * R - y * y), 0.01) << j;
+    } else if (std::abs(y) > R + 0.006) {
+      EXPECT_NEAR(b.albedo[3 * i], 0.9f, 1e-6) << j;
+      EXPECT_NEAR(b.normal[3 * i + 2], 1.0f, 1e-6) << j;
+      EXPECT_NEAR(b.depth[i], 6.0f, 1e-4) << j;
+    }
+  }
+}
+
+TEST(GlowRobustness, ExtremeDischargeSettingsNeverGiveANonFinitePixel) {
+  // Corners of the solver's stability sweep, raw explicit integrators with far too few steps,
+  // widths from a micron to a metre, point-wise evaluation: every buffer stays finite.
+  struct Corner {
+    const char* name;
+    void (*apply)(DischargeSettings&);
+  };
+  const Corner corners[] = {
+      {"alpha 1e7", [](DischargeSettings& d) { d.ionization = IonizationSource::Direct; d.alpha0 = 1e7; d.kappa = 0; }},
+      {"eta 1e7", [](DischargeSettings& d) { d.ionization = IonizationSource::Direct; d.eta = 1e7; }},
+      {"beta P 1e9", [](DischargeSettings& d) { d.beta = 1e-6; d.ionDensity = 1e20; }},
+      {"D 1e6", [](DischargeSettings& d) { d.diffusion = 1e6; }},
+      {"w0 1e-6", [](DischargeSettings& d) { d.rootWidth = 1e-6; }},
+      {"w0 1", [](DischargeSettings& d) { d.rootWidth = 1.0; }},
+      {"raw euler 1 step", [](DischargeSettings& d) {
+         d.ionization = IonizationSource::Direct; d.alpha0 = 1e5; d.eta = 3e5;
+         d.solver.integrator = Integrator::ForwardEuler; d.solver.steps = 1; d.solver.policy = StabilityPolicy::Raw; }},
+      {"raw rk4 2 steps pointwise", [](DischargeSettings& d) {
+         d.ionization = IonizationSource::Direct; d.alpha0 = 1e4; d.solver.integrator = Integrator::RK4;
+         d.solver.steps = 2; d.solver.policy = StabilityPolicy::Raw; d.solver.mode = EvaluationMode::PointWise; }},
+      {"c_x 1e30", [](DischargeSettings& d) { d.intensityScale = 1e30; }},
+  };
+  for (const Corner& corner : corners) {
+    Scene scene = testing::materialsScene(8, 6);
+    scene.render.max_depth = 3;
+    DischargeSettings d = constantStrandSettings(0.02);
+    corner.apply(d);
+    scene.discharge = d;
+    scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-1, 0.8, 0.5), Vec3(1, 0.8, 0.5))});
+    scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-0.8, 1.0, 0), Vec3(-0.8, 0.3, 0))});
+    const auto g = buildGlowScene(scene);
+    const Film film = renderFilm(g.render, 4, rendererOptions(scene.render));
+    const FilmBuffers b = film.resolve();
+    for (const auto* buffer : {&b.beauty, &b.albedo, &b.normal, &b.variance})
+      for (float v : *buffer) ASSERT_TRUE(std::isfinite(v)) << corner.name << " " << (buffer - &b.beauty);
+    EXPECT_EQ(film.rejectedSamples(), 0u) << corner.name;
+  }
+}
+
+}  // namespace
+}  // namespace glow

@@ -1,0 +1,194 @@
+// Writing films to disk (render/image_output.h) and `glow render` end to end: the EXR keeps
+// every channel and the preset, the PNG is tone-mapped, and a failed write is a clear error that
+// leaves no file under the final name (nor a temporary beside it).
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "io/preset.h"
+#include "render/image_output.h"
+#include "test_scenes.h"
+
+namespace glow {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratchDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("glow_render_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Files in `dir` other than `keep` (temporaries would show up here).
+std::vector<std::string> strayFiles(const fs::path& dir, const std::string& keep = "") {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != keep) out.push_back(e.path().filename().string());
+  return out;
+}
+
+FilmBuffers smallFilm() {
+  const Scene scene = testing::materialsScene(12, 8);
+  return testing::render(scene, 4).resolve();
+}
+
+TEST(ExrOutput, RoundTripKeepsEveryChannelAndThePreset) {
+  const fs::path dir = scratchDir("exr");
+  const std::string path = (dir / "out.exr").string();
+  const Scene scene = testing::materialsScene(12, 8);
+  const FilmBuffers film = testing::render(scene, 4).resolve();
+  std::vector<float> denoised(film.beauty.size());
+  for (size_t i = 0; i < denoised.size(); ++i) denoised[i] = 0.5f * film.beauty[i] + 0.125f;
+  ExrOptions options;
+  options.exposureScale = 2.0;
+  options.presetJson = presetToText(scene);
+  options.attributes = {{"glow:spp", "4"}};
+  options.denoised = denoised;
+  writeExr(path, film, options);
+  EXPECT_EQ(strayFiles(dir, "out.exr"), std::vector<std::string>{});
+
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  const OIIO::ImageSpec& spec = in->spec();
+  ASSERT_EQ(spec.width, 12);
+  ASSERT_EQ(spec.height, 8);
+  ASSERT_EQ(spec.nchannels, 16);
+  std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()));
+  // OpenEXR stores channels sorted by name; find each by name.
+  auto channel = [&](const std::string& name) {
+    for (int c = 0; c < spec.nchannels; ++c)
+      if (spec.channelnames[c] == name) return c;
+    ADD_FAILURE() << "missing channel " << name;
+    return 0;
+  };
+  const int n = spec.width * spec.height;
+  auto at = [&](const std::string& name, int pixel) { return data[static_cast<size_t>(pixel) * spec.nchannels + channel(name)]; };
+  const char* rgb[3] = {"R", "G", "B"};
+  const char* xyz[3] = {"X", "Y", "Z"};
+  for (int p = 0; p < n; ++p) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_FLOAT_EQ(at(rgb[c], p), 2.0f * film.beauty[3 * p + c]);
+      EXPECT_FLOAT_EQ(at(std::string("albedo.") + rgb[c], p), film.albedo[3 * p + c]);
+      EXPECT_FLOAT_EQ(at(std::string("normal.") + xyz[c], p), film.normal[3 * p + c]);
+      EXPECT_FLOAT_EQ(at(std::string("denoised.") + rgb[c], p), 2.0f * denoised[3 * p + c]);
+    }
+    EXPECT_FLOAT_EQ(at("A", p), 1.0f);
+    const float z = at("depth.Z", p);
+    EXPECT_TRUE(z == film.depth[p] || (std::isinf(z) && std::isinf(film.depth[p])));
+    EXPECT_FLOAT_EQ(at("variance", p), 4.0f * film.variance[p]);
+    EXPECT_EQ(at("samplecount", p), 4.0f);
+  }
+  EXPECT_EQ(spec.get_string_attribute(kPresetAttribute), presetToText(scene));
+  EXPECT_EQ(spec.get_string_attribute("glow:spp"), "4");
+  // The stored preset is a preset: it parses back to the same scene settings.
+  const Scene back = parsePreset(spec.get_string_attribute(kPresetAttribute), "exr", dir.string());
+  EXPECT_EQ(back.render, scene.render);
+  EXPECT_EQ(back.camera, scene.camera);
+  in->close();
+  fs::remove_all(dir);
+}
+
+TEST(PngOutput, IsToneMappedSrgb) {
+  const fs::path dir = scratchDir("png");
+  const std::string path = (dir / "out.png").string();
+  FilmBuffers film;
+  film.width = 3;
+  film.height = 1;
+  film.beauty = {0.0f, 0.0f, 0.0f, 0.18f, 0.18f, 0.18f, 1e6f, 1e6f, 1e6f};
+  film.albedo = film.normal = std::vector<float>(9, 0.0f);
+  film.depth = film.variance = std::vector<float>(3, 0.0f);
+  film.sampleCount = std::vector<uint32_t>(3, 1);
+  writePng(path, film, {1.0, ToneCurve::Linear, {}});
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  std::vector<unsigned char> px(9);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+  EXPECT_EQ(px[0], 0);
+  EXPECT_EQ(px[3], static_cast<unsigned char>(std::lround(255.0 * srgbEncode(0.18))));  // 118
+  EXPECT_EQ(px[6], 255);
+  // ACES maps middle grey darker than linear and saturates highlights smoothly below 1.
+  EXPECT_LT(toneMap(Rgb(0.18), ToneCurve::AcesFitted).x, srgbEncode(0.18));
+  EXPECT_NEAR(toneMap(Rgb(1e3), ToneCurve::AcesFitted).x, 1.0, 0.01);
+  fs::remove_all(dir);
+}
+
+TEST(ImageOutput, AFailedWriteIsAnErrorAndLeavesNoFile) {
+  const FilmBuffers film = smallFilm();
+  const fs::path dir = scratchDir("fail");
+  // A directory that does not exist.
+  const std::string missing = (dir / "no" / "such" / "dir" / "out.exr").string();
+  try {
+    writeExr(missing, film, {});
+    FAIL() << "writing into a missing directory succeeded";
+  } catch (const GlowError& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(writePng((dir / "nope" / "out.png").string(), film, {}), GlowError);
+  // The target name is taken by a directory: the rename fails after the data was written.
+  fs::create_directories(dir / "taken.exr");
+  EXPECT_THROW(writeExr((dir / "taken.exr").string(), film, {}), GlowError);
+  EXPECT_TRUE(fs::is_directory(dir / "taken.exr"));
+  EXPECT_EQ(strayFiles(dir, "taken.exr"), std::vector<std::string>{});
+  fs::remove_all(dir);
+}
+
+// Runs a shell command, returning its exit status; output goes to `log`.
+int run(const std::string& command, const fs::path& log) {
+  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(RenderCommand, WritesExrAndPngAndReportsTheRate) {
+  const fs::path dir = scratchDir("cli");
+  Scene scene = testing::materialsScene(16, 12);
+  savePreset(scene, (dir / "scene.json").string());
+  const int status = run(std::string(GLOW_CLI_PATH) + " render " + (dir / "scene.json").string() +
+                             " --spp 2 --resolution 20x10 --threads 2 --seed 3 -o " + (dir / "out.exr").string() +
+                             " --png " + (dir / "out.png").string(),
+                         dir / "log.txt");
+  const std::string log = readAll(dir / "log.txt");
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("Msamples/s"), std::string::npos) << log;
+  EXPECT_NE(log.find("out.exr"), std::string::npos) << log;
+  auto in = OIIO::ImageInput::open((dir / "out.exr").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 20);
+  EXPECT_EQ(in->spec().height, 10);
+  EXPECT_TRUE(fs::exists(dir / "out.png"));
+  fs::remove_all(dir);
+}
+
+TEST(RenderCommand, AFullDiskIsAClearErrorAndLeavesNoFile) {
+  // A file-size limit makes the EXR writer's writes fail the way a full disk does (EFBIG instead
+  // of ENOSPC; SIGXFSZ ignored so the write returns the error).
+  const fs::path dir = scratchDir("full");
+  Scene scene = testing::materialsScene(64, 64);
+  savePreset(scene, (dir / "scene.json").string());
+  const std::string command = "trap '' XFSZ; ulimit -f 4; " + std::string(GLOW_CLI_PATH) + " render " +
+                              (dir / "scene.json").string() + " --spp 1 -o " + (dir / "out.exr").string();
+  const int status = run("sh -c \"" + command + "\"", dir / "log.txt");
+  const std::string log = readAll(dir / "log.txt");
+  EXPECT_NE(status, 0) << log;
+  EXPECT_NE(log.find("cannot write"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "out.exr"));
+  std::vector<std::string> stray = strayFiles(dir);
+  std::erase_if(stray, [](const std::string& f) { return f == "scene.json" || f == "log.txt"; });
+  EXPECT_EQ(stray, std::vector<std::string>{});
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace glow
