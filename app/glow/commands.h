@@ -7,5 +7,6 @@ namespace glow::cli {
 void addStrandsCommand(CLI::App& app);
 void addPresetReferenceCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addSolveCommand(CLI::App& app);
 
 }  // namespace glow::cli

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   glow::cli::addStrandsCommand(app);
   glow::cli::addPresetReferenceCommand(app);
+  glow::cli::addSolveCommand(app);
   glow::cli::addRenderCommand(app);
   try {
     app.parse(argc, argv);

@@ -16,8 +16,6 @@
 
 namespace glow::cli {
 
-void addSolveCommand(CLI::App& app);
-
 namespace {
 
 struct SolveOptions {
