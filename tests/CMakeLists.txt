@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The GUI test drives the real editor window; it exists when the editor is built.
+if(NOT GLOW_BUILD_EDITOR)
+  list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/gui/")
+endif()
 add_executable(glow_tests ${GLOW_TEST_SOURCES})
 target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glow_tests PRIVATE
@@ -8,4 +12,8 @@ target_compile_definitions(glow_tests PRIVATE
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
 target_link_libraries(glow_tests PRIVATE glow_engine GTest::gtest_main)
 add_dependencies(glow_tests glow)
+if(GLOW_BUILD_EDITOR)
+  target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
+  add_dependencies(glow_tests glow-editor)
+endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,6 +1,13 @@
 #include "pipeline/live_session.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_scheduler_observer.h>
 
 #include "pipeline/scene_glow.h"
 #include "pipeline/sharpness_view.h"
@@ -23,6 +30,22 @@ Scene previewOf(const Scene& scene, int divisor) {
   s.render.height = std::max<int64_t>(1, scene.render.height / divisor);
   return s;
 }
+
+// Every thread that renders for the session runs at a lower priority than the UI thread, so the
+// window stays responsive on a machine whose cores the renderer would otherwise fill (DESIGN.md:
+// the UI thread never waits for rendering). Threads keep their full speed when the UI is idle.
+constexpr int kRenderNiceness = 19;
+
+void lowerThisThreadsPriority() {
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRenderNiceness);
+}
+
+class BackgroundPriority : public tbb::task_scheduler_observer {
+ public:
+  explicit BackgroundPriority(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) { observe(true); }
+  ~BackgroundPriority() override { observe(false); }
+  void on_scheduler_entry(bool) override { lowerThisThreadsPriority(); }
+};
 
 }  // namespace
 
@@ -47,7 +70,14 @@ SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<Di
   return a;
 }
 
-LiveSession::LiveSession(LiveSettings settings) : settings_(settings) { worker_ = std::thread([this] { run(); }); }
+LiveSession::LiveSession(LiveSettings settings) : settings_(settings) {
+  worker_ = std::thread([this] {
+    lowerThisThreadsPriority();
+    tbb::task_arena arena;
+    BackgroundPriority priority(arena);
+    arena.execute([this] { run(); });
+  });
+}
 
 LiveSession::~LiveSession() {
   {
@@ -158,7 +188,7 @@ void LiveSession::run() {
       // Quick low-resolution pass first, so the viewport answers an edit at once.
       if (settings.previewDivisor > 1) {
         const Scene small = previewOf(*scene, settings.previewDivisor);
-        auto preview = buildRenderScene(small, stages->geometry);
+        auto preview = buildRenderScene(small, stages->geometry, stages->glow);
         Renderer quick(preview, options);
         Film quickFilm(preview->width, preview->height);
         const PassResult r = quick.renderPass(quickFilm, 1, CancelToken{&generation_, generation});

@@ -114,7 +114,7 @@ std::shared_ptr<const SceneStages> StageCache::update(const Scene& scene) {
     next->renderVersion = prev->renderVersion;
   } else {
     const auto t0 = Clock::now();
-    next->render = buildRenderScene(scene, next->geometry);
+    next->render = buildRenderScene(scene, next->geometry, next->glow);
     next->renderVersion = (prev ? prev->renderVersion : 0) + 1;
     timings_.renderMs = millisecondsSince(t0);
     ++counters_.renderBuilds;

@@ -215,6 +215,8 @@ int runEditor(const EditorOptions& options) {
       glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      // The UI thread's own work this frame (the scripted screenshot below is the script's).
+      ctx.frameTimesMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count());
       if (!ctx.pngExportPath.empty()) std::swap(screenshot, ctx.pngExportPath);
       if (!screenshot.empty()) {
         try {
@@ -224,7 +226,6 @@ int runEditor(const EditorOptions& options) {
         }
         ctx.pngExportPath.clear();
       }
-      ctx.frameTimesMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count());
       glfwSwapBuffers(window);
     }
     ctx.exportJob.cancel();

@@ -39,7 +39,7 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
       Scene scene = stages->scene;
       scene.render.width = request.width;
       scene.render.height = request.height;
-      const Renderer renderer(buildRenderScene(scene, stages->geometry), rendererOptions(scene.render));
+      const Renderer renderer(buildRenderScene(scene, stages->geometry, stages->glow), rendererOptions(scene.render));
       Film film(request.width, request.height);
       const CancelToken cancel{&cancelGeneration_, generation};
       const auto t0 = std::chrono::steady_clock::now();

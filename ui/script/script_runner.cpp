@@ -17,7 +17,7 @@ namespace {
 
 const std::vector<std::string> kCommands = {"set", "display", "overlay", "select", "wait_passes", "wait_frames",
                                             "wait_seconds", "screenshot", "save", "open", "undo", "redo",
-                                            "export", "log", "frame_times", "quit"};
+                                            "export", "log", "frame_times", "reset_frame_times", "max_samples", "quit"};
 
 constexpr double kWaitTimeoutSeconds = 600.0;
 
@@ -75,7 +75,9 @@ void ScriptRunner::step(EditorContext& ctx, std::string& screenshotPath) {
     if (!done) return;
     ++next_;
     started_ = false;
-    if (!screenshotPath.empty()) return;  // capture this frame before going on
+    // One command a frame: the edit it made reaches the live session before the next command
+    // looks at the session (and a screenshot is captured before anything else changes).
+    return;
   }
   if (next_ >= commands_.size()) finished_ = true;
 }
@@ -188,9 +190,18 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     const Json report{{"frames", ctx.frameTimesMs.size()},
                       {"median_ms", percentile(ctx.frameTimesMs, 0.5)},
                       {"p99_ms", percentile(ctx.frameTimesMs, 0.99)},
-                      {"max_ms", percentile(ctx.frameTimesMs, 1.0)}};
+                      {"max_ms", percentile(ctx.frameTimesMs, 1.0)},
+                      {"all_ms", ctx.frameTimesMs}};
     writeFileAtomically(arg(1), [&](std::ostream& out) { out << report.dump(2) << "\n"; });
     std::cout << "frame times " << report.dump() << std::endl;
+    return true;
+  }
+  if (cmd == "max_samples") {
+    ctx.liveSettings.maxSamples = std::stoll(arg(1));
+    return true;
+  }
+  if (cmd == "reset_frame_times") {
+    ctx.frameTimesMs.clear();
     return true;
   }
   if (cmd == "quit") {
