@@ -7,7 +7,7 @@ packages=(
   libembree-dev libopenimageio-dev openimageio-tools libopencv-dev
   libopenmesh-dev libimgui-dev libglfw3-dev libglm-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
-  libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils imagemagick
+  libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -74,7 +74,10 @@ TEST(EditorGui, ScriptedSessionOnTheDefaultScene) {
   ASSERT_EQ(test::runCommand("command -v xvfb-run").exit_code, 0) << "xvfb-run is required (package xvfb)";
   test::TempDir dir;
   const std::string script = dir.file("session.script");
+  // A 480x270 film keeps the run short (also under the sanitizers); the window stays 1600x900.
   std::ofstream(script) << "overlay off\n"
+                           "set /render/width 480\n"
+                           "set /render/height 270\n"
                            "max_samples 4\n"
                            "wait_passes 4\n"
                            "reset_frame_times\n"
@@ -143,7 +146,7 @@ TEST(EditorGui, AFailedOpenInTheWindowKeepsTheSceneAndSaysWhy) {
   ASSERT_EQ(test::runCommand("command -v xvfb-run").exit_code, 0) << "xvfb-run is required (package xvfb)";
   test::TempDir dir;
   std::ofstream(dir.file("bad.json")) << R"({"format": "glow-preset", "version": 1, "meshes": [{"source": {"file": "missing.obj"}}]})";
-  std::ofstream(dir.file("s.script")) << "log before\nopen " << dir.file("bad.json") << "\nwait_frames 2\nlog after\nquit\n";
+  std::ofstream(dir.file("s.script")) << "set /render/width 320\nset /render/height 180\nwait_passes 1\nlog before\nopen " << dir.file("bad.json") << "\nwait_frames 2\nlog after\nquit\n";
   const auto run = runEditor("--script " + dir.file("s.script"));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto logs = logLines(run.output);
