@@ -3,7 +3,7 @@
 // conservation, the smooth lobes' discrete probabilities against Fresnel, and the metal table.
 #include <gtest/gtest.h>
 
-#include "chi2.h"
+#include "support/chi_square.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "render/bsdf.h"

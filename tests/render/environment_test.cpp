@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "chi2.h"
+#include "support/chi_square.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "render/environment.h"

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "chi2.h"
+#include "support/chi_square.h"
 #include "core/rng.h"
 #include "glow_scenes.h"
 #include "render/glow_line_sampler.h"

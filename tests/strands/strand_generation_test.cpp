@@ -11,7 +11,7 @@
 #include "strands/root_distribution.h"
 #include "strands/strand_curve.h"
 #include "strands/strand_set.h"
-#include "support/statistics.h"
+#include "support/chi_square.h"
 #include "support/test_paths.h"
 
 namespace glow {
@@ -98,8 +98,8 @@ TEST(StrandRoots, EmpiricalDistributionMatchesNormalisedSharpness) {
     observed.push_back(counts[v]);
     expected.push_back(n * s.sharpness[v] / keptTotal);
   }
-  const auto chi = test::chiSquareTest(observed, expected);
-  EXPECT_GT(chi.p_value, 1e-3) << "chi2 " << chi.statistic << " dof " << chi.degrees_of_freedom;
+  const auto chi = testing::chiSquareTest(observed, expected);
+  EXPECT_GT(chi.pValue, 1e-3) << chi.describe();
 }
 
 TEST(StrandRoots, RaisingThresholdNeverAddsCandidates) {
