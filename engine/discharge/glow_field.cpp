@@ -12,8 +12,9 @@ namespace {
 // Strands shorter than this are skipped (no emission, empty bounds): zero-length curves come
 // from degenerate input and have no tangent.
 constexpr double kMinLength = 1e-12;
-// Point-wise lookups run their own march, which may land a hair off the table between nodes;
-// the bounds leave this much room.
+// Point-wise lookups run their own march, which may land a hair off the table between nodes,
+// and a segment ending exactly on a node may read that node's w^2 off by rounding: the bounds
+// leave this much room.
 constexpr double kBoundsPadding = 1.001;
 
 // Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 6(1), 2017.

@@ -29,14 +29,17 @@ class NodeGrid {
     return uniform_ ? u : std::min(length_, falloff_ * exponentialMinusOne(u));
   }
 
-  // The interval n with s in [s_n, s_{n+1}] (clamped to the strand).
+  // The interval n with s in [s_n, s_{n+1}] (clamped to the strand). At an interval's end either
+  // neighbour may be returned; callers clamp their local coordinate.
   int64_t interval(double s) const {
     const double x = fieldCoordinate(std::clamp(s, 0.0, length_)) / uEnd_ * static_cast<double>(intervals_);
     return std::clamp<int64_t>(static_cast<int64_t>(x), 0, intervals_ - 1);
   }
 
  private:
-  double fieldCoordinate(double s) const { return uniform_ ? s : std::log1p(s / falloff_); }
+  // ln(1 + s/l) through std::log, several times cheaper than log1p: for s/l below rounding the
+  // index is 0 either way, and elsewhere only which side of a node boundary s falls on can change.
+  double fieldCoordinate(double s) const { return uniform_ ? s : std::log(1.0 + s / falloff_); }
 
   double length_ = 0.0;
   double falloff_ = 0.0;

@@ -219,16 +219,18 @@ StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNo
   March m(coefficients_, settings_, d);
   const NodeGrid grid = nodeGrid();
   const int64_t n = grid.intervals();
-  auto node = [&](int64_t i) { return grid.position(i); };
+
   StrandState y{coefficients_.rootCurrent, sqr(coefficients_.rootWidth), 0.0};
   y = m.sanitize(y, StrandState{0.0, 0.0, 0.0});
   m.peakGamma = y.gamma;
   onNode(0, y, m.here);
+  double s0 = 0.0;
   for (int64_t i = 0; i < n; ++i) {
-    const double s0 = node(i), s1 = node(i + 1);
+    const double s1 = grid.position(i + 1);
     if (sEnd < s1) return sEnd > s0 ? m.advance(y, sEnd) : y;
     y = m.advance(y, s1);
     onNode(i + 1, y, m.here);
+    s0 = s1;
   }
   return y;
 }

@@ -80,9 +80,4 @@ ArcLengthSample StrandTable::samplePower(double u) const {
   return {std::min(length(), s0 + h * t), dq / (h * total)};
 }
 
-double StrandTable::widthSqBound(double s) const {
-  const int64_t i = grid_.interval(s);
-  return s <= grid_.position(i) ? nodes_[i].widthSq : nodes_[i + 1].widthSq;
-}
-
 }  // namespace glow

@@ -49,9 +49,10 @@ class StrandTable {
   double powerPdf(double s) const;
   ArcLengthSample samplePower(double u) const;
 
-  // An upper bound of w^2 over [0, s] for conservative bounds: the node value at or after s
-  // (w^2 is non-decreasing and the dense output stays below the next node).
-  double widthSqBound(double s) const;
+  // An upper bound of w^2 over [0, s] for conservative bounds: the value at the end of the
+  // interval holding s (w^2 is non-decreasing and the dense output stays below it). Exactly at a
+  // node the interval found may be the one before, off by rounding: callers pad their bounds.
+  double widthSqBound(double s) const { return nodes_[grid_.interval(s) + 1].widthSq; }
 
  private:
   // Interval n holding s, its width h and the local coordinate t in [0, 1].
