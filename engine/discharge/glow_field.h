@@ -99,6 +99,12 @@ class GlowField {
   // --- Along a strand (a ray's line integral) ----------------------------------------------
   // Gamma, w, alpha, c_x alpha Gamma at arc length s, in the strand's evaluation mode.
   StrandSample profile(size_t strand, double s) const;
+  // Where the ray o + tau d (|d| = 1, 0 <= tau <= tauMax) passes closest to the strand's curve,
+  // with the curve's (s, distance) there: the renderer concentrates its line-integral samples
+  // around it, where the Gaussian cross-section puts the light (MODEL.md section 4).
+  RayApproach closestApproach(size_t strand, const Vec3& origin, const Vec3& direction, double tauMax) const {
+    return strands_[strand].curve.closestApproach(origin, direction, tauMax);
+  }
   const Vec3& colour(size_t strand) const { return strands_[strand].colour; }
 
   // --- Light sampling by power -------------------------------------------------------------

@@ -28,8 +28,9 @@ enum class StabilityPolicy {
 
 struct SolverSettings {
   Integrator integrator = Integrator::Exponential;
-  // Table intervals: nodes s_n = n L / steps, n = 0..steps. The default policy sub-steps where
-  // the coefficients need it, so this sets the resolution of the table, not the accuracy.
+  // Table intervals (node_grid.h: uniform in ln(1 + s/l), or in s for the uniform column). The
+  // default policy sub-steps where the coefficients need it, so this sets the resolution of the
+  // table more than the accuracy.
   int64_t steps = 16;
   double tolerance = 1e-6;   // relative error per step of DormandPrince45
   EvaluationMode mode = EvaluationMode::Cached;

@@ -90,24 +90,37 @@ Vec3 StrandCurve::curvatureVector(double t) const {
   return (d2 - glm::dot(d2, tangent) * tangent) / speedSq;
 }
 
-double StrandCurve::refine(const Vec3& x, double a, double b, double t) const {
-  // f(t) = (B - x) . B' is the half-derivative of |B - x|^2.
-  auto f = [&](double u) { return glm::dot(bezier_.position(u) - x, bezier_.derivative(u)); };
+// The minimum over [a, b] of a function whose derivative is f (with derivative df): its end if
+// f keeps one sign, else the root of f by Newton from t, safeguarded by bisection.
+template <typename F, typename DF>
+double minimiseOnBracket(double a, double b, double t, F&& f, DF&& df) {
   const double fa = f(a), fb = f(b);
   if (fa >= 0.0 && fb >= 0.0) return a;
   if (fa <= 0.0 && fb <= 0.0) return b;
-  if (fa > 0.0) return distanceSq(position(a), x) < distanceSq(position(b), x) ? a : b;  // a maximum
-  for (int iteration = 0; iteration < 30; ++iteration) {
+  if (fa > 0.0) return std::nan("");  // a maximum inside: the caller compares the ends
+  t = std::clamp(t, a, b);
+  for (int iteration = 0; iteration < 40; ++iteration) {
     const double ft = f(t);
     if (ft < 0.0) a = t; else b = t;
-    const Vec3 d1 = bezier_.derivative(t);
-    const double slope = glm::dot(d1, d1) + glm::dot(bezier_.position(t) - x, bezier_.secondDerivative(t));
+    const double slope = df(t);
     double next = slope > 0.0 ? t - ft / slope : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     if (std::abs(next - t) < 1e-14) return next;
     t = next;
   }
   return t;
+}
+
+double StrandCurve::refine(const Vec3& x, double a, double b, double t) const {
+  // (B - x) . B' is the half-derivative of |B - x|^2.
+  const double m = minimiseOnBracket(
+      a, b, t, [&](double u) { return glm::dot(bezier_.position(u) - x, bezier_.derivative(u)); },
+      [&](double u) {
+        const Vec3 d1 = bezier_.derivative(u);
+        return glm::dot(d1, d1) + glm::dot(bezier_.position(u) - x, bezier_.secondDerivative(u));
+      });
+  if (!std::isnan(m)) return m;
+  return distanceSq(position(a), x) < distanceSq(position(b), x) ? a : b;
 }
 
 CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
@@ -128,6 +141,42 @@ CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
     }
   }
   return {bestT, arcLength(bestT), std::sqrt(bestD2), position(bestT)};
+}
+
+RayApproach StrandCurve::closestApproach(const Vec3& origin, const Vec3& direction, double tauMax) const {
+  auto tauOf = [&](const Vec3& p) { return std::clamp(glm::dot(p - origin, direction), 0.0, tauMax); };
+  auto gap = [&](double t) {  // B(t) minus its projection onto the ray segment
+    const Vec3 p = position(t);
+    return p - (origin + tauOf(p) * direction);
+  };
+  // phi(t) = |gap(t)|^2 with the ray parameter eliminated. Half its derivative is B' . gap (the
+  // projection's own change is perpendicular to gap); where the projection is not clamped the
+  // second derivative adds |B'|^2 - (B' . d)^2, else |B'|^2.
+  auto f = [&](double t) { return glm::dot(bezier_.derivative(t), gap(t)); };
+  auto df = [&](double t) {
+    const Vec3 d1 = bezier_.derivative(t);
+    const double along = glm::dot(position(t) - origin, direction);
+    const double inside = along > 0.0 && along < tauMax ? sqr(glm::dot(d1, direction)) : 0.0;
+    return glm::dot(d1, d1) - inside + glm::dot(bezier_.secondDerivative(t), gap(t));
+  };
+  double bestT = 0.0, bestD2 = kInfinity;
+  std::array<double, kClosestSamples + 1> d2{};
+  for (int i = 0; i <= kClosestSamples; ++i) d2[i] = glm::dot(gap(double(i) / kClosestSamples), gap(double(i) / kClosestSamples));
+  for (int i = 0; i <= kClosestSamples; ++i) {
+    const bool localMin = (i == 0 || d2[i] <= d2[i - 1]) && (i == kClosestSamples || d2[i] <= d2[i + 1]);
+    if (!localMin) continue;
+    const double a = static_cast<double>(std::max(0, i - 1)) / kClosestSamples;
+    const double b = static_cast<double>(std::min(kClosestSamples, i + 1)) / kClosestSamples;
+    double t = minimiseOnBracket(a, b, static_cast<double>(i) / kClosestSamples, f, df);
+    if (std::isnan(t)) t = glm::dot(gap(a), gap(a)) < glm::dot(gap(b), gap(b)) ? a : b;
+    const double candidate = glm::dot(gap(t), gap(t));
+    if (candidate < bestD2) {
+      bestD2 = candidate;
+      bestT = t;
+    }
+  }
+  const Vec3 p = position(bestT);
+  return {tauOf(p), {bestT, arcLength(bestT), std::sqrt(bestD2), p}};
 }
 
 Bounds3 StrandCurve::hullBounds(double t0, double t1) const {

@@ -15,6 +15,11 @@ struct CurvePoint {
   Vec3 position{0.0};     // B(t)
 };
 
+struct RayApproach {
+  double tau = 0.0;       // ray parameter of the closest approach
+  CurvePoint curve;       // the curve's point there; curve.distance is the distance between them
+};
+
 class StrandCurve {
  public:
   // Uniform t intervals of the arc-length table, each integrated by 5-point Gauss-Legendre.
@@ -38,6 +43,12 @@ class StrandCurve {
   // Global minimum of |B(t) - x| over t in [0, 1]: every discrete local minimum of
   // kClosestSamples samples is refined by safeguarded Newton on (B - x) . B' = 0.
   CurvePoint closestPoint(const Vec3& x) const;
+
+  // Where a ray o + tau d (|d| = 1, tau in [0, tauMax]) passes closest to the curve: the pair
+  // (tau, t) minimising |o + tau d - B(t)|, for importance sampling a ray's line integral near
+  // its closest approach. Seeds from kClosestSamples curve samples, then alternates projecting
+  // onto the ray and safeguarded Newton on the curve parameter.
+  RayApproach closestApproach(const Vec3& origin, const Vec3& direction, double tauMax) const;
 
   // Bounds of the control points of the sub-curve over [t0, t1] (de Casteljau): contains it.
   Bounds3 hullBounds(double t0, double t1) const;

@@ -97,6 +97,29 @@ TEST(GlowField, ClosestPointOnACurvedStrandMatchesBruteForce) {
   }
 }
 
+TEST(GlowField, RayClosestApproachMatchesBruteForce) {
+  const CubicBezier c = curvedStrand();
+  const StrandCurve curve(c);
+  Pcg32 rng(11);
+  for (int i = 0; i < 100; ++i) {
+    const Vec3 target = c.position(rng.nextDouble()) + 0.05 * Vec3(rng.nextSigned(), rng.nextSigned(), rng.nextSigned());
+    const Vec3 origin = target + 2.0 * glm::normalize(Vec3(rng.nextSigned(), rng.nextSigned(), rng.nextSigned()));
+    const Vec3 dir = glm::normalize(target - origin + 0.3 * Vec3(rng.nextSigned(), rng.nextSigned(), rng.nextSigned()));
+    const double tauMax = 4.0;
+    const RayApproach a = curve.closestApproach(origin, dir, tauMax);
+    // Brute force: the exact ray projection of densely sampled curve points.
+    double brute = kInfinity;
+    for (int k = 0; k <= 20000; ++k) {
+      const Vec3 p = c.position(k / 20000.0);
+      const double tau = std::clamp(glm::dot(p - origin, dir), 0.0, tauMax);
+      brute = std::min(brute, glm::length(origin + tau * dir - p));
+    }
+    EXPECT_LE(a.curve.distance, brute + 1e-12);
+    EXPECT_GE(a.curve.distance, brute - 1e-6);
+    EXPECT_NEAR(glm::length(origin + a.tau * dir - a.curve.position), a.curve.distance, 1e-12);
+  }
+}
+
 TEST(GlowField, EmissionMatchesTheClosedForm) {
   // Straight strand in a uniform column: emission at distance r from the axis at height s is
   // c_x alpha0 Gamma(s) exp(-r^2 / w^2) / (pi w^2) times the gas colour (MODEL.md section 2).
