@@ -49,8 +49,10 @@ struct StrandSolver::March {
         here(LocalRates::at(coefficients, 0.0)) {
     // First trial step of the adaptive integrator: where the solution changes by about
     // tolerance^(1/5) (its local error then sits near the tolerance), at most the strand.
-    const double rate = std::abs(here.k) + here.variation;
-    adaptiveStep = std::min(coefficients.length, std::pow(s.tolerance, 0.2) / std::max(rate, 1e-300));
+    if (s.integrator == Integrator::DormandPrince45) {
+      const double rate = std::abs(here.k) + here.variation;
+      adaptiveStep = std::min(coefficients.length, std::pow(s.tolerance, 0.2) / std::max(rate, 1e-300));
+    }
   }
 
   // rho: how fast the solution changes per unit length at `r`. A sub-step of the default
