@@ -9,6 +9,5 @@ ctest --test-dir build/release --output-on-failure -j 2
 if [[ "${GLOW_SKIP_ASAN:-0}" != 1 ]]; then
   scripts/build.sh asan
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
     ctest --test-dir build/asan --output-on-failure -j 2
 fi
