@@ -8,6 +8,8 @@ int main(int argc, char** argv) {
   CLI::App app{"glow: look development of glow discharge (headless)"};
   app.require_subcommand(1);
   glow::cli::addStrandsCommand(app);
+  glow::cli::addPresetReferenceCommand(app);
+  glow::cli::addSolveCommand(app);
   glow::cli::addRenderCommand(app);
   try {
     app.parse(argc, argv);
