@@ -70,6 +70,7 @@ struct Workspace;
 // The same filter for a stream of images, such as the editor's progressive passes: it keeps its
 // buffers (about 85 bytes per pixel, and the image) between calls instead of allocating them
 // afresh, which can cost more than the filtering where page faults are slow (docs/denoiser.md).
+// One call at a time: each call runs on the TBB pool already.
 class Denoiser {
  public:
   Denoiser();
