@@ -13,10 +13,9 @@
 namespace glow {
 namespace {
 
-// Until app/glow/main.cpp registers the subcommand, say so instead of failing.
-#define GLOW_REQUIRE_SOLVE_COMMAND()                                                    \
-  if (test::runCommand(test::cli() + " solve --help").exit_code != 0)                   \
-  GTEST_SKIP() << "glow has no solve subcommand yet (addSolveCommand is not registered)"
+// The subcommand must exist: a missing one is a failure, not a skip.
+#define GLOW_REQUIRE_SOLVE_COMMAND() \
+  ASSERT_EQ(test::runCommand(test::cli() + " solve --help").exit_code, 0) << "glow has no solve subcommand"
 
 struct Csv {
   std::vector<std::string> header;
