@@ -3,39 +3,49 @@
 #include <algorithm>
 #include <vector>
 
+#include "render/glow_line_sampler.h"
+
 namespace glow {
 
 namespace {
 
-constexpr int kMaxSteps = 96;
+constexpr int kMaxSteps = 64;
+
+// A strand the ray may enter: where to start tracing it, and the slope of its active radius
+// (R'(s) near the ray), which bounds how fast f changes along s.
+struct Candidate {
+  uint32_t strand;
+  double tStart;
+  double slope;
+};
 
 struct LevelSetValue {
   double f = kInfinity;  // r - R(s), or the distance past an end plane
-  double lipschitz = 1.0;
   double radius = 0.0;   // R(s) at the closest point
   Vec3 normal{0.0};
 };
 
-// f and the outward normal of strand i's active region at x. The region is the tube between the
-// strand's end planes (GlowField::strandEmission is zero beyond them), so past an end the value
-// is the larger of the radial excess and the distance past the plane.
-LevelSetValue levelSet(const GlowField& field, uint32_t strand, const Vec3& x) {
+double activeRadiusSlope(const GlowField& field, uint32_t strand, double s) {
+  const double length = field.strand(strand).curve.length();
+  const double h = 1e-3 * length;
+  const double s0 = std::max(0.0, s - h), s1 = std::min(length, s + h);
+  if (!(s1 > s0)) return 0.0;
+  return (field.profile(strand, s1).activeRadius - field.profile(strand, s0).activeRadius) / (s1 - s0);
+}
+
+// f and the outward normal of strand i's active region at x: the gradient of r - R(s) is the
+// radial direction minus R'(s) times the tangent. The region is the tube between the strand's
+// end planes (GlowField::strandEmission is zero beyond them), so past an end f is the larger of
+// the radial excess and the distance past the plane.
+LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, const Vec3& x) {
   const GlowStrand& g = field.strand(strand);
   const CurvePoint p = field.closestPoint(strand, x);
-  const double R = field.profile(strand, p.s).activeRadius;
-  // R'(s) by a central difference over a small fraction of the strand.
-  const double h = 1e-3 * g.curve.length();
-  const double s0 = std::max(0.0, p.s - h), s1 = std::min(g.curve.length(), p.s + h);
-  const double slope = s1 > s0 ? (field.profile(strand, s1).activeRadius - field.profile(strand, s0).activeRadius) / (s1 - s0) : 0.0;
   const Vec3 T = g.curve.unitTangent(p.t);
   LevelSetValue v;
-  v.lipschitz = 1.0 + std::abs(slope);
-  v.radius = R;
-  const Vec3 radial = p.distance > 0.0 ? (x - p.position) / p.distance : Vec3(0.0);
-  v.f = p.distance - R;
-  v.normal = radial - slope * T;
-  const bool atEnd = p.t <= 0.0 || p.t >= 1.0;
-  if (atEnd) {
+  v.radius = field.profile(strand, p.s).activeRadius;
+  v.f = p.distance - v.radius;
+  v.normal = (p.distance > 0.0 ? (x - p.position) / p.distance : Vec3(0.0)) - slope * T;
+  if (p.t <= 0.0 || p.t >= 1.0) {
     const Vec3 outward = p.t <= 0.0 ? -T : T;
     const double past = glm::dot(x - p.position, outward);
     if (past > v.f) {
@@ -52,33 +62,57 @@ LevelSetValue levelSet(const GlowField& field, uint32_t strand, const Vec3& x) {
 
 std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const Ray& ray, double tEnd) {
   thread_local std::vector<SegmentCrossing> crossings;
+  thread_local std::vector<Candidate> candidates;
   glow.accel().crossings(ray, tEnd, crossings);
-  if (crossings.empty()) return std::nullopt;
-  thread_local std::vector<uint32_t> strands;
-  strands.clear();
+  candidates.clear();
   const GlowField& field = glow.field();
-  double t = kInfinity, tLast = 0.0;
+  double tLast = 0.0;
+  // A segment can only be entered where the ray passes within about its largest active radius
+  // of the curve: the closest approach on the tangent line (glow_line_sampler.h) with half a
+  // radius to spare for the tangent's error rejects most capsules before any tracing, and gives
+  // where the ray first comes within that distance, where tracing starts.
   for (const SegmentCrossing& c : crossings) {
-    if (strands.empty() || strands.back() != c.strand) strands.push_back(c.strand);
-    t = std::min(t, c.t0);
-    tLast = std::max(tLast, c.t1);
+    const SegmentApproach a = approachSegment(field, c, ray);
+    const double reach = 1.5 * field.strand(c.strand).segmentRadius[c.segment];
+    if (a.distance > reach) continue;
+    const double halfChord = a.sinTheta > 0.05 ? std::sqrt(reach * reach - a.distance * a.distance) / a.sinTheta : kInfinity;
+    const double tStart = std::max(c.t0, a.t - halfChord);
+    if (tStart > tEnd) continue;
+    tLast = std::max(tLast, std::min(c.t1, tEnd));
+    if (!candidates.empty() && candidates.back().strand == c.strand) {
+      candidates.back().tStart = std::min(candidates.back().tStart, tStart);
+    } else {
+      const auto& arc = field.strand(c.strand).segmentArcLength;
+      const double s = 0.5 * (arc[c.segment] + arc[c.segment + 1]);
+      candidates.push_back({c.strand, tStart, activeRadiusSlope(field, c.strand, s)});
+    }
   }
-
-  tLast = std::min(tLast, tEnd);
+  if (candidates.empty()) return std::nullopt;
+  double t = kInfinity;
+  for (const Candidate& c : candidates) t = std::min(t, c.tStart);
   for (int step = 0; step < kMaxSteps && t <= tLast; ++step) {
     const Vec3 x = ray.at(t);
     LevelSetValue best;
-    for (uint32_t s : strands) {
-      const LevelSetValue v = levelSet(field, s, x);
-      if (v.f < best.f) best = v;
+    double lipschitz = 1.0;
+    for (const Candidate& c : candidates) {
+      if (c.tStart > t) continue;
+      const LevelSetValue v = levelSet(field, c.strand, c.slope, x);
+      if (v.f < best.f) {
+        best = v;
+        lipschitz = 1.0 + std::abs(c.slope);
+      }
     }
     // Converged to a small fraction of the channel (or started inside it).
     const double tolerance = std::max(1e-3 * best.radius, 1e-9 * (1.0 + glm::length(x)));
     if (best.f <= tolerance) {
-      if (glm::dot(best.normal, ray.direction) > 0.0 && step == 0) best.normal = -ray.direction;
+      if (step == 0 && glm::dot(best.normal, ray.direction) > 0.0) best.normal = -ray.direction;
       return GlowSurfaceHit{t, best.normal};
     }
-    t += std::max(best.f / best.lipschitz, tolerance);
+    // f / (1 + |R'|) never crosses the level set; a strand not yet started is waited for.
+    double next = t + std::max(best.f / lipschitz, tolerance);
+    for (const Candidate& c : candidates)
+      if (c.tStart > t) next = std::min(next, c.tStart);
+    t = next;
   }
   return std::nullopt;
 }

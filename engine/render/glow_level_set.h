@@ -16,8 +16,10 @@ struct GlowSurfaceHit {
 
 // Sphere tracing of f(x) = min over strands of (r(x) - R(s(x))), the distance to the curve minus
 // the active radius (Hart 1996). f is not a distance function (R varies along s), so each step is
-// f / (1 + |R'(s)|), which never passes the level set. Only strands whose capsules the ray enters
-// before tEnd are considered, from the first capsule entry on.
+// f / (1 + |R'(s)|), with R' taken where the ray passes the strand. Only strands the ray passes
+// within 1.5 R of (by its closest approach to each segment) are traced, from where it first comes
+// that close: a feature buffer, so a rare entry missed on a strongly bent segment only shows the
+// surface behind for that sample.
 std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const Ray& ray, double tEnd);
 
 }  // namespace glow

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "render/fresnel.h"
 #include "render/frame.h"
 #include "render/glow_level_set.h"
 #include "render/sampling.h"
@@ -46,13 +47,44 @@ struct Vertex {
 struct LastScatter {
   bool specular = true;  // the camera counts as specular: it sees emission at full weight
   double pdf = 0.0;      // solid-angle density of the sampled direction
+  bool lightSampled = false;  // the vertex that chose the ray did next-event estimation
+  // A specular chain that refracted through glass since the last light-sampled vertex: its
+  // emission was already counted by that vertex's transmissive shadow rays.
+  bool behindGlass = false;
 };
+
+bool isDielectric(const Bsdf& b) { return std::holds_alternative<DielectricBsdf>(b); }
+
+// What reaches `ray`'s origin from its end point: zero when a surface blocks the segment, else
+// the product of the Fresnel transmissions (and tints) of the dielectric interfaces it crosses
+// when transmissive shadows are on. `crossedGlass` tells whether any was crossed.
+Rgb shadowTransmittance(const RenderScene& scene, Ray ray, bool transmissive, bool& crossedGlass) {
+  crossedGlass = false;
+  if (!transmissive) return scene.surfaces->occluded(ray) ? Rgb(0.0) : Rgb(1.0);
+  Rgb T(1.0);
+  for (int crossing = 0; crossing < 16; ++crossing) {
+    const std::optional<SurfaceHit> hit = scene.surfaces->intersect(ray);
+    if (!hit) return T;
+    const Bsdf& bsdf = scene.bsdfs[hit->mesh];
+    if (!isDielectric(bsdf)) return Rgb(0.0);
+    const DielectricBsdf& glass = std::get<DielectricBsdf>(bsdf);
+    const double cosTheta = glm::dot(ray.direction, hit->geometricNormal);
+    T *= (1.0 - frDielectric(-cosTheta, glass.eta)) * glass.tint;
+    crossedGlass = true;
+    const Ray next = spawnRay(hit->position, hit->geometricNormal, ray.direction);
+    ray.tMax -= glm::length(next.origin - ray.origin);
+    ray.origin = next.origin;
+    if (!(ray.tMax > 0.0) || isBlack(T)) return T;
+  }
+  return Rgb(0.0);
+}
 
 bool usesLightSampling(LightStrategy s) { return s != LightStrategy::BsdfOnly; }
 
 // How much of the emission found by a BSDF-sampled ray counts: all of it after a specular
 // bounce (no light sampling could have found it), else the MIS weight of BSDF sampling.
 double bsdfRayWeight(LightStrategy strategy, const LastScatter& last, double lightPdf) {
+  if (last.behindGlass) return 0.0;
   if (last.specular) return 1.0;
   switch (strategy) {
     case LightStrategy::Mis: return powerHeuristic(last.pdf, lightPdf);
@@ -64,20 +96,26 @@ double bsdfRayWeight(LightStrategy strategy, const LastScatter& last, double lig
 
 // Next-event estimation of the environment: L_e(wi) f |cos| V / p_light(wi), MIS-weighted
 // against the BSDF's density for the same direction.
-Rgb sampleEnvironmentLight(const RenderScene& scene, const Vertex& v, const Vec2& u, LightStrategy strategy) {
+Rgb sampleEnvironmentLight(const RenderScene& scene, const Vertex& v, const Vec2& u, const IntegratorSettings& settings) {
   const auto ls = sampleEnvironment(scene.environment, u);
   if (!ls) return Rgb(0.0);
   const Vec3 wi = v.frame.toLocal(ls->wi);
   const Rgb f = evalBsdf(v.bsdf, v.wo, wi) * std::abs(wi.z);
   if (isBlack(f) || isBlack(ls->radiance)) return Rgb(0.0);
-  if (scene.surfaces->occluded(spawnRay(v.hit.position, v.hit.geometricNormal, ls->wi))) return Rgb(0.0);
-  const double weight = strategy == LightStrategy::Mis ? powerHeuristic(ls->pdf, pdfBsdf(v.bsdf, v.wo, wi)) : 1.0;
-  return f * ls->radiance * (weight / ls->pdf);
+  bool crossedGlass = false;
+  const Rgb T = shadowTransmittance(scene, spawnRay(v.hit.position, v.hit.geometricNormal, ls->wi),
+                                    settings.transmissiveShadows, crossedGlass);
+  if (isBlack(T)) return Rgb(0.0);
+  // Through glass no BSDF-sampled ray reaches the light in a straight line: no MIS partner.
+  const double weight = settings.lightStrategy == LightStrategy::Mis && !crossedGlass
+                            ? powerHeuristic(ls->pdf, pdfBsdf(v.bsdf, v.wo, wi))
+                            : 1.0;
+  return T * f * ls->radiance * (weight / ls->pdf);
 }
 
 // Next-event estimation of the glow (glow_light.h): a point x by emitted power, a shadow ray,
 // f |cos| e(x) / (|x - o|^2 p(x)), MIS-weighted against the BSDF strategy's volume density.
-Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSamples& u, LightStrategy strategy) {
+Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSamples& u, const IntegratorSettings& settings) {
   const GlowLight& glow = *scene.glow;
   const auto es = glow.sampleEmission(u.glowStrandArc, u.glowDisc);
   if (!es || isBlack(es->emission)) return Rgb(0.0);
@@ -90,16 +128,20 @@ Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSampl
   const Vec3 wi = v.frame.toLocal(dir);
   const Rgb f = evalBsdf(v.bsdf, v.wo, wi) * std::abs(wi.z);
   if (isBlack(f)) return Rgb(0.0);
-  if (scene.surfaces->occluded(Ray{origin, dir, distance * (1.0 - 1e-7)})) return Rgb(0.0);
-  const double weight = strategy == LightStrategy::Mis
+  bool crossedGlass = false;
+  const Rgb T = shadowTransmittance(scene, Ray{origin, dir, distance * (1.0 - 1e-7)}, settings.transmissiveShadows,
+                                    crossedGlass);
+  if (isBlack(T)) return Rgb(0.0);
+  const double weight = settings.lightStrategy == LightStrategy::Mis && !crossedGlass
                             ? glow.lightSampleWeight(*es, Ray{origin, dir, kInfinity}, distance, pdfBsdf(v.bsdf, v.wo, wi))
                             : 1.0;
-  return f * es->emission * (weight / (distance * distance * es->pdf));
+  return T * f * es->emission * (weight / (distance * distance * es->pdf));
 }
 
 // The glow's emission along `ray` up to tEnd, weighted as the ray was chosen.
 Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u, const LastScatter& last,
                  LightStrategy strategy) {
+  if (last.behindGlass) return Rgb(0.0);
   if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(ray, tEnd, u);
   if (strategy == LightStrategy::LightOnly) return Rgb(0.0);
   return scene.glow->lineIntegral(ray, tEnd, u, last.pdf);
@@ -150,15 +192,23 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
     const Vertex v{*hit, bsdf, frame, frame.toLocal(-ray.direction)};
     const VertexSamples u = drawVertexSamples(sampler);
 
-    if (!isSpecular(bsdf) && usesLightSampling(strategy)) {
-      L += beta * sampleEnvironmentLight(scene, v, u.environment, strategy);
-      if (scene.glow) L += beta * sampleGlowLight(scene, v, u, strategy);
+    const bool lightSampled = !isSpecular(bsdf) && usesLightSampling(strategy);
+    if (lightSampled) {
+      L += beta * sampleEnvironmentLight(scene, v, u.environment, settings);
+      if (scene.glow) L += beta * sampleGlowLight(scene, v, u, settings);
     }
 
     const std::optional<BsdfSample> bs = sampleBsdf(bsdf, v.wo, u.lobe, u.direction);
     if (!bs || isBlack(bs->f) || !(bs->pdf > 0.0)) break;
     beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
-    last = LastScatter{bs->specular, bs->pdf};
+    // Transmissive shadows stand in for the specular chains through glass that follow a
+    // light-sampled vertex: once such a chain refracts, what it finds is left out until the next
+    // non-specular vertex. (The chains with internal reflections are left out too: the caustics
+    // a unidirectional tracer finds only as fireflies, off in production renderers by default.)
+    const bool refracted = bs->specular && isDielectric(bsdf) && v.wo.z * bs->wi.z < 0.0;
+    const bool behindGlass = settings.transmissiveShadows && bs->specular &&
+                             ((last.lightSampled && refracted) || last.behindGlass);
+    last = LastScatter{bs->specular, bs->pdf, lightSampled, behindGlass};
     lineU = u.line;
     ray = spawnRay(hit->position, hit->geometricNormal, frame.toWorld(bs->wi));
 

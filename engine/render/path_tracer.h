@@ -20,6 +20,14 @@ struct IntegratorSettings {
   int maxDepth = 8;        // scattering vertices after the camera; 1 = direct light only
   int rouletteDepth = 3;   // vertices before Russian roulette may end a path
   LightStrategy lightStrategy = LightStrategy::Mis;
+  // Shadow rays pass straight through dielectrics, scaled by each interface's Fresnel
+  // transmission and the tint (the "transmissive shadows" of production renderers), so a neon
+  // column inside its glass tube lights the room by next-event estimation instead of only
+  // through caustic paths. Emission found by a specular chain that refracted through glass right
+  // after a light-sampled vertex is then left out: those shadow rays already counted it.
+  // Approximate (the refraction's offset and internal reflections are ignored, negligible for
+  // thin glass); off: exact but noisy.
+  bool transmissiveShadows = true;
 };
 
 // One sample of the radiance arriving along `cameraRay`, with the first hit's feature buffers.

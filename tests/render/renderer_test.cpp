@@ -4,9 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
-#include "test_scenes.h"
+#include "glow_scenes.h"
 
 namespace glow {
 namespace {
@@ -59,12 +60,24 @@ bool identical(const Film& a, const Film& b) {
 }
 
 TEST(Determinism, SameImageBitForBitOnOneAndTwoThreads) {
-  const Scene scene = materialsScene();
+  // With a glowing strand in the scene, so the glow's line integrals, light sampling and
+  // level-set buffers are covered too.
+  Scene scene = materialsScene();
+  scene.discharge = testing::constantStrandSettings(0.03);
+  scene.strands.push_back(ExplicitStrand{testing::straightCurve(Vec3(-1, 1.2, 0.2), Vec3(1, 0.9, -0.2))});
+  const auto g = testing::buildGlowScene(scene);
   RendererOptions options = rendererOptions(scene.render);
   options.tileSize = 8;
-  const Film one = render(scene, 8, options, 8, 1);
-  const Film two = render(scene, 8, options, 8, 2);
+  auto renderOn = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const Renderer renderer(g.render, options);
+    Film film(scene.render.width, scene.render.height);
+    renderer.renderPass(film, 8);
+    return film;
+  };
+  const Film one = renderOn(1), two = renderOn(2);
   EXPECT_TRUE(identical(one, two));
+  EXPECT_GT(luminance(one.mean(16, 8)), 0.0);
 }
 
 TEST(Determinism, PassSizeDoesNotChangeTheImage) {
@@ -100,12 +113,14 @@ TEST(Cancellation, AChangedGenerationStopsThePassBetweenTiles) {
   EXPECT_EQ(film.totalSamples(), 64u * 64u);
 }
 
-// RMSE of a film's beauty against a reference image.
-double rmse(const Film& film, const FilmBuffers& reference) {
-  const FilmBuffers f = film.resolve();
+// RMSE of a film's luminance against a reference film's, with the reference's own Monte Carlo
+// error (its variance of the mean) taken out so that it does not flatten the curve at large N.
+double rmse(const Film& film, const Film& reference) {
   double sum = 0.0;
-  for (size_t i = 0; i < f.beauty.size(); ++i) sum += sqr(f.beauty[i] - reference.beauty[i]);
-  return std::sqrt(sum / f.beauty.size());
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x)
+      sum += sqr(luminance(film.mean(x, y)) - luminance(reference.mean(x, y))) - reference.varianceOfMean(x, y);
+  return std::sqrt(std::max(sum, 0.0) / (film.width() * film.height()));
 }
 
 // Least-squares slope of log(rmse) against log(N).
@@ -132,7 +147,7 @@ TEST(Convergence, RmseFallsAsTheInverseSquareRootOfTheSampleCount) {
   RendererOptions options = rendererOptions(scene.render);
   RendererOptions referenceOptions = options;
   referenceOptions.seed = 12345;
-  const FilmBuffers reference = render(scene, 2048, referenceOptions).resolve();
+  const Film reference = render(scene, 2048, referenceOptions);
   const Renderer renderer(testing::build(scene), options);
   Film film(24, 18);
   std::vector<double> counts, errors;
@@ -144,6 +159,7 @@ TEST(Convergence, RmseFallsAsTheInverseSquareRootOfTheSampleCount) {
     errors.push_back(rmse(film, reference));
   }
   const double slope = logLogSlope(counts, errors);
+  std::printf("RMSE log-log slope %.3f\n", slope);
   EXPECT_NEAR(slope, -0.5, 0.1) << "errors " << errors[0] << " ... " << errors.back();
 }
 

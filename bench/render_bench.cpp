@@ -1,0 +1,211 @@
+// Renderer benchmarks (issue 4, docs/renderer.md):
+//  * camera-path throughput on resources/default.json at 960x540 (samples per second, with and
+//    without its glow), and in the same run the raw Embree primary-ray rate on the same scene
+//    and camera (single rays and ray streams), the yardstick the path tracer is held to;
+//  * time to reach a given RMSE on a glowing tube over a diffuse plane, NEE+MIS against
+//    BSDF-only sampling.
+// Run: build/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "io/preset.h"
+#include "render/glow_scene.h"
+#include "render/renderer.h"
+
+namespace glow {
+namespace {
+
+constexpr int kWidth = 960, kHeight = 540;
+
+struct DefaultScene {
+  std::shared_ptr<const RenderScene> withGlow, withoutGlow;
+  RendererOptions options;
+};
+
+const DefaultScene& defaultScene() {
+  static const DefaultScene scene = [] {
+    LoadedScene loaded = loadScene(std::string(GLOW_RESOURCE_DIR) + "/default.json");
+    loaded.scene.render.width = kWidth;
+    loaded.scene.render.height = kHeight;
+    auto field = std::make_shared<const GlowField>(makeGlowField(loaded.scene, loaded.geometry));
+    DefaultScene s;
+    s.withGlow = buildRenderScene(loaded.scene, loaded.geometry, field);
+    s.withoutGlow = buildRenderScene(loaded.scene, loaded.geometry);
+    s.options = rendererOptions(loaded.scene.render);
+    return s;
+  }();
+  return scene;
+}
+
+void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderScene>& scene) {
+  const Renderer renderer(scene, defaultScene().options);
+  Film film(kWidth, kHeight);
+  for (auto _ : state) renderer.renderPass(film, 1);
+  state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+  state.counters["rejected"] = static_cast<double>(film.rejectedSamples());
+}
+
+// One camera sample per pixel per iteration, the full path tracer with the default scene's glow.
+void BM_DefaultScene_CameraPaths(benchmark::State& state) { renderSamples(state, defaultScene().withGlow); }
+// The same without the glow (strands not solved): what the glow costs.
+void BM_DefaultScene_CameraPathsNoGlow(benchmark::State& state) { renderSamples(state, defaultScene().withoutGlow); }
+
+// Primary rays only: the camera rays of one sample per pixel, closest hit, tile-parallel on TBB
+// like the renderer. `stream`: rtcIntersect1M over each tile's rays (coherent context).
+void primaryRays(benchmark::State& state, bool stream) {
+  const RenderScene& scene = *defaultScene().withGlow;
+  const RTCScene rtc = scene.surfaces->handle();
+  uint64_t hits = 0;
+  for (auto _ : state) {
+    std::atomic<uint64_t> passHits{0};
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, kHeight, 16, 0, kWidth, 16), [&](const tbb::blocked_range2d<int>& r) {
+      // blocked_range2d splits down to between one and two grains per side.
+      thread_local std::vector<RTCRayHit> rays;
+      rays.resize(r.rows().size() * r.cols().size());
+      int n = 0;
+      for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+        for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+          const Ray ray = generateRay(scene.camera, Vec2((x + 0.5) / kWidth, (y + 0.5) / kHeight), Vec2(0.5));
+          RTCRayHit& rh = rays[n++];
+          rh.ray.org_x = static_cast<float>(ray.origin.x);
+          rh.ray.org_y = static_cast<float>(ray.origin.y);
+          rh.ray.org_z = static_cast<float>(ray.origin.z);
+          rh.ray.dir_x = static_cast<float>(ray.direction.x);
+          rh.ray.dir_y = static_cast<float>(ray.direction.y);
+          rh.ray.dir_z = static_cast<float>(ray.direction.z);
+          rh.ray.tnear = 0.0f;
+          rh.ray.tfar = INFINITY;
+          rh.ray.mask = 0xffffffffu;
+          rh.ray.flags = 0;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        }
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      uint64_t h = 0;
+      if (stream) {
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        rtcIntersect1M(rtc, &context, rays.data(), static_cast<unsigned>(n), sizeof(RTCRayHit));
+      } else {
+        for (int i = 0; i < n; ++i) rtcIntersect1(rtc, &context, &rays[i]);
+      }
+      for (int i = 0; i < n; ++i) h += rays[i].hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      passHits += h;
+    });
+    hits += passHits;
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+}
+void BM_DefaultScene_PrimaryRays(benchmark::State& state) { primaryRays(state, false); }
+void BM_DefaultScene_PrimaryRayStreams(benchmark::State& state) { primaryRays(state, true); }
+
+// A glowing tube (a straight neon column, constant coefficients) over a diffuse floor, lit only
+// by the glow: how long each light strategy takes to bring the image's relative RMSE against a
+// converged reference below kTargetRmse.
+constexpr double kTargetRmse = 0.05;
+constexpr int kTubeWidth = 64, kTubeHeight = 40;
+
+Scene glowingTube() {
+  Scene s;
+  // Looking down at the floor under the tube, the tube itself just above the frame: every pixel
+  // is a surface lit only by the glow (the tube's own pixels would measure pixel coverage, not
+  // light sampling).
+  s.camera.position = Vec3(0, 1.6, 1.4);
+  s.camera.target = Vec3(0, 0, 0.6);
+  s.camera.fov_deg = 40.0;
+  s.environment.color = Vec3(0.0);
+  s.render.width = kTubeWidth;
+  s.render.height = kTubeHeight;
+  s.render.max_depth = 4;
+  DischargeSettings& d = s.discharge;
+  d.gas = "neon";
+  d.ionization = IonizationSource::Direct;
+  d.alpha0 = d.eta = 2.0;
+  d.kappa = 0.0;
+  d.beta = d.ionDensity = d.diffusion = 0.0;
+  d.field = FieldProfile::Uniform;
+  d.rootWidth = 0.015;
+  d.intensityScale = 0.05;
+  const Vec3 a(-0.7, 0.35, 0), b(0.7, 0.35, 0);
+  s.strands.push_back(ExplicitStrand{CubicBezier{{a, a + (b - a) / 3.0, a + 2.0 * (b - a) / 3.0, b}}});
+  SceneMesh floor;
+  floor.name = "floor";
+  floor.source = ProceduralMesh{PlaneMesh{Vec2(6, 6), 0}};
+  floor.material = DiffuseMaterial{Vec3(0.6)};
+  s.meshes.push_back(floor);
+  return s;
+}
+
+struct TubeScene {
+  std::shared_ptr<const RenderScene> scene;
+  FilmBuffers reference;
+  double referenceMean = 0.0;
+};
+
+const TubeScene& tubeScene() {
+  static const TubeScene tube = [] {
+    const Scene s = glowingTube();
+    const SceneGeometry geometry = loadSceneGeometry(s);
+    TubeScene t;
+    t.scene = buildRenderScene(s, geometry, std::make_shared<const GlowField>(makeGlowField(s, geometry)));
+    RendererOptions options = rendererOptions(s.render);
+    options.seed = 999;  // independent of the measured renders
+    const Renderer renderer(t.scene, options);
+    Film film(kTubeWidth, kTubeHeight);
+    renderer.renderPass(film, 4096);
+    t.reference = film.resolve();
+    for (float v : t.reference.beauty) t.referenceMean += v;
+    t.referenceMean /= t.reference.beauty.size();
+    return t;
+  }();
+  return tube;
+}
+
+double relativeRmse(const Film& film, const TubeScene& tube) {
+  const FilmBuffers f = film.resolve();
+  double sum = 0.0;
+  for (size_t i = 0; i < f.beauty.size(); ++i) sum += sqr(f.beauty[i] - tube.reference.beauty[i]);
+  return std::sqrt(sum / f.beauty.size()) / tube.referenceMean;
+}
+
+void timeToRmse(benchmark::State& state, LightStrategy strategy) {
+  const TubeScene& tube = tubeScene();
+  RendererOptions options = rendererOptions(glowingTube().render);
+  options.integrator.lightStrategy = strategy;
+  const Renderer renderer(tube.scene, options);
+  int spp = 0;
+  for (auto _ : state) {
+    Film film(kTubeWidth, kTubeHeight);
+    const auto start = std::chrono::steady_clock::now();
+    double seconds = 0.0;
+    for (spp = 0; spp < (1 << 16);) {
+      const int pass = std::max(1, spp / 4);  // geometric passes: few RMSE checks
+      renderer.renderPass(film, pass);
+      spp += pass;
+      if (relativeRmse(film, tube) < kTargetRmse) break;
+    }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(seconds);
+  }
+  state.counters["spp"] = spp;
+}
+void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
+void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
+
+BENCHMARK(BM_DefaultScene_PrimaryRays)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_DefaultScene_PrimaryRayStreams)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_DefaultScene_CameraPathsNoGlow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_DefaultScene_CameraPaths)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_GlowTube_TimeToRmse_NeeMis)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
+BENCHMARK(BM_GlowTube_TimeToRmse_BsdfOnly)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
+
+}  // namespace
+}  // namespace glow
+
+BENCHMARK_MAIN();
