@@ -4,7 +4,7 @@
 //    and camera (single rays and ray streams), the yardstick the path tracer is held to;
 //  * time to reach a given RMSE on a glowing tube over a diffuse plane, NEE+MIS against
 //    BSDF-only sampling.
-// Run: build/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run: build/bench/render_bench     (medians of 5 repetitions, 3 for BSDF-only; about 15 minutes)
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range2d.h>
@@ -198,12 +198,20 @@ void timeToRmse(benchmark::State& state, LightStrategy strategy) {
 void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
 void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
 
-BENCHMARK(BM_DefaultScene_PrimaryRays)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK(BM_DefaultScene_PrimaryRayStreams)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK(BM_DefaultScene_CameraPathsNoGlow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_DefaultScene_CameraPaths)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_GlowTube_TimeToRmse_NeeMis)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
-BENCHMARK(BM_GlowTube_TimeToRmse_BsdfOnly)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
+// Medians of repetitions (the machine is shared; means would follow its load).
+BENCHMARK(BM_DefaultScene_PrimaryRays)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_PrimaryRayStreams)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_CameraPathsNoGlow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_CameraPaths)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GlowTube_TimeToRmse_NeeMis)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+// BSDF-only takes minutes per run: three are enough for its median.
+BENCHMARK(BM_GlowTube_TimeToRmse_BsdfOnly)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace glow

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "io/preset.h"
+#include "render/denoiser.h"
 #include "render/glow_scene.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
@@ -29,6 +30,7 @@ struct RenderOptions {
   std::optional<int> threads;
   std::optional<uint64_t> seed;
   bool linearPng = false;
+  bool denoise = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -97,13 +99,18 @@ void run(const RenderOptions& o) {
     samples += renderer.renderPass(film, 1).samples;
     ++done;
     const double t = elapsed();
-    const double fraction = o.seconds && !o.spp ? t / *o.seconds : static_cast<double>(done) / targetSpp;
-    progress.update(o.seconds && o.spp ? std::max(fraction, t / *o.seconds) : fraction, done, t, samples / t);
+    // Whichever limit is nearer decides how far along the render is.
+    const double bySamples = static_cast<double>(done) / targetSpp, byTime = o.seconds ? t / *o.seconds : 0.0;
+    progress.update(std::max(bySamples, byTime), done, t, samples / t);
   }
   progress.finish();
   const double seconds = elapsed();
 
   const FilmBuffers buffers = film.resolve();
+  DenoisedImage denoised;
+  if (o.denoise || scene.render.denoise)
+    denoised = glow::denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo,
+                                           buffers.normal, buffers.depth, buffers.variance, buffers.sampleCount});
   const double exposure = exposureScale(scene.camera);
   ExrOptions exr;
   exr.exposureScale = exposure;
@@ -111,9 +118,10 @@ void run(const RenderOptions& o) {
   exr.attributes = {{"glow:spp", std::to_string(done)},
                     {"glow:render_seconds", std::to_string(seconds)},
                     {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
+  exr.denoised = denoised.rgb;
   writeExr(o.out, buffers, exr);
   if (!o.png.empty())
-    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, {}});
+    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb});
   if (film.rejectedSamples() > 0)
     std::cerr << "glow render: note: " << film.rejectedSamples() << " samples were NaN or infinite and counted as black\n";
   std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
@@ -141,6 +149,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Output EXR")->required();
   cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
   cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
+  cmd->add_flag("--denoise", o->denoise,
+                "Denoise (also when the preset's render.denoise is set): denoised.R/G/B in the EXR, the PNG shows it");
   cmd->callback([o] { run(*o); });
 }
 
