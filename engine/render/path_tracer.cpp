@@ -14,24 +14,27 @@ namespace {
 // The random numbers of one scattering vertex, drawn up front in a fixed order so each
 // dimension slot always feeds the same decision (better stratification than drawing on demand).
 struct VertexSamples {
-  Vec2 environment;
-  Vec2 glowStrandArc;  // strand by power, s by the power CDF
-  Vec2 glowDisc;       // r and the angle in the Gaussian cross-section
-  double lobe;
-  Vec2 direction;
-  double roulette;
-  double line;  // the line integral of the ray leaving this vertex
+  Vec2 environment{0.0};
+  Vec2 glowStrandArc{0.0};  // strand by power, s by the power CDF
+  Vec2 glowDisc{0.0};       // r and the angle in the Gaussian cross-section
+  double lobe = 0.0;
+  Vec2 direction{0.0};
+  double roulette = 0.0;
+  double line = 0.0;  // the line integral of the ray leaving this vertex
 };
 
-VertexSamples drawVertexSamples(Sampler& sampler) {
+// The glow's numbers are only drawn when the scene has a glow (the order stays fixed per scene).
+VertexSamples drawVertexSamples(Sampler& sampler, bool glow) {
   VertexSamples s;
   s.environment = sampler.get2D();
-  s.glowStrandArc = sampler.get2D();
-  s.glowDisc = sampler.get2D();
+  if (glow) {
+    s.glowStrandArc = sampler.get2D();
+    s.glowDisc = sampler.get2D();
+  }
   s.lobe = sampler.get1D();
   s.direction = sampler.get2D();
   s.roulette = sampler.get1D();
-  s.line = sampler.get1D();
+  if (glow) s.line = sampler.get1D();
   return s;
 }
 
@@ -173,7 +176,7 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
   Rgb L(0.0), beta(1.0);
   Ray ray = cameraRay;
   LastScatter last;
-  double lineU = sampler.get1D();
+  double lineU = scene.glow ? sampler.get1D() : 0.0;
   const LightStrategy strategy = settings.lightStrategy;
 
   for (int depth = 0;; ++depth) {
@@ -190,7 +193,7 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
     const Bsdf& bsdf = scene.bsdfs[hit->mesh];
     const Frame frame = Frame::fromZ(hit->shadingNormal);
     const Vertex v{*hit, bsdf, frame, frame.toLocal(-ray.direction)};
-    const VertexSamples u = drawVertexSamples(sampler);
+    const VertexSamples u = drawVertexSamples(sampler, scene.glow != nullptr);
 
     const bool lightSampled = !isSpecular(bsdf) && usesLightSampling(strategy);
     if (lightSampled) {

@@ -140,27 +140,51 @@ double logLogSlope(const std::vector<double>& n, const std::vector<double>& e) {
   return sxy / sxx;
 }
 
+struct ConvergenceCurve {
+  double slope = 0.0;     // fitted log-log slope of RMSE against N, averaged over seeds
+  double finalRmse = 0.0; // at the largest N, averaged over seeds
+};
+
+ConvergenceCurve convergence(const Scene& scene, const Film& reference, SamplerKind sampler) {
+  const auto renderScene = testing::build(scene);
+  ConvergenceCurve curve;
+  const uint64_t seeds[] = {1, 2, 3};
+  for (uint64_t seed : seeds) {
+    RendererOptions options = rendererOptions(scene.render);
+    options.seed = seed;
+    options.sampler = sampler;
+    const Renderer renderer(renderScene, options);
+    Film film(reference.width(), reference.height());
+    std::vector<double> counts, errors;
+    int done = 0;
+    for (int n : {4, 8, 16, 32, 64, 128, 256}) {
+      renderer.renderPass(film, n - done);
+      done = n;
+      counts.push_back(n);
+      errors.push_back(rmse(film, reference));
+    }
+    curve.slope += logLogSlope(counts, errors) / 3.0;
+    curve.finalRmse += errors.back() / 3.0;
+  }
+  return curve;
+}
+
 TEST(Convergence, RmseFallsAsTheInverseSquareRootOfTheSampleCount) {
-  // Multi-bounce light transport is high-dimensional, where Monte Carlo error falls as N^-1/2
-  // whatever the point set; the reference uses another seed so its own noise is independent.
+  // Against a 2048 spp reference of another seed, slopes averaged over three seeds (one seed's
+  // curve wobbles). With independent random numbers the error is plain Monte Carlo's, N^-1/2.
+  // The renderer's Owen-scrambled Sobol points do at least as well and end lower: the low-
+  // dimensional parts of the integrand (camera jitter, direct light) converge faster.
   const Scene scene = materialsScene(24, 18);
-  RendererOptions options = rendererOptions(scene.render);
-  RendererOptions referenceOptions = options;
+  RendererOptions referenceOptions = rendererOptions(scene.render);
   referenceOptions.seed = 12345;
   const Film reference = render(scene, 2048, referenceOptions);
-  const Renderer renderer(testing::build(scene), options);
-  Film film(24, 18);
-  std::vector<double> counts, errors;
-  int done = 0;
-  for (int n : {4, 8, 16, 32, 64, 128}) {
-    renderer.renderPass(film, n - done);
-    done = n;
-    counts.push_back(n);
-    errors.push_back(rmse(film, reference));
-  }
-  const double slope = logLogSlope(counts, errors);
-  std::printf("RMSE log-log slope %.3f\n", slope);
-  EXPECT_NEAR(slope, -0.5, 0.1) << "errors " << errors[0] << " ... " << errors.back();
+  const ConvergenceCurve independent = convergence(scene, reference, SamplerKind::Independent);
+  const ConvergenceCurve sobol = convergence(scene, reference, SamplerKind::Sobol);
+  std::printf("RMSE log-log slope: independent %.3f, Sobol %.3f; RMSE at 256 spp: %.5f vs %.5f\n",
+              independent.slope, sobol.slope, independent.finalRmse, sobol.finalRmse);
+  EXPECT_NEAR(independent.slope, -0.5, 0.1);
+  EXPECT_LT(sobol.slope, -0.4);
+  EXPECT_LT(sobol.finalRmse, independent.finalRmse);
 }
 
 TEST(Film, RejectsNonFiniteSamplesAndCountsThem) {
