@@ -4,7 +4,6 @@
 // a direction on the side the normal points to).
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <optional>
 
 #include "render/rgb.h"
@@ -31,18 +30,23 @@ inline double frDielectric(double cosThetaI, double eta) {
   return 0.5 * (rParallel * rParallel + rPerpendicular * rPerpendicular);
 }
 
-// Fresnel reflectance of a conductor with complex index eta + i k (pbrt-v4 section 9.3.6, the
-// dielectric formula evaluated in complex arithmetic).
+// Fresnel reflectance of a conductor with complex index eta + i k: the dielectric formula in
+// complex arithmetic (pbrt-v4 section 9.3.6), expanded into real arithmetic as in pbrt-v3's
+// FrConductor (section 8.2.1) because libgcc's Annex G complex division is slow on a hot path.
 inline double frComplex(double cosThetaI, double eta, double k) {
-  using C = std::complex<double>;
-  const C etaC(eta, k);
   cosThetaI = std::clamp(cosThetaI, 0.0, 1.0);
-  const double sin2ThetaI = 1.0 - cosThetaI * cosThetaI;
-  const C sin2ThetaT = sin2ThetaI / (etaC * etaC);
-  const C cosThetaT = std::sqrt(1.0 - sin2ThetaT);
-  const C rParallel = (etaC * cosThetaI - cosThetaT) / (etaC * cosThetaI + cosThetaT);
-  const C rPerpendicular = (cosThetaI - etaC * cosThetaT) / (cosThetaI + etaC * cosThetaT);
-  return 0.5 * (std::norm(rParallel) + std::norm(rPerpendicular));
+  const double cos2 = cosThetaI * cosThetaI, sin2 = 1.0 - cos2;
+  const double eta2 = eta * eta, k2 = k * k;
+  const double t0 = eta2 - k2 - sin2;
+  const double a2PlusB2 = std::sqrt(std::max(0.0, t0 * t0 + 4.0 * eta2 * k2));
+  const double t1 = a2PlusB2 + cos2;
+  const double a = std::sqrt(std::max(0.0, 0.5 * (a2PlusB2 + t0)));
+  const double t2 = 2.0 * cosThetaI * a;
+  const double rs = (t1 - t2) / (t1 + t2);
+  const double t3 = cos2 * a2PlusB2 + sin2 * sin2;
+  const double t4 = t2 * sin2;
+  const double rp = rs * (t3 - t4) / (t3 + t4);
+  return 0.5 * (rp + rs);
 }
 
 inline Rgb frComplex(double cosThetaI, const Rgb& eta, const Rgb& k) {
