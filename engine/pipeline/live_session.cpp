@@ -49,6 +49,14 @@ class BackgroundPriority : public tbb::task_scheduler_observer {
 
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// oneTBB 2021.8 frees an observer's proxy lazily, from the worker thread that last held it; when
+// that worker is parked at exit the 40-byte proxy is never freed (oneTBB PR #1410 discusses the
+// same race behind its own leak warning). LeakSanitizer reads this hook at start-up, so every
+// binary that links the live session gets the suppression, not only ctest.
+extern "C" const char* __lsan_default_suppressions() { return "leak:tbb::detail::r1::observe\n"; }
+#endif
+
 SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<DischargeSettings>& settings) {
   const auto t0 = Clock::now();
   std::vector<DischargeSettings> converged = settings;
