@@ -1,9 +1,12 @@
 // Time of the built-in denoiser on a 960x540 image with every buffer (docs/denoiser.md):
 //   build/bench/denoise_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/math.h"
@@ -72,20 +75,39 @@ struct BenchFrame {
   }
 };
 
+// The fastest repetition next to the median: on a machine shared with other jobs it is the
+// better estimate of the time the denoiser needs when it has the cores to itself.
+double fastest(const std::vector<double>& times) {
+  return *std::min_element(times.begin(), times.end());
+}
+
 // One call of glow::denoise, allocating its buffers afresh.
 void BM_DenoiseOneShot(benchmark::State& state) {
   const BenchFrame frame;
   for (auto _ : state) benchmark::DoNotOptimize(glow::denoise(frame.input()));
 }
-BENCHMARK(BM_DenoiseOneShot)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DenoiseOneShot)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
 
-// A stream of frames through one glow::Denoiser, as the editor's viewport runs it.
+// A stream of frames through one glow::Denoiser, as the editor's viewport runs it, on as many
+// threads as TBB has (Arg 0) or on one: its CPU time is the work, whatever else the machine runs.
 void BM_DenoiseReused(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
   const BenchFrame frame;
   glow::Denoiser denoiser;
   for (auto _ : state) benchmark::DoNotOptimize(denoiser.denoise(frame.input()).rgb.data());
 }
-BENCHMARK(BM_DenoiseReused)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DenoiseReused)
+    ->ArgName("threads")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
 
 }  // namespace
 

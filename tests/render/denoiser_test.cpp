@@ -171,17 +171,15 @@ TEST(Denoiser, ReducesNoise) {
       << noisyEdgeError << " -> " << denoisedEdgeError;
 }
 
-// Light that crosses an edge shows as a bias along it. Per region and channel, the mean error of
-// the region's pixels next to another region, over several noise seeds (the residual noise of a
-// denoised image is correlated along the edge: one seed does not average it out), must stay
-// below 10% of the mean contrast across those edges. Measured: 3.5% at worst; 31% with the
-// normal, albedo and depth weights switched off.
-TEST(Denoiser, DoesNotBlurRegionEdges) {
-  const RegionScene scene;
+// Light that crosses an edge shows as a bias along it: the worst, over regions and channels, of
+// the mean error of a region's pixels next to another region relative to the mean contrast across
+// those edges. Over several noise seeds, because the residual noise of a denoised image is
+// correlated along the edge and one seed does not average it out.
+double worstEdgeBias(const RegionScene& scene, const DenoiserSettings& settings) {
   constexpr int kSeeds = 8;
   double bias[3][3] = {}, contrast[3][3] = {};
   for (int seed = 0; seed < kSeeds; ++seed) {
-    const DenoisedImage denoised = denoise(scene.noisy(100 + seed).input());
+    const DenoisedImage denoised = denoise(scene.noisy(100 + seed).input(), settings);
     for (int y = 0; y < RegionScene::kHeight; ++y)
       for (int x = 0; x < RegionScene::kWidth; ++x) {
         const size_t p = scene.truth.index(x, y);
@@ -194,13 +192,22 @@ TEST(Denoiser, DoesNotBlurRegionEdges) {
         }
       }
   }
-  double worstRatio = 0.0;
+  double worst = 0.0;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_LT(std::abs(bias[r][c]), 0.1 * contrast[r][c]) << "region " << r << " channel " << c;
-      worstRatio = std::max(worstRatio, std::abs(bias[r][c]) / contrast[r][c]);
-    }
-  RecordProperty("edge_bias_per_contrast", std::to_string(worstRatio));
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(bias[r][c]) / contrast[r][c]);
+  return worst;
+}
+
+TEST(Denoiser, DoesNotBlurRegionEdges) {
+  const RegionScene scene;
+  const double guided = worstEdgeBias(scene, {});
+  RecordProperty("edge_bias_per_contrast", std::to_string(guided));
+  EXPECT_LT(guided, 0.1);
+  // The measure sees blur: with the normal, albedo and depth weights off it fails.
+  const double blind =
+      worstEdgeBias(scene, {.sigmaNormal = 0.0f, .sigmaAlbedo = kInf, .sigmaDepth = kInf});
+  RecordProperty("edge_bias_per_contrast_without_guides", std::to_string(blind));
+  EXPECT_GT(blind, 0.1);
 }
 
 TEST(Denoiser, KeepsAConvergedImage) {
@@ -297,6 +304,12 @@ TEST(Denoiser, KeepsAGlowingStrandSharp) {
   const double denoisedWidth = scene.measuredWidth(denoised.rgb);
   RecordProperty("width_ratio", std::to_string(denoisedWidth / StrandScene::kWidthW));
   EXPECT_NEAR(denoisedWidth, StrandScene::kWidthW, 0.05 * StrandScene::kWidthW);
+  // The measure sees blur: with the colour and normal weights off the strand comes out wider.
+  const double blindWidth =
+      scene.measuredWidth(denoise(noisy.input(), {.sigmaColor = kInf, .sigmaNormal = 0.0f}).rgb);
+  RecordProperty("width_ratio_without_colour_and_normal",
+                 std::to_string(blindWidth / StrandScene::kWidthW));
+  EXPECT_GT(blindWidth, 1.05 * StrandScene::kWidthW);
 
   auto glow = [&](size_t p) { return std::isfinite(scene.truth.depth[p]); };
   const double noisyError = rmse(noisy.beauty, scene.truth.beauty, glow);
