@@ -60,8 +60,8 @@ struct BenchFrame {
     glow::Pcg32 rng(glow::hashKey(2024, p));
     const double sigma = 0.1 * std::sqrt(rgb[0] + rgb[1] + rgb[2] + 1e-3);
     for (int c = 0; c < 3; ++c) {
-      const double gaussian = std::sqrt(-2.0 * std::log(1.0 - rng.nextDouble())) *
-                              std::cos(2.0 * glow::kPi * rng.nextDouble());
+      const double u1 = rng.nextDouble(), u2 = rng.nextDouble();  // Box-Muller
+      const double gaussian = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * glow::kPi * u2);
       beauty[3 * p + c] = float(rgb[c] + sigma * gaussian);
       albedo[3 * p + c] = a[c];
       normal[3 * p + c] = n[c];

@@ -52,8 +52,8 @@ struct Film {
 };
 
 double gaussian(Pcg32& rng) {  // Box-Muller; 1 - u keeps the logarithm finite
-  return std::sqrt(-2.0 * std::log(1.0 - rng.nextDouble())) *
-         std::cos(2.0 * kPi * rng.nextDouble());
+  const double u1 = rng.nextDouble(), u2 = rng.nextDouble();
+  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * kPi * u2);
 }
 
 // `truth` plus independent Gaussian noise of standard deviation sigma(pixel) on each channel,
