@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/rng.h"
 #include "io/preset.h"
 #include "render/glow_scene.h"
 #include "render/renderer.h"
@@ -55,6 +56,49 @@ void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderSc
 void BM_DefaultScene_CameraPaths(benchmark::State& state) { renderSamples(state, defaultScene().withGlow); }
 // The same without the glow (strands not solved): what the glow costs.
 void BM_DefaultScene_CameraPathsNoGlow(benchmark::State& state) { renderSamples(state, defaultScene().withoutGlow); }
+
+// GlowField queries at points the renderer asks about: 4096 points drawn by power from the
+// default scene's glow (sampleEmission), so each lies in an active region like a line-integral
+// or light sample. Closest point by branch and bound against the exhaustive search, and the
+// light sample itself.
+struct GlowQueries {
+  const GlowField* field = nullptr;
+  std::vector<EmissionSample> points;
+};
+
+const GlowQueries& glowQueries() {
+  static const GlowQueries q = [] {
+    GlowQueries out;
+    out.field = &defaultScene().withGlow->glow->field();
+    Pcg32 rng(7);
+    for (int i = 0; i < 4096; ++i)
+      out.points.push_back(out.field->sampleEmission(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
+    return out;
+  }();
+  return q;
+}
+
+template <bool Exhaustive>
+void closestPoints(benchmark::State& state) {
+  const GlowQueries& q = glowQueries();
+  for (auto _ : state)
+    for (const EmissionSample& p : q.points) {
+      const StrandCurve& curve = q.field->strand(p.strand).curve;
+      benchmark::DoNotOptimize(Exhaustive ? curve.closestPointExhaustive(p.position) : curve.closestPoint(p.position));
+    }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(q.points.size()));
+}
+void BM_Glow_ClosestPoint(benchmark::State& state) { closestPoints<false>(state); }
+void BM_Glow_ClosestPointExhaustive(benchmark::State& state) { closestPoints<true>(state); }
+
+void BM_Glow_SampleEmission(benchmark::State& state) {
+  const GlowQueries& q = glowQueries();
+  Pcg32 rng(8);
+  for (auto _ : state)
+    for (size_t i = 0; i < q.points.size(); ++i)
+      benchmark::DoNotOptimize(q.field->sampleEmission(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(q.points.size()));
+}
 
 // Primary rays only: the camera rays of one sample per pixel, closest hit, tile-parallel on TBB
 // like the renderer. `stream`: rtcIntersect1M over each tile's rays (coherent context).
@@ -207,6 +251,9 @@ BENCHMARK(BM_DefaultScene_CameraPathsNoGlow)->Unit(benchmark::kMillisecond)->Use
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DefaultScene_CameraPaths)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Glow_ClosestPoint)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_Glow_ClosestPointExhaustive)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_Glow_SampleEmission)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_GlowTube_TimeToRmse_NeeMis)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 // BSDF-only takes minutes per run: three are enough for its median.

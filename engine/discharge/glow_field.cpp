@@ -30,9 +30,6 @@ void buildGeometry(GlowStrand& g, const CubicBezier& curve) {
   g.curve = StrandCurve(curve);
   for (int i = 0; i <= GlowStrand::kBoundSegments; ++i)
     g.segmentArcLength[i] = g.curve.arcLength(static_cast<double>(i) / GlowStrand::kBoundSegments);
-  for (int i = 0; i < GlowStrand::kBoundSegments; ++i)
-    g.segmentHull[i] = g.curve.hullBounds(static_cast<double>(i) / GlowStrand::kBoundSegments,
-                                          static_cast<double>(i + 1) / GlowStrand::kBoundSegments);
 }
 
 void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLibrary& gases) {
@@ -133,12 +130,24 @@ bool GlowField::beyondEnds(const GlowStrand& g, const CurvePoint& p, const Vec3&
   return false;
 }
 
+Vec3 GlowField::emissionAt(size_t strand, const CurvePoint& p) const {
+  return profile(strand, p.s).emissionAt(p.distance) * strands_[strand].colour;
+}
+
 Vec3 GlowField::strandEmission(size_t strand, const Vec3& x) const {
   const GlowStrand& g = strands_[strand];
   if (!g.bounds.contains(x)) return Vec3(0.0);
   const CurvePoint p = g.curve.closestPoint(x);
   if (beyondEnds(g, p, x)) return Vec3(0.0);
-  return profile(strand, p.s).emissionAt(p.distance) * g.colour;
+  return emissionAt(strand, p);
+}
+
+GlowField::EmissionAndPdf GlowField::strandEmissionAndPdf(size_t strand, const Vec3& x) const {
+  const GlowStrand& g = strands_[strand];
+  if (!g.bounds.contains(x)) return {};
+  const CurvePoint p = g.curve.closestPoint(x);
+  if (beyondEnds(g, p, x)) return {};
+  return {emissionAt(strand, p), pdfAt(strand, p, x)};
 }
 
 Vec3 GlowField::emission(const Vec3& x) const {
@@ -151,13 +160,13 @@ double GlowField::activeRegionDistance(size_t strand, const Vec3& x) const {
   const GlowStrand& g = strands_[strand];
   const double boxDistance = g.bounds.distance(x);
   if (g.degenerate() || boxDistance == kInfinity) return kInfinity;
-  // For s in segment i, |x - B(s)| >= max(r*, dist(x, hull_i)) and R(s) <= radius_i, so
-  // min_i of their difference bounds min_s |x - B(s)| - R(s), the distance to the union of the
-  // balls B(B(s), R(s)) that contains the active region.
+  // For s in segment i, |x - B(s)| >= max(r*, the segment's distance bound) and
+  // R(s) <= radius_i, so min_i of their difference bounds min_s |x - B(s)| - R(s), the distance
+  // to the union of the balls B(B(s), R(s)) that contains the active region.
   const double closest = g.curve.closestPoint(x).distance;
   double bound = kInfinity;
   for (int i = 0; i < GlowStrand::kBoundSegments; ++i)
-    bound = std::min(bound, std::max(closest, g.segmentHull[i].distance(x)) - g.segmentRadius[i]);
+    bound = std::min(bound, std::max(closest, g.curve.segment(i).distanceBound(x)) - g.segmentRadius[i]);
   return std::max(bound, boxDistance);
 }
 
@@ -180,7 +189,7 @@ EmissionSample GlowField::sampleEmission(double uStrand, double uArc, const Vec2
   const StrandCoefficients& c = g.solver.coefficients();
   const ArcLengthSample arc = g.table.samplePower(uArc);
   const double t = g.curve.parameterAt(arc.s);
-  const double widthSq = g.table.at(arc.s).widthSq;
+  const double widthSq = g.table.widthSqAt(arc.s);
   // Truncated 2D Gaussian exp(-r^2/w^2) / (pi w^2) on r <= R: r^2 = -w^2 ln(1 - u (1 - tau)).
   const double keep = 1.0 - c.cutoff;
   out.s = arc.s;
@@ -198,18 +207,24 @@ EmissionSample GlowField::sampleEmission(double uStrand, double uArc, const Vec2
   return out;
 }
 
-double GlowField::strandPdf(size_t strand, const Vec3& x) const {
+double GlowField::pdfAt(size_t strand, const CurvePoint& p, const Vec3& x) const {
   const GlowStrand& g = strands_[strand];
-  if (!g.bounds.contains(x) || !(g.power() > 0.0)) return 0.0;
-  const CurvePoint p = g.curve.closestPoint(x);
-  if (beyondEnds(g, p, x)) return 0.0;
+  if (!(g.power() > 0.0)) return 0.0;
   const StrandCoefficients& c = g.solver.coefficients();
-  const double widthSq = g.table.at(p.s).widthSq;
+  const double widthSq = g.table.widthSqAt(p.s);
   if (p.distance * p.distance > widthSq * std::log(1.0 / c.cutoff)) return 0.0;
   const Vec3 offset = x - p.position;
   const double jacobian = std::max(1e-6, 1.0 - glm::dot(offset, g.curve.curvatureVector(p.t)));
   const double disc = std::exp(-p.distance * p.distance / widthSq) / (kPi * widthSq * (1.0 - c.cutoff));
   return strandSelectionProbability(strand) * g.table.powerPdf(p.s) * disc / jacobian;
+}
+
+double GlowField::strandPdf(size_t strand, const Vec3& x) const {
+  const GlowStrand& g = strands_[strand];
+  if (!g.bounds.contains(x) || !(g.power() > 0.0)) return 0.0;
+  const CurvePoint p = g.curve.closestPoint(x);
+  if (beyondEnds(g, p, x)) return 0.0;
+  return pdfAt(strand, p, x);
 }
 
 double GlowField::emissionPdf(const Vec3& x) const {

@@ -52,23 +52,22 @@ struct EmissionSample {
 
 // One solved strand.
 struct GlowStrand {
-  static constexpr int kBoundSegments = 8;  // uniform in t
+  static constexpr int kBoundSegments = StrandCurve::kSegments;  // uniform in t
 
   StrandCurve curve;
   StrandSolver solver;  // its coefficients and settings; runs the point-wise lookups
   StrandTable table;
   StrandDiagnostics diagnostics;
   Vec3 colour{0.0};  // linear sRGB of the gas, max component 1
-  // Conservative bounds: the hull of the curve over each t segment, grown by the largest
-  // active-region radius over it, and their union.
+  // Conservative bounds: the hull of the curve over each t segment (curve.segment(i)), grown by
+  // the largest active-region radius over it, and their union.
   std::array<double, kBoundSegments + 1> segmentArcLength{};
-  std::array<Bounds3, kBoundSegments> segmentHull{};
   std::array<double, kBoundSegments> segmentRadius{};
   Bounds3 bounds;
 
   bool degenerate() const { return table.nodes().empty(); }
   double power() const { return table.totalPower(); }
-  Bounds3 segmentBounds(int i) const { return segmentHull[i].expanded(segmentRadius[i]); }
+  Bounds3 segmentBounds(int i) const { return curve.segment(i).hull.expanded(segmentRadius[i]); }
 };
 
 class GlowField {
@@ -89,6 +88,13 @@ class GlowField {
   // RGB emission at x, summed over the strands whose active region holds it.
   Vec3 emission(const Vec3& x) const;
   Vec3 strandEmission(size_t strand, const Vec3& x) const;
+  // strandEmission and strandPdf of one point from one closest-point query (a BSDF-sampled
+  // ray's line-integral sample needs both for its MIS weight).
+  struct EmissionAndPdf {
+    Vec3 emission{0.0};
+    double pdf = 0.0;
+  };
+  EmissionAndPdf strandEmissionAndPdf(size_t strand, const Vec3& x) const;
   // The closest point (s, r) of the strand's curve to x.
   CurvePoint closestPoint(size_t strand, const Vec3& x) const;
   // A lower bound of the distance from x to the active regions (0 inside): sphere tracing
@@ -120,6 +126,10 @@ class GlowField {
 
  private:
   bool beyondEnds(const GlowStrand& g, const CurvePoint& p, const Vec3& x) const;
+  // Emission and pdf at x of strand `strand`, whose closest point to x is p (inside its bounds,
+  // within its end planes).
+  Vec3 emissionAt(size_t strand, const CurvePoint& p) const;
+  double pdfAt(size_t strand, const CurvePoint& p, const Vec3& x) const;
 
   std::vector<GlowStrand> strands_;
   std::vector<double> strandCdf_;  // running sum of strand powers

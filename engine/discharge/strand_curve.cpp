@@ -1,5 +1,8 @@
 #include "discharge/strand_curve.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace glow {
 
 namespace {
@@ -35,7 +38,29 @@ CubicBezier subCurve(const CubicBezier& c, double t0, double t1) {
 
 }  // namespace
 
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double u = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + u * ab));
+}
+
+double CurveSegment::distanceBound(const Vec3& x) const {
+  return std::max(distanceToSegment(x, a, b) - deviation, hull.distance(x));
+}
+
 StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier) {
+  for (int k = 0; k < kSegments; ++k) {
+    const CubicBezier q = subCurve(bezier_, static_cast<double>(k) / kSegments, static_cast<double>(k + 1) / kSegments);
+    CurveSegment& seg = segments_[k];
+    seg.a = q.p[0];
+    seg.b = q.p[3];
+    // A hair of relative padding covers the round-off of the de Casteljau split.
+    seg.deviation = std::max(distanceToSegment(q.p[1], q.p[0], q.p[3]), distanceToSegment(q.p[2], q.p[0], q.p[3])) *
+                        (1.0 + 1e-9) +
+                    1e-12 * glm::length(q.p[3] - q.p[0]);
+    for (const Vec3& p : q.p) seg.hull.extend(p);
+  }
   arcTable_[0] = 0.0;
   for (int j = 0; j < kArcIntervals; ++j) {
     const double a = static_cast<double>(j) / kArcIntervals, h = 1.0 / kArcIntervals;
@@ -90,19 +115,18 @@ Vec3 StrandCurve::curvatureVector(double t) const {
   return (d2 - glm::dot(d2, tangent) * tangent) / speedSq;
 }
 
-// The minimum over [a, b] of a function whose derivative is f (with derivative df): its end if
-// f keeps one sign, else the root of f by Newton from t, safeguarded by bisection.
-template <typename F, typename DF>
-double minimiseOnBracket(double a, double b, double t, F&& f, DF&& df) {
-  const double fa = f(a), fb = f(b);
+// The minimum over [a, b] of a function whose derivative is f: its end if f keeps one sign,
+// else the root of f by Newton from t, safeguarded by bisection. `fdf(t)` returns {f, f'}.
+template <typename FDF>
+double minimiseOnBracket(double a, double b, double t, FDF&& fdf) {
+  const double fa = fdf(a).first, fb = fdf(b).first;
   if (fa >= 0.0 && fb >= 0.0) return a;
   if (fa <= 0.0 && fb <= 0.0) return b;
   if (fa > 0.0) return std::nan("");  // a maximum inside: the caller compares the ends
   t = std::clamp(t, a, b);
   for (int iteration = 0; iteration < 40; ++iteration) {
-    const double ft = f(t);
+    const auto [ft, slope] = fdf(t);
     if (ft < 0.0) a = t; else b = t;
-    const double slope = df(t);
     double next = slope > 0.0 ? t - ft / slope : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     if (std::abs(next - t) < 1e-14) return next;
@@ -112,25 +136,26 @@ double minimiseOnBracket(double a, double b, double t, F&& f, DF&& df) {
 }
 
 double StrandCurve::refine(const Vec3& x, double a, double b, double t) const {
-  // (B - x) . B' is the half-derivative of |B - x|^2.
-  const double m = minimiseOnBracket(
-      a, b, t, [&](double u) { return glm::dot(bezier_.position(u) - x, bezier_.derivative(u)); },
-      [&](double u) {
-        const Vec3 d1 = bezier_.derivative(u);
-        return glm::dot(d1, d1) + glm::dot(bezier_.position(u) - x, bezier_.secondDerivative(u));
-      });
+  // (B - x) . B' is the half-derivative of |B - x|^2; its derivative is |B'|^2 + (B - x) . B''.
+  const double m = minimiseOnBracket(a, b, t, [&](double u) {
+    const Vec3 r = bezier_.position(u) - x, d1 = bezier_.derivative(u);
+    return std::pair{glm::dot(r, d1), glm::dot(d1, d1) + glm::dot(r, bezier_.secondDerivative(u))};
+  });
   if (!std::isnan(m)) return m;
   return distanceSq(position(a), x) < distanceSq(position(b), x) ? a : b;
 }
 
-CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
-  std::array<double, kClosestSamples + 1> d2{};
-  for (int i = 0; i <= kClosestSamples; ++i)
-    d2[i] = distanceSq(position(static_cast<double>(i) / kClosestSamples), x);
-  double bestT = 0.0, bestD2 = kInfinity;
-  for (int i = 0; i <= kClosestSamples; ++i) {
-    const bool localMin = (i == 0 || d2[i] <= d2[i - 1]) && (i == kClosestSamples || d2[i] <= d2[i + 1]);
-    if (!localMin) continue;
+void StrandCurve::searchSegment(const Vec3& x, int k, double& bestT, double& bestD2) const {
+  constexpr int kPerSegment = kClosestSamples / kSegments;
+  static_assert(kPerSegment * kSegments == kClosestSamples);
+  const int first = k * kPerSegment, last = first + kPerSegment;
+  std::array<double, kPerSegment + 3> d2;  // samples first - 1 .. last + 1
+  for (int i = first - 1; i <= last + 1; ++i)
+    d2[i - first + 1] = i < 0 || i > kClosestSamples ? kInfinity
+                                                     : distanceSq(position(static_cast<double>(i) / kClosestSamples), x);
+  for (int i = first; i <= last; ++i) {
+    const double here = d2[i - first + 1];
+    if (!(here <= d2[i - first] && here <= d2[i - first + 2])) continue;  // not a discrete local minimum
     const double a = static_cast<double>(std::max(0, i - 1)) / kClosestSamples;
     const double b = static_cast<double>(std::min(kClosestSamples, i + 1)) / kClosestSamples;
     const double t = refine(x, a, b, static_cast<double>(i) / kClosestSamples);
@@ -140,6 +165,33 @@ CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
       bestT = t;
     }
   }
+}
+
+CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
+  // Branch and bound: the segment whose box is nearest first, then every other segment whose
+  // bounds do not rule it out. A refinement started in a skipped segment would end inside it,
+  // at least as far as its bound: the result is the exhaustive search's.
+  std::array<double, kSegments> boxD2;
+  int nearest = 0;
+  for (int k = 0; k < kSegments; ++k) {
+    const Vec3 d = glm::max(glm::max(segments_[k].hull.lo - x, x - segments_[k].hull.hi), Vec3(0.0));
+    boxD2[k] = glm::dot(d, d);
+    if (boxD2[k] < boxD2[nearest]) nearest = k;
+  }
+  double bestT = 0.0, bestD2 = kInfinity;
+  searchSegment(x, nearest, bestT, bestD2);
+  for (int k = 0; k < kSegments; ++k) {
+    if (k == nearest || boxD2[k] >= bestD2) continue;
+    const double bound = distanceToSegment(x, segments_[k].a, segments_[k].b) - segments_[k].deviation;
+    if (bound > 0.0 && bound * bound >= bestD2) continue;
+    searchSegment(x, k, bestT, bestD2);
+  }
+  return {bestT, arcLength(bestT), std::sqrt(bestD2), position(bestT)};
+}
+
+CurvePoint StrandCurve::closestPointExhaustive(const Vec3& x) const {
+  double bestT = 0.0, bestD2 = kInfinity;
+  for (int k = 0; k < kSegments; ++k) searchSegment(x, k, bestT, bestD2);
   return {bestT, arcLength(bestT), std::sqrt(bestD2), position(bestT)};
 }
 
@@ -152,12 +204,11 @@ RayApproach StrandCurve::closestApproach(const Vec3& origin, const Vec3& directi
   // phi(t) = |gap(t)|^2 with the ray parameter eliminated. Half its derivative is B' . gap (the
   // projection's own change is perpendicular to gap); where the projection is not clamped the
   // second derivative adds |B'|^2 - (B' . d)^2, else |B'|^2.
-  auto f = [&](double t) { return glm::dot(bezier_.derivative(t), gap(t)); };
-  auto df = [&](double t) {
-    const Vec3 d1 = bezier_.derivative(t);
+  auto fdf = [&](double t) {
+    const Vec3 d1 = bezier_.derivative(t), g = gap(t);
     const double along = glm::dot(position(t) - origin, direction);
     const double inside = along > 0.0 && along < tauMax ? sqr(glm::dot(d1, direction)) : 0.0;
-    return glm::dot(d1, d1) - inside + glm::dot(bezier_.secondDerivative(t), gap(t));
+    return std::pair{glm::dot(d1, g), glm::dot(d1, d1) - inside + glm::dot(bezier_.secondDerivative(t), g)};
   };
   double bestT = 0.0, bestD2 = kInfinity;
   std::array<double, kClosestSamples + 1> d2{};
@@ -167,7 +218,7 @@ RayApproach StrandCurve::closestApproach(const Vec3& origin, const Vec3& directi
     if (!localMin) continue;
     const double a = static_cast<double>(std::max(0, i - 1)) / kClosestSamples;
     const double b = static_cast<double>(std::min(kClosestSamples, i + 1)) / kClosestSamples;
-    double t = minimiseOnBracket(a, b, static_cast<double>(i) / kClosestSamples, f, df);
+    double t = minimiseOnBracket(a, b, static_cast<double>(i) / kClosestSamples, fdf);
     if (std::isnan(t)) t = glm::dot(gap(a), gap(a)) < glm::dot(gap(b), gap(b)) ? a : b;
     const double candidate = glm::dot(gap(t), gap(t));
     if (candidate < bestD2) {
@@ -177,12 +228,6 @@ RayApproach StrandCurve::closestApproach(const Vec3& origin, const Vec3& directi
   }
   const Vec3 p = position(bestT);
   return {tauOf(p), {bestT, arcLength(bestT), std::sqrt(bestD2), p}};
-}
-
-Bounds3 StrandCurve::hullBounds(double t0, double t1) const {
-  Bounds3 box;
-  for (const Vec3& p : subCurve(bezier_, t0, t1).p) box.extend(p);
-  return box;
 }
 
 }  // namespace glow

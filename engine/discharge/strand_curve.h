@@ -20,11 +20,29 @@ struct RayApproach {
   CurvePoint curve;       // the curve's point there; curve.distance is the distance between them
 };
 
+// The distance from p to the line segment [a, b].
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b);
+
+// The curve over one t interval [k/K, (k+1)/K] of StrandCurve::kSegments: its chord and the
+// largest distance of the sub-curve's control points from the chord. By the convex hull property
+// the sub-curve lies inside the capsule (chord, deviation) and inside `hull`, so a point at
+// distance d from the capsule is at least d from every point of the segment.
+struct CurveSegment {
+  Vec3 a{0.0}, b{0.0};     // B(k/K), B((k+1)/K)
+  double deviation = 0.0;  // >= max distance of the sub-curve from the chord
+  Bounds3 hull;            // box of the sub-curve's control points
+  // A lower bound of the distance from x to the segment's curve.
+  double distanceBound(const Vec3& x) const;
+};
+
 class StrandCurve {
  public:
   // Uniform t intervals of the arc-length table, each integrated by 5-point Gauss-Legendre.
   static constexpr int kArcIntervals = 16;
-  // Uniform t samples that seed the closest-point search.
+  // Uniform t segments: the glow's bounds (GlowField, GlowAccel) and the closest-point search's
+  // branch and bound.
+  static constexpr int kSegments = 8;
+  // Uniform t samples that seed the closest-point search (kClosestSamples / kSegments per segment).
   static constexpr int kClosestSamples = 32;
 
   StrandCurve() = default;
@@ -41,8 +59,12 @@ class StrandCurve {
   Vec3 curvatureVector(double t) const;
 
   // Global minimum of |B(t) - x| over t in [0, 1]: every discrete local minimum of
-  // kClosestSamples samples is refined by safeguarded Newton on (B - x) . B' = 0.
+  // kClosestSamples samples is refined by safeguarded Newton on (B - x) . B' = 0. Segments are
+  // searched nearest bound first and skipped once their bound exceeds the best distance found
+  // (branch and bound), so a query near the curve searches one or two of the kSegments.
   CurvePoint closestPoint(const Vec3& x) const;
+  // The same search over every segment: the reference the tests and benchmarks compare with.
+  CurvePoint closestPointExhaustive(const Vec3& x) const;
 
   // Where a ray o + tau d (|d| = 1, tau in [0, tauMax]) passes closest to the curve: the pair
   // (tau, t) minimising |o + tau d - B(t)|, for importance sampling a ray's line integral near
@@ -50,15 +72,17 @@ class StrandCurve {
   // onto the ray and safeguarded Newton on the curve parameter.
   RayApproach closestApproach(const Vec3& origin, const Vec3& direction, double tauMax) const;
 
-  // Bounds of the control points of the sub-curve over [t0, t1] (de Casteljau): contains it.
-  Bounds3 hullBounds(double t0, double t1) const;
+  const CurveSegment& segment(int k) const { return segments_[k]; }
 
  private:
   double speed(double t) const { return glm::length(bezier_.derivative(t)); }
   double refine(const Vec3& x, double a, double b, double t) const;
+  // Refines the discrete local minima of segment k's samples; keeps the closest in (bestT, bestD2).
+  void searchSegment(const Vec3& x, int k, double& bestT, double& bestD2) const;
 
   CubicBezier bezier_;
   std::array<double, kArcIntervals + 1> arcTable_{};
+  std::array<CurveSegment, kSegments> segments_{};
 };
 
 }  // namespace glow

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+
 namespace glow {
 
 namespace {
@@ -21,7 +23,10 @@ double clampedHermite(double t, double y0, double y1, double m0, double m1) {
 }  // namespace
 
 StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes)
-    : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)) {}
+    : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)) {
+  lnGamma_.reserve(nodes_.size());
+  for (const StrandNode& n : nodes_) lnGamma_.push_back(n.gamma > 0.0 ? std::log(n.gamma) : -kInfinity);
+}
 
 int64_t StrandTable::interval(double s, double* t, double* h) const {
   const int64_t i = grid_.interval(s);
@@ -38,8 +43,7 @@ StrandState StrandTable::at(double s) const {
   const StrandNode& b = nodes_[i + 1];
   StrandState y;
   if (a.gamma > 0.0 && b.gamma > 0.0) {
-    const double lnGamma =
-        hermite(t, std::log(a.gamma), std::log(b.gamma), h * a.rate, h * b.rate);
+    const double lnGamma = hermite(t, lnGamma_[i], lnGamma_[i + 1], h * a.rate, h * b.rate);
     y.gamma = std::min(std::exp(lnGamma), gammaSat_);
   } else {
     y.gamma = (1.0 - t) * a.gamma + t * b.gamma;
@@ -47,6 +51,14 @@ StrandState StrandTable::at(double s) const {
   y.widthSq = clampedHermite(t, a.widthSq, b.widthSq, h * a.widthRate, h * b.widthRate);
   y.power = clampedHermite(t, a.power, b.power, h * a.powerDensity, h * b.powerDensity);
   return y;
+}
+
+double StrandTable::widthSqAt(double s) const {
+  double t = 0.0, h = 0.0;
+  const int64_t i = interval(s, &t, &h);
+  const StrandNode& a = nodes_[i];
+  const StrandNode& b = nodes_[i + 1];
+  return clampedHermite(t, a.widthSq, b.widthSq, h * a.widthRate, h * b.widthRate);
 }
 
 double StrandTable::powerCdf(double s) const {

@@ -40,6 +40,8 @@ class StrandTable {
   // positive), linear where a node is extinct. w^2 and Q: cubic Hermite with their derivatives,
   // clamped to the bracketing node values (both are non-decreasing in s).
   StrandState at(double s) const;
+  // Only w^2(s) of at(s): what the line sampler and light sampling need, without Gamma's logs.
+  double widthSqAt(double s) const;
 
   // The light sampling distribution: Q(s) / Q(L) interpolated linearly between the nodes, so
   // the density is piecewise constant, (Q_{n+1} - Q_n) / ((s_{n+1} - s_n) Q(L)), and inverting
@@ -61,6 +63,7 @@ class StrandTable {
   NodeGrid grid_;
   double gammaSat_ = 0.0;
   std::vector<StrandNode> nodes_;
+  std::vector<double> lnGamma_;  // ln Gamma at the nodes (-inf where extinct), for at()
 };
 
 }  // namespace glow

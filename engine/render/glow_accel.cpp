@@ -20,26 +20,6 @@ struct CrossingContext {
   std::vector<SegmentCrossing>* out;
 };
 
-double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double u = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + u * ab));
-}
-
-// Control points of the sub-curve over [t0, t1] (de Casteljau split twice).
-std::array<Vec3, 4> subCurve(const CubicBezier& c, double t0, double t1) {
-  auto split = [](const std::array<Vec3, 4>& p, double t, bool keepRight) {
-    const Vec3 p01 = glm::mix(p[0], p[1], t), p12 = glm::mix(p[1], p[2], t), p23 = glm::mix(p[2], p[3], t);
-    const Vec3 p012 = glm::mix(p01, p12, t), p123 = glm::mix(p12, p23, t);
-    const Vec3 m = glm::mix(p012, p123, t);
-    return keepRight ? std::array<Vec3, 4>{m, p123, p23, p[3]} : std::array<Vec3, 4>{p[0], p01, p012, m};
-  };
-  std::array<Vec3, 4> right = t0 > 0.0 ? split(c.p, t0, true) : c.p;
-  const double u = t0 < 1.0 ? (t1 - t0) / (1.0 - t0) : 1.0;
-  return u < 1.0 ? split(right, u, false) : right;
-}
-
 // Entry and exit of the ray through a sphere, if any.
 bool raySphere(const Ray& ray, const Vec3& c, double r, double& t0, double& t1) {
   const Vec3 oc = ray.origin - c;
@@ -137,11 +117,8 @@ GlowAccel::GlowAccel(const GlowField& field) {
     const GlowStrand& g = field.strand(i);
     if (g.degenerate() || !(g.power() > 0.0)) continue;
     for (int k = 0; k < K; ++k) {
-      const std::array<Vec3, 4> q = subCurve(g.curve.bezier(), static_cast<double>(k) / K, static_cast<double>(k + 1) / K);
-      const double deviation = std::max(distanceToSegment(q[1], q[0], q[3]), distanceToSegment(q[2], q[0], q[3]));
-      // A hair of relative padding covers the round-off of the de Casteljau split.
-      const double radius = (g.segmentRadius[k] + deviation) * (1.0 + 1e-9) + 1e-12 * glm::length(q[3] - q[0]);
-      capsules_[i * K + k] = SegmentCapsule{q[0], q[3], radius};
+      const CurveSegment& seg = g.curve.segment(k);
+      capsules_[i * K + k] = SegmentCapsule{seg.a, seg.b, (g.segmentRadius[k] + seg.deviation) * (1.0 + 1e-9)};
       primitives_.push_back(static_cast<uint32_t>(i * K + k));
     }
   }

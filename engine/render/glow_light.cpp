@@ -35,11 +35,10 @@ Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const
   if (!(pdf > 0.0)) return Rgb(0.0);
   const Vec3 x = ray.at(t);
   if (!accel_.mayEmit(c.strand, x)) return Rgb(0.0);
-  const Rgb e = field_->strandEmission(c.strand, x);
-  if (isBlack(e)) return Rgb(0.0);
-  double weight = 1.0;
-  if (bsdfPdf && t > 0.0) weight = powerHeuristic(*bsdfPdf * pdf / (t * t), field_->strandPdf(c.strand, x));
-  return e * (weight / pdf);
+  if (!bsdfPdf || !(t > 0.0)) return field_->strandEmission(c.strand, x) / pdf;
+  const GlowField::EmissionAndPdf point = field_->strandEmissionAndPdf(c.strand, x);
+  if (isBlack(point.emission)) return Rgb(0.0);
+  return point.emission * (powerHeuristic(*bsdfPdf * pdf / (t * t), point.pdf) / pdf);
 }
 
 Rgb GlowLight::lineIntegral(const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {

@@ -64,7 +64,7 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   // the guess is a deterministic function of the ray, which is all the pdf needs.
   const double f = (tc - ta) / (tb - ta);
   const double s = (1.0 - f) * g.segmentArcLength[crossing.segment] + f * g.segmentArcLength[crossing.segment + 1];
-  out.widthSq = g.table.at(s).widthSq;
+  out.widthSq = g.table.widthSqAt(s);
   return out;
 }
 

@@ -85,7 +85,9 @@ TEST(GlowField, ClosestPointOnACurvedStrandMatchesBruteForce) {
   const CubicBezier c = curvedStrand();
   const StrandCurve curve(c);
   Pcg32 rng(2);
-  const Bounds3 box = curve.hullBounds(0, 1).expanded(0.5);
+  Bounds3 box;
+  for (const Vec3& p : c.p) box.extend(p);
+  box = box.expanded(0.5);
   for (int i = 0; i < 150; ++i) {
     const Vec3 x = randomPoint(rng, box);
     const CurvePoint p = curve.closestPoint(x);
@@ -94,7 +96,34 @@ TEST(GlowField, ClosestPointOnACurvedStrandMatchesBruteForce) {
     EXPECT_LE(p.distance, brute + 1e-12);
     EXPECT_GE(p.distance, brute - 1e-8);
     EXPECT_NEAR(glm::length(curve.position(p.t) - x), p.distance, 1e-12);
+    EXPECT_EQ(p.t, curve.closestPointExhaustive(x).t);
   }
+}
+
+// A hairpin whose ends nearly touch: near the root the closest point is often on the far end,
+// so the branch-and-bound search must not stop at the first segment it refines.
+TEST(GlowField, ClosestPointOnAHairpinMatchesBruteForce) {
+  const CubicBezier c{{Vec3(0, 0, 0), Vec3(0, 0, 1.5), Vec3(0.05, 0, 1.5), Vec3(0.05, 0, 0)}};
+  const StrandCurve curve(c);
+  Pcg32 rng(3);
+  int farEnd = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 x = randomPoint(rng, Bounds3{Vec3(-0.05, -0.05, -0.02), Vec3(0.1, 0.05, 0.3)});
+    const CurvePoint p = curve.closestPoint(x);
+    const double brute = bruteForceDistance(c, x);
+    // Sampling at spacing h along a curve of speed at most v (3 x the longest control leg)
+    // overestimates the minimum by at most min(h v / 2, (h v)^2 / (2 r)).
+    const double hv = 1e-5 * 3.0 * 1.5;
+    EXPECT_LE(p.distance, brute + 1e-12);
+    EXPECT_GE(p.distance, brute - std::min(0.5 * hv, hv * hv / (2.0 * brute)) - 1e-12)
+        << "at " << x.x << " " << x.y << " " << x.z;
+    if (p.t > 0.5) ++farEnd;
+    const CurvePoint all = curve.closestPointExhaustive(x);
+    EXPECT_EQ(p.t, all.t);  // branch and bound skips only what cannot win
+    EXPECT_EQ(p.distance, all.distance);
+  }
+  EXPECT_GT(farEnd, 50);  // both branches are really tested
+  EXPECT_LT(farEnd, 150);
 }
 
 TEST(GlowField, RayClosestApproachMatchesBruteForce) {
