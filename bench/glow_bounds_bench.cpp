@@ -11,10 +11,10 @@
 // origin inside). Two curve variants:
 //
 //  * RoundLinear: RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE with the very capsules of GlowAccel (chord,
-//    radius). Embree's round linear segment is a cone plus the sphere at its END only (the start
-//    sphere belongs to the left neighbour), so a lone segment is an open half-capsule. Each capsule
-//    is therefore a two-segment curve a, a, b: a zero-length segment whose end sphere caps a, then
-//    a -> b, with the neighbour flags set (checked by the probes printed at start-up).
+//    radius), one lone segment each (neighbour flags 0). Embree 3.13 closes a segment without a
+//    left neighbour with both spheres: a capsule. With RTC_CURVE_FLAG_NEIGHBOR_LEFT the start
+//    sphere is left to the neighbour, and a zero-length neighbour a -> a does not supply it (the
+//    probes printed at start-up show both).
 //  * RoundBezier: RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE, one sub-curve per strand segment (the
 //    de Casteljau split of the strand's Bezier over [k/8, (k+1)/8]), every control point with the
 //    segment's largest active radius: the exact tube, tighter than the capsule (no chord
@@ -506,9 +506,9 @@ void timeQueries(benchmark::State& state, bool camera, Query1&& query) {
   }
   benchmark::DoNotOptimize(found);
   state.SetItemsProcessed(state.iterations() * qs.size());
-  state.counters["ns_per_query"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * qs.size()) * 1e-9,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Seconds per query (printed with an SI prefix: 250n is 250 ns).
+  state.counters["per_query"] = benchmark::Counter(static_cast<double>(qs.size()),
+                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["crossings_per_query"] = static_cast<double>(found) / (state.iterations() * qs.size());
 }
 
