@@ -140,7 +140,8 @@ struct CurveHit {
 // The per-query state the filter appends to (the context is the first member, as GlowAccel's).
 struct HitContext {
   RTCIntersectContext base;
-  std::vector<CurveHit>* hits;
+  std::vector<CurveHit>* hits;  // null: only count them
+  uint64_t count = 0;
 };
 
 struct CurveStats {
@@ -244,6 +245,17 @@ class CurveBounds {
     if (stats) stats->hits += hits.size();
   }
 
+  // Embree's part alone: traversal and curve intersection to tMax, every hit only counted (the
+  // floor under any use of these curves).
+  uint64_t countHits(const Ray& ray, double tMax) const {
+    HitContext ctx;
+    rtcInitIntersectContext(&ctx.base);
+    ctx.hits = nullptr;
+    RTCRayHit rh = embreeRay(ray, tMax);
+    rtcIntersect1(scene_, &ctx.base, &rh);
+    return ctx.count;
+  }
+
   // Every hit of one ray (probes).
   std::vector<CurveHit> allHits(const Ray& ray) const {
     std::vector<CurveHit> hits;
@@ -262,7 +274,10 @@ class CurveBounds {
     auto* ctx = reinterpret_cast<HitContext*>(args->context);
     for (unsigned i = 0; i < args->N; ++i) {
       if (args->valid[i] == 0) continue;
-      ctx->hits->push_back({self->segmentOf_[RTCHitN_primID(args->hit, args->N, i)], RTCRayN_tfar(args->ray, args->N, i)});
+      if (ctx->hits)
+        ctx->hits->push_back({self->segmentOf_[RTCHitN_primID(args->hit, args->N, i)], RTCRayN_tfar(args->ray, args->N, i)});
+      else
+        ++ctx->count;
       args->valid[i] = 0;  // reject: Embree goes on to the next hit
     }
   }
@@ -529,6 +544,13 @@ void BM_RoundLinear_TfarClipped(benchmark::State& state) {
   timeQueries(state, state.range(0),
               [&](const Query& q, std::vector<SegmentCrossing>& out) { b.crossings(q.ray, q.tMax, true, out); });
 }
+void BM_RoundLinear_TraversalOnly(benchmark::State& state) {
+  const CurveBounds& b = roundLinear();
+  timeQueries(state, state.range(0), [&](const Query& q, std::vector<SegmentCrossing>& out) {
+    out.clear();
+    benchmark::DoNotOptimize(b.countHits(q.ray, q.tMax));
+  });
+}
 void BM_RoundBezier(benchmark::State& state) {
   const CurveBounds& b = roundBezier();
   timeQueries(state, state.range(0),
@@ -547,6 +569,7 @@ void BM_RoundBezier_TfarClipped(benchmark::State& state) {
 GLOW_BOUNDS_BENCH(BM_Capsules_GlowAccel);
 GLOW_BOUNDS_BENCH(BM_RoundLinear);
 GLOW_BOUNDS_BENCH(BM_RoundLinear_TfarClipped);
+GLOW_BOUNDS_BENCH(BM_RoundLinear_TraversalOnly);
 GLOW_BOUNDS_BENCH(BM_RoundBezier);
 GLOW_BOUNDS_BENCH(BM_RoundBezier_TfarClipped);
 
