@@ -9,9 +9,10 @@
 // capsule the ray enters, with the exact ray interval inside it. The intersection callback records
 // and never accepts a hit, so Embree visits every overlapping capsule. Capsules rather than the
 // segments' axis-aligned boxes: they hug a diagonal strand, so rays meet fewer bounds and the
-// line sampler gets shorter intervals. Capsules rather than Embree's round curves: round linear curves
-// (the same capsules) measured 1.7-2.1x slower per query and round Bezier tubes leave their ends
-// open, so hits cannot close every interval (bench/glow_bounds_bench.cpp, docs/renderer.md).
+// line sampler gets shorter intervals. Capsules rather than Embree's round curves: round linear
+// curves (the same capsules) measured 1.7-2.1x slower per query, and round Bezier tubes leave
+// their ends open, so hits cannot close every interval (bench/glow_bounds_bench.cpp,
+// docs/renderer.md).
 #include <embree3/rtcore.h>
 
 #include <cstdint>
