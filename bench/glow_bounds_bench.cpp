@@ -183,7 +183,7 @@ class CurveBounds {
       RTCGeometry geom = rtcNewGeometry(device, kind == CurveKind::RoundLinear ? RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE
                                                                                : RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
       auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                            4 * sizeof(float), vertices.size()));
+                                                             4 * sizeof(float), vertices.size()));
       std::memcpy(vb, vertices.data(), vertices.size() * sizeof(vertices[0]));
       auto* ib = static_cast<uint32_t*>(
           rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(uint32_t), indices.size()));
@@ -223,8 +223,9 @@ class CurveBounds {
     ctx.hits = &hits;
     RTCRayHit rh = embreeRay(ray, clipTfar ? tMax : kInfinity);
     rtcIntersect1(scene_, &ctx.base, &rh);
-    std::sort(hits.begin(), hits.end(),
-              [](const CurveHit& a, const CurveHit& b) { return a.segment != b.segment ? a.segment < b.segment : a.t < b.t; });
+    std::sort(hits.begin(), hits.end(), [](const CurveHit& a, const CurveHit& b) {
+      return a.segment != b.segment ? a.segment < b.segment : a.t < b.t;
+    });
     // The same surface point can be reported more than once (the sweep's Newton iterations of
     // neighbouring subdivisions converge to it; spatial splits): keep one per 1e-6 (1 + t).
     hits.erase(std::unique(hits.begin(), hits.end(),
@@ -275,7 +276,8 @@ class CurveBounds {
     for (unsigned i = 0; i < args->N; ++i) {
       if (args->valid[i] == 0) continue;
       if (ctx->hits)
-        ctx->hits->push_back({self->segmentOf_[RTCHitN_primID(args->hit, args->N, i)], RTCRayN_tfar(args->ray, args->N, i)});
+        ctx->hits->push_back(
+            {self->segmentOf_[RTCHitN_primID(args->hit, args->N, i)], RTCRayN_tfar(args->ray, args->N, i)});
       else
         ++ctx->count;
       args->valid[i] = 0;  // reject: Embree goes on to the next hit
@@ -299,16 +301,18 @@ const CurveBounds& roundBezier() {
 // --- Probes: what Embree reports for one bound ------------------------------------------------
 
 // A one-strand field is overkill for a probe: build the curves directly.
-std::vector<float> probeHits(RTCGeometryType type, std::span<const std::array<float, 4>> v, std::span<const uint32_t> idx,
-                             std::span<const uint8_t> flags, const Ray& ray) {
+std::vector<float> probeHits(RTCGeometryType type, std::span<const std::array<float, 4>> v,
+                             std::span<const uint32_t> idx, std::span<const uint8_t> flags, const Ray& ray) {
   RTCDevice device = embreeDevice();
   RTCScene scene = rtcNewScene(device);
   RTCGeometry geom = rtcNewGeometry(device, type);
-  std::memcpy(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, v.size()), v.data(), v.size() * 16);
-  std::memcpy(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, 4, idx.size()), idx.data(), idx.size() * 4);
+  std::memcpy(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, v.size()), v.data(),
+              v.size() * 16);
+  std::memcpy(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, 4, idx.size()), idx.data(),
+              idx.size() * 4);
   if (!flags.empty())
-    std::memcpy(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, 1, flags.size()), flags.data(),
-                flags.size());
+    std::memcpy(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, 1, flags.size()),
+                flags.data(), flags.size());
   std::vector<float> ts;
   rtcSetGeometryUserData(geom, &ts);
   rtcSetGeometryIntersectFilterFunction(geom, [](const RTCFilterFunctionNArguments* args) {
@@ -359,8 +363,10 @@ void printProbes() {
     char buf[32];
     for (size_t i = 0, j = 0; i < ts.size(); i = j) {
       while (j < ts.size() && ts[j] - ts[i] <= 1e-6f * (1.0f + ts[i])) ++j;
-      if (j - i > 1) std::snprintf(buf, sizeof buf, " %.4f (x%zu)", ts[i], j - i);
-      else std::snprintf(buf, sizeof buf, " %.4f", ts[i]);
+      if (j - i > 1)
+        std::snprintf(buf, sizeof buf, " %.4f (x%zu)", ts[i], j - i);
+      else
+        std::snprintf(buf, sizeof buf, " %.4f", ts[i]);
       s += buf;
     }
     return ts.empty() ? std::string(" (none)") : s;
@@ -424,8 +430,8 @@ void compare(std::span<const SegmentCrossing> ref, std::span<const SegmentCrossi
 
 // Stratified points of every capsule crossing (clipped to tMax) where the strand emits: each
 // method's crossings of that strand must contain them (any segment).
-void coverage(const GlowField& f, std::span<const SegmentCrossing> ref, std::span<const SegmentCrossing> got[], int methods,
-              const Ray& ray, double tMax, Comparison* c) {
+void coverage(const GlowField& f, std::span<const SegmentCrossing> ref, std::span<const SegmentCrossing> got[],
+              int methods, const Ray& ray, double tMax, Comparison* c) {
   constexpr int kSamples = 8;
   for (const SegmentCrossing& r : ref) {
     const double t1 = std::min(r.t1, tMax);
@@ -459,7 +465,8 @@ void printReport() {
       tooThick += f.strand(i).segmentRadius[k] * kappa >= 1.0;
     }
   std::fprintf(stderr,
-               "\nDefault scene: %zu strands, %" PRIu64 " emitting segments; GlowAccel %zu capsules, round linear %zu "
+               "\nDefault scene: %zu strands, %" PRIu64
+               " emitting segments; GlowAccel %zu capsules, round linear %zu "
                "primitives, round Bezier %zu primitives\n"
                "  segments whose radius reaches the curvature radius (the sweep folds): %" PRIu64 "\n",
                f.strandCount(), segments, accel.primitiveCount(), roundLinear().primitiveCount(),
@@ -487,20 +494,23 @@ void printReport() {
       }
     }
     std::fprintf(stderr,
-                 "\n%s rays: %" PRIu64 ", capsule crossings %" PRIu64 " (total length %.4g, origin inside %" PRIu64 ")\n",
+                 "\n%s rays: %" PRIu64 ", capsule crossings %" PRIu64 " (total length %.4g, origin inside %" PRIu64
+                 ")\n",
                  camera ? "Camera (960x540)" : "Random", c[0].rays, c[0].reference, refLength, originInside);
     const char* names[2] = {"round linear capsules", "round Bezier tubes"};
     for (int m = 0; m < 2; ++m)
       std::fprintf(stderr,
                    "  %-22s crossings %" PRIu64 " (same segment as a capsule %" PRIu64 ", capsule only %" PRIu64
-                   ", curve only %" PRIu64 ")\n  %-22s distinct hits %" PRIu64 ", segments hit an odd number of "
-                   "times %" PRIu64 ", more than twice %" PRIu64 "\n  %-22s ends off by > 1e-4 (1 + t1): %" PRIu64 ", largest end difference %.3g, not inside the "
-                   "capsule's interval %" PRIu64 ", total length %.4g\n"
+                   ", curve only %" PRIu64 ")\n  %-22s distinct hits %" PRIu64
+                   ", segments hit an odd number of "
+                   "times %" PRIu64 ", more than twice %" PRIu64 "\n  %-22s ends off by > 1e-4 (1 + t1): %" PRIu64
+                   ", largest end difference %.3g, not inside the "
+                   "capsule's interval %" PRIu64
+                   ", total length %.4g\n"
                    "  %-22s emitting sample points %" PRIu64 ", not covered %" PRIu64 " (%.3f%%)\n",
                    names[m], c[m].found, c[m].matched, c[m].onlyReference, c[m].onlyFound, "", c[m].curve.hits,
                    c[m].curve.oddGroups, c[m].curve.manyGroups, "", c[m].intervalOff, c[m].maxEndError, c[m].notInside,
-                   c[m].length, "",
-                   c[m].emittingSamples, c[m].missedSamples,
+                   c[m].length, "", c[m].emittingSamples, c[m].missedSamples,
                    c[m].emittingSamples ? 100.0 * c[m].missedSamples / c[m].emittingSamples : 0.0);
   }
   std::fprintf(stderr, "\n");
@@ -522,15 +532,16 @@ void timeQueries(benchmark::State& state, bool camera, Query1&& query) {
   benchmark::DoNotOptimize(found);
   state.SetItemsProcessed(state.iterations() * qs.size());
   // Seconds per query (printed with an SI prefix: 250n is 250 ns).
-  state.counters["per_query"] = benchmark::Counter(static_cast<double>(qs.size()),
-                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_query"] = benchmark::Counter(
+      static_cast<double>(qs.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["crossings_per_query"] = static_cast<double>(found) / (state.iterations() * qs.size());
 }
 
 // The engine's full query: Embree traversal, the exact capsule interval, the sort.
 void BM_Capsules_GlowAccel(benchmark::State& state) {
   const GlowAccel& a = capsules();
-  timeQueries(state, state.range(0), [&](const Query& q, std::vector<SegmentCrossing>& out) { a.crossings(q.ray, q.tMax, out); });
+  timeQueries(state, state.range(0),
+              [&](const Query& q, std::vector<SegmentCrossing>& out) { a.crossings(q.ray, q.tMax, out); });
 }
 // Round linear capsules, traced to infinity (the exits beyond tMax are needed).
 void BM_RoundLinear(benchmark::State& state) {
@@ -563,9 +574,16 @@ void BM_RoundBezier_TfarClipped(benchmark::State& state) {
 }
 
 // Arg 1: the 960x540 camera rays; 0: the random rays. Medians of 5 (the machine is shared).
-#define GLOW_BOUNDS_BENCH(fn)                                                                              \
-  BENCHMARK(fn)->ArgName("camera")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0) \
-      ->Repetitions(5)->ReportAggregatesOnly(true)
+#define GLOW_BOUNDS_BENCH(fn)         \
+  BENCHMARK(fn)                       \
+      ->ArgName("camera")             \
+      ->Arg(1)                        \
+      ->Arg(0)                        \
+      ->Unit(benchmark::kMillisecond) \
+      ->UseRealTime()                 \
+      ->MinTime(1.0)                  \
+      ->Repetitions(5)                \
+      ->ReportAggregatesOnly(true)
 GLOW_BOUNDS_BENCH(BM_Capsules_GlowAccel);
 GLOW_BOUNDS_BENCH(BM_RoundLinear);
 GLOW_BOUNDS_BENCH(BM_RoundLinear_TfarClipped);
@@ -580,8 +598,10 @@ int main(int argc, char** argv) {
   bool report = true;
   int n = 0;
   for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--no-report") == 0) report = false;
-    else argv[n++] = argv[i];
+    if (std::strcmp(argv[i], "--no-report") == 0)
+      report = false;
+    else
+      argv[n++] = argv[i];
   }
   argc = n;
   benchmark::Initialize(&argc, argv);
