@@ -8,3 +8,16 @@ target_compile_definitions(glow_engine PUBLIC
 target_link_libraries(glow_engine PUBLIC
   glm::glm TBB::tbb embree OpenImageIO::OpenImageIO OpenMeshCore nlohmann_json::nlohmann_json
   Threads::Threads)
+
+# Optional Intel Open Image Denoise (render/oidn_denoiser.h): off by default, and a warning, not
+# an error, when asked for and absent (Debian 12 does not package it).
+if(GLOW_WITH_OIDN)
+  find_package(OpenImageDenoise QUIET)
+  if(OpenImageDenoise_FOUND)
+    message(STATUS "Open Image Denoise ${OpenImageDenoise_VERSION}: render.denoiser \"oidn\" available")
+    target_compile_definitions(glow_engine PUBLIC GLOW_HAVE_OIDN=1)
+    target_link_libraries(glow_engine PUBLIC OpenImageDenoise)
+  else()
+    message(WARNING "GLOW_WITH_OIDN=ON but Open Image Denoise was not found: building with the built-in denoiser only")
+  endif()
+endif()

@@ -9,6 +9,7 @@ add_executable(glow_tests ${GLOW_TEST_SOURCES})
 target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+  GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
 target_link_libraries(glow_tests PRIVATE glow_engine GTest::gtest_main)
 add_dependencies(glow_tests glow)

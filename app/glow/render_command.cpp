@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "io/preset.h"
 #include "render/denoiser.h"
+#include "render/oidn_denoiser.h"
 #include "render/glow_scene.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
@@ -31,6 +32,7 @@ struct RenderOptions {
   std::optional<uint64_t> seed;
   bool linearPng = false;
   bool denoise = false;
+  std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
 };
 
 using Clock = std::chrono::steady_clock;
@@ -80,6 +82,9 @@ void run(const RenderOptions& o) {
   Scene& scene = loaded.scene;
   if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
   if (o.seed) scene.render.seed = *o.seed;
+  if (!o.denoiser.empty())
+    scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
+  if (o.denoise || scene.render.denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
   // --time alone renders until the time is up (up to the preset's maximum sample count).
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
@@ -110,7 +115,8 @@ void run(const RenderOptions& o) {
   DenoisedImage denoised;
   if (o.denoise || scene.render.denoise)
     denoised = glow::denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo,
-                                           buffers.normal, buffers.depth, buffers.variance, buffers.sampleCount});
+                                           buffers.normal, buffers.depth, buffers.variance, buffers.sampleCount},
+                             scene.render.denoiser);
   const double exposure = exposureScale(scene.camera);
   ExrOptions exr;
   exr.exposureScale = exposure;
@@ -151,6 +157,10 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
   cmd->add_flag("--denoise", o->denoise,
                 "Denoise (also when the preset's render.denoise is set): denoised.R/G/B in the EXR, the PNG shows it");
+  cmd->add_option("--denoiser", o->denoiser,
+                  "builtin (the feature-guided a-trous filter) or oidn (Open Image Denoise, in builds with "
+                  "GLOW_WITH_OIDN); default: the preset's render.denoiser")
+      ->check(CLI::IsMember({"builtin", "oidn"}));
   cmd->callback([o] { run(*o); });
 }
 

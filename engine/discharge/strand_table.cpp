@@ -25,7 +25,11 @@ double clampedHermite(double t, double y0, double y1, double m0, double m1) {
 StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes)
     : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)) {
   lnGamma_.reserve(nodes_.size());
-  for (const StrandNode& n : nodes_) lnGamma_.push_back(n.gamma > 0.0 ? std::log(n.gamma) : -kInfinity);
+  power_.reserve(nodes_.size());
+  for (const StrandNode& n : nodes_) {
+    lnGamma_.push_back(n.gamma > 0.0 ? std::log(n.gamma) : -kInfinity);
+    power_.push_back(n.power);
+  }
 }
 
 int64_t StrandTable::interval(double s, double* t, double* h) const {
@@ -83,9 +87,8 @@ ArcLengthSample StrandTable::samplePower(double u) const {
   if (!(total > 0.0)) return {u * length(), 1.0 / length()};
   // First node with Q_i > u Q(L); the sample lies in the interval before it.
   const double target = u * total;
-  const auto it = std::upper_bound(nodes_.begin(), nodes_.end(), target,
-                                   [](double q, const StrandNode& node) { return q < node.power; });
-  const int64_t i = std::clamp<int64_t>((it - nodes_.begin()) - 1, 0, intervals() - 1);
+  const auto it = std::upper_bound(power_.begin(), power_.end(), target);
+  const int64_t i = std::clamp<int64_t>((it - power_.begin()) - 1, 0, intervals() - 1);
   const double s0 = grid_.position(i), h = grid_.position(i + 1) - s0;
   const double dq = nodes_[i + 1].power - nodes_[i].power;
   const double t = dq > 0.0 ? std::clamp((target - nodes_[i].power) / dq, 0.0, 1.0) : 0.5;

@@ -64,6 +64,7 @@ class StrandTable {
   double gammaSat_ = 0.0;
   std::vector<StrandNode> nodes_;
   std::vector<double> lnGamma_;  // ln Gamma at the nodes (-inf where extinct), for at()
+  std::vector<double> power_;    // Q at the nodes, contiguous for samplePower's binary search
 };
 
 }  // namespace glow

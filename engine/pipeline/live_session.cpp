@@ -11,6 +11,7 @@
 
 #include "pipeline/scene_glow.h"
 #include "pipeline/sharpness_view.h"
+#include "render/oidn_denoiser.h"
 #include "render/renderer.h"
 
 namespace glow {
@@ -171,6 +172,8 @@ void LiveSession::run() {
 
     if (scene) {
       try {
+        // Refused like any other unusable edit, before anything changes.
+        requireDenoiser(scene->render.denoiser);
         stages = cache.update(*scene);
       } catch (const GlowError& e) {
         std::lock_guard lock(mutex_);
@@ -239,7 +242,7 @@ void LiveSession::run() {
     frame->elapsedSeconds = std::chrono::duration<double>(Clock::now() - started).count();
     frame->samplesPerSecond = renderSeconds > 0.0 ? samples / renderSeconds : 0.0;
     frame->film = film->resolve();
-    if (settings.denoise) frame->denoised = denoiser.denoise(denoiserInput(frame->film)).rgb;
+    if (settings.denoise) frame->denoised = denoiser.denoise(denoiserInput(frame->film), stages->scene.render.denoiser).rgb;
     publish(frame);
     // After the first full pass, measure the solve against a converged one (once per physics).
     if (status().accuracy.glowVersion != stages->glowVersion) {

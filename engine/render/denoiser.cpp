@@ -8,6 +8,7 @@
 #include "render/denoiser/atrous.h"
 #include "render/denoiser/guide.h"
 #include "render/denoiser/illumination.h"
+#include "render/oidn_denoiser.h"
 
 namespace glow {
 namespace {
@@ -90,6 +91,17 @@ const DenoisedImage& Denoiser::denoise(const DenoiserInput& input,
                                        const DenoiserSettings& settings) {
   if (!workspace_) workspace_ = std::make_unique<denoiser::Workspace>();  // moved from
   workspace_->denoise(input, settings);
+  return workspace_->image;
+}
+
+DenoisedImage denoise(const DenoiserInput& input, DenoiserKind kind) {
+  return kind == DenoiserKind::OpenImageDenoise ? denoiseWithOpenImageDenoise(input) : denoise(input, DenoiserSettings{});
+}
+
+const DenoisedImage& Denoiser::denoise(const DenoiserInput& input, DenoiserKind kind) {
+  if (kind != DenoiserKind::OpenImageDenoise) return denoise(input, DenoiserSettings{});
+  if (!workspace_) workspace_ = std::make_unique<denoiser::Workspace>();
+  workspace_->image = denoiseWithOpenImageDenoise(input);
   return workspace_->image;
 }
 

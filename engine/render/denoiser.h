@@ -12,6 +12,8 @@
 #include <span>
 #include <vector>
 
+#include "scene/render_settings.h"
+
 namespace glow {
 
 // One image's film buffers, row-major from the top-left pixel; the caller keeps them alive.
@@ -62,6 +64,9 @@ struct DenoisedImage {
 // Pixels whose beauty, albedo, normal or variance is non-finite (or whose sample count is 0)
 // count as missing: they lend no weight to their neighbours and are filled from them.
 DenoisedImage denoise(const DenoiserInput& input, const DenoiserSettings& settings = {});
+// The denoiser a preset chose (render.denoiser): the built-in filter with default settings, or
+// Open Image Denoise (render/oidn_denoiser.h; throws GlowError in builds without it).
+DenoisedImage denoise(const DenoiserInput& input, DenoiserKind kind);
 
 namespace denoiser {
 struct Workspace;
@@ -80,6 +85,8 @@ class Denoiser {
 
   // What glow::denoise returns, bit for bit; valid until the next call.
   const DenoisedImage& denoise(const DenoiserInput& input, const DenoiserSettings& settings = {});
+  // With the preset's choice of denoiser, as glow::denoise(input, kind).
+  const DenoisedImage& denoise(const DenoiserInput& input, DenoiserKind kind);
 
  private:
   std::unique_ptr<denoiser::Workspace> workspace_;

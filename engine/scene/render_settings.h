@@ -24,6 +24,10 @@ struct EnvironmentSettings {
   bool operator==(const EnvironmentSettings&) const = default;
 };
 
+// Which denoiser makes the denoised image: the built-in feature-guided a-trous filter
+// (docs/denoiser.md) or Intel Open Image Denoise, when the build has it (GLOW_WITH_OIDN).
+enum class DenoiserKind { Builtin, OpenImageDenoise };
+
 struct RenderSettings {
   int64_t width = 960;
   int64_t height = 540;
@@ -31,6 +35,7 @@ struct RenderSettings {
   int64_t max_depth = 8;   // path vertices after the camera
   uint64_t seed = 0;
   bool denoise = false;
+  DenoiserKind denoiser = DenoiserKind::Builtin;
   template <class V> void visitFields(V&& v) {
     v("width", width, Range{1, 16384}, "pixels");
     v("height", height, Range{1, 16384}, "pixels");
@@ -38,6 +43,10 @@ struct RenderSettings {
     v("max_depth", max_depth, Range{0, 1024}, "path vertices after the camera");
     v("seed", seed, "sampler seed");
     v("denoise", denoise, "also write the denoised image");
+    v("denoiser", denoiser,
+      Choices<DenoiserKind>{{{"builtin", DenoiserKind::Builtin}, {"oidn", DenoiserKind::OpenImageDenoise}}},
+      "the denoiser of the viewport and of render/export: the built-in filter, or Open Image Denoise "
+      "(only in builds configured with GLOW_WITH_OIDN=ON that found it)");
   }
   bool operator==(const RenderSettings&) const = default;
 };

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "pipeline/live_session.h"
+#include "render/oidn_denoiser.h"
 
 namespace glow {
 namespace {
@@ -109,6 +110,24 @@ TEST(LiveSession, RendersProgressivelyAndKeepsTheLastGoodSceneOnError) {
   EXPECT_NE(session.status().error.find("mesh file not found"), std::string::npos) << session.status().error;
   EXPECT_EQ(session.latestStages()->scene.meshes[0].source, scene.meshes[0].source);
   ASSERT_TRUE(eventually([&] { return session.status().converged; }));
+}
+
+// Choosing Open Image Denoise in a build without it is refused like any unusable edit.
+TEST(LiveSession, RefusesADenoiserThisBuildDoesNotHave) {
+  if (openImageDenoiseAvailable()) {
+    EXPECT_NO_THROW(requireDenoiser(DenoiserKind::OpenImageDenoise));
+    return;
+  }
+  LiveSession session(LiveSettings{.previewDivisor = 4, .samplesPerPass = 1, .maxSamples = 2, .denoise = true});
+  const Scene scene = smallScene();
+  const uint64_t g = session.submit(scene);
+  ASSERT_TRUE(eventually([&] { return session.status().applied == g; }));
+  Scene oidn = scene;
+  oidn.render.denoiser = DenoiserKind::OpenImageDenoise;
+  const uint64_t go = session.submit(oidn);
+  ASSERT_TRUE(eventually([&] { return session.status().errorGeneration == go; }));
+  EXPECT_NE(session.status().error.find("no Open Image Denoise"), std::string::npos) << session.status().error;
+  EXPECT_EQ(session.latestStages()->scene.render.denoiser, DenoiserKind::Builtin);
 }
 
 }  // namespace

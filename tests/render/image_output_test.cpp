@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "io/preset.h"
 #include "render/image_output.h"
+#include "render/oidn_denoiser.h"
 #include "test_scenes.h"
 
 namespace glow {
@@ -168,6 +169,33 @@ TEST(RenderCommand, WritesExrAndPngAndReportsTheRate) {
   EXPECT_EQ(in->spec().width, 20);
   EXPECT_EQ(in->spec().height, 10);
   EXPECT_TRUE(fs::exists(dir / "out.png"));
+  fs::remove_all(dir);
+}
+
+// --denoise writes denoised.R/G/B; Open Image Denoise is refused before rendering in builds
+// without it (and used, giving the same channels, in builds with it).
+TEST(RenderCommand, DenoisesWithTheChosenDenoiser) {
+  const fs::path dir = scratchDir("denoiser");
+  savePreset(testing::materialsScene(16, 12), (dir / "scene.json").string());
+  const std::string base = std::string(GLOW_CLI_PATH) + " render " + (dir / "scene.json").string() + " --spp 2 ";
+  ASSERT_EQ(run(base + "--denoise --denoiser builtin -o " + (dir / "builtin.exr").string(), dir / "log.txt"), 0)
+      << readAll(dir / "log.txt");
+  auto in = OIIO::ImageInput::open((dir / "builtin.exr").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 16);  // 13 + denoised.R/G/B
+  in->close();
+  const int status = run(base + "--denoise --denoiser oidn -o " + (dir / "oidn.exr").string(), dir / "log.txt");
+  const std::string log = readAll(dir / "log.txt");
+  if (openImageDenoiseAvailable()) {
+    EXPECT_EQ(status, 0) << log;
+    EXPECT_TRUE(fs::exists(dir / "oidn.exr"));
+  } else {
+    EXPECT_NE(status, 0);
+    EXPECT_NE(log.find("no Open Image Denoise"), std::string::npos) << log;
+    EXPECT_NE(log.find("GLOW_WITH_OIDN"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Msamples/s"), std::string::npos) << "refused only after rendering:\n" << log;
+    EXPECT_FALSE(fs::exists(dir / "oidn.exr"));
+  }
   fs::remove_all(dir);
 }
 

@@ -54,7 +54,8 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
         DenoisedImage denoised;
         if (request.denoise)
           denoised = denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo, buffers.normal,
-                                           buffers.depth, buffers.variance, buffers.sampleCount});
+                                           buffers.depth, buffers.variance, buffers.sampleCount},
+                             scene.render.denoiser);
         ExrOptions exr;
         exr.exposureScale = exposureScale(scene.camera);
         exr.presetJson = presetToText(scene);
