@@ -47,8 +47,12 @@ const DefaultScene& defaultScene() {
 void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderScene>& scene) {
   const Renderer renderer(scene, defaultScene().options);
   Film film(kWidth, kHeight);
-  for (auto _ : state) renderer.renderPass(film, 1);
+  uint64_t rays = 0;
+  for (auto _ : state) rays += renderer.renderPass(film, 1).rays;
   state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+  // Surface rays (camera, bounce, shadow) per second, against the raw primary-ray rate.
+  state.counters["rays_per_second"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
+  state.counters["rays_per_sample"] = static_cast<double>(rays) / (double(state.iterations()) * kWidth * kHeight);
   state.counters["rejected"] = static_cast<double>(film.rejectedSamples());
 }
 

@@ -112,7 +112,14 @@ EmbreeScene::~EmbreeScene() {
   if (scene_) rtcReleaseScene(scene_);
 }
 
+namespace {
+thread_local uint64_t raysTraced = 0;
+}  // namespace
+
+uint64_t EmbreeScene::raysTracedByThisThread() { return raysTraced; }
+
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
+  ++raysTraced;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh{};
@@ -139,6 +146,7 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {
+  ++raysTraced;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r = toRtcRay(ray);

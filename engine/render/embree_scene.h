@@ -45,6 +45,10 @@ class EmbreeScene {
 
   RTCScene handle() const { return scene_; }  // raw access for the ray-rate benchmark
 
+  // Rays (intersect and occluded queries) the calling thread has traced through any
+  // EmbreeScene so far: the renderer's ray count per pass, against the raw Embree rate.
+  static uint64_t raysTracedByThisThread();
+
  private:
   RTCScene scene_ = nullptr;
   std::vector<std::vector<Vec3f>> cornerNormals_;  // per mesh, 3 per triangle

@@ -52,7 +52,7 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
   const int tilesX = (scene.width + ts - 1) / ts, tilesY = (scene.height + ts - 1) / ts;
   std::atomic<uint64_t> tilesDone{0};
   std::atomic<bool> stopped{false};
-  std::atomic<uint64_t> samples{0};
+  std::atomic<uint64_t> samples{0}, rays{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
     for (int tile = r.begin(); tile != r.end(); ++tile) {
       if (stopped.load(std::memory_order_relaxed) || cancel.cancelled()) {
@@ -61,7 +61,9 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
       }
       const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
       const int x1 = std::min(x0 + ts, scene.width), y1 = std::min(y0 + ts, scene.height);
+      const uint64_t raysBefore = EmbreeScene::raysTracedByThisThread();
       renderTile(film, x0, y0, x1, y1, samplesPerPixel);
+      rays.fetch_add(EmbreeScene::raysTracedByThisThread() - raysBefore, std::memory_order_relaxed);
       samples.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0) * samplesPerPixel, std::memory_order_relaxed);
       tilesDone.fetch_add(1, std::memory_order_relaxed);
     }
@@ -69,6 +71,7 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
   PassResult result;
   result.completed = tilesDone.load() == static_cast<uint64_t>(tilesX) * tilesY;
   result.samples = samples.load();
+  result.rays = rays.load();
   return result;
 }
 

@@ -36,6 +36,7 @@ struct CancelToken {
 struct PassResult {
   bool completed = true;      // false: cancelled, some tiles did not get this pass's samples
   uint64_t samples = 0;       // camera samples traced in this pass
+  uint64_t rays = 0;          // surface rays of those samples: camera, bounce and shadow rays
 };
 
 class Renderer {
