@@ -95,6 +95,28 @@ TEST(Determinism, SeedChangesTheNoiseNotTheImage) {
   EXPECT_FALSE(identical(fa, fb));
 }
 
+// PassResult::rays counts what the tracer traced: one camera ray per sample when nothing
+// scatters (max depth 0), more once vertices add bounce and shadow rays, and the same count on
+// any thread count (the paths are).
+TEST(RayCount, CountsCameraBounceAndShadowRays) {
+  const Scene scene = materialsScene(16, 12);
+  auto rays = [&](int maxDepth, int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    RendererOptions options = rendererOptions(scene.render);
+    options.integrator.maxDepth = maxDepth;
+    const Renderer renderer(testing::build(scene), options);
+    Film film(scene.render.width, scene.render.height);
+    const PassResult r = renderer.renderPass(film, 2);
+    EXPECT_EQ(r.samples, 16u * 12u * 2u);
+    return std::pair{r.rays, r.samples};
+  };
+  const auto [cameraOnly, samples] = rays(0, 2);
+  EXPECT_EQ(cameraOnly, samples);
+  const auto [paths, samplesAgain] = rays(4, 2);
+  EXPECT_GT(paths, samplesAgain);  // hits add bounce rays and, the environment being lit, shadow rays
+  EXPECT_EQ(rays(4, 1).first, paths);
+}
+
 TEST(Cancellation, AChangedGenerationStopsThePassBetweenTiles) {
   const Scene scene = materialsScene(64, 64);
   RendererOptions options = rendererOptions(scene.render);
