@@ -113,10 +113,16 @@ void run(const RenderOptions& o) {
 
   const FilmBuffers buffers = film.resolve();
   DenoisedImage denoised;
-  if (o.denoise || scene.render.denoise)
-    denoised = glow::denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo,
-                                           buffers.normal, buffers.depth, buffers.variance, buffers.sampleCount},
-                             scene.render.denoiser);
+  std::string denoiseError;  // a denoiser failing at run time must not lose the render
+  if (o.denoise || scene.render.denoise) {
+    try {
+      denoised = glow::denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo,
+                                             buffers.normal, buffers.depth, buffers.variance, buffers.sampleCount},
+                               scene.render.denoiser);
+    } catch (const GlowError& e) {
+      denoiseError = e.what();
+    }
+  }
   const double exposure = exposureScale(scene.camera);
   ExrOptions exr;
   exr.exposureScale = exposure;
@@ -134,6 +140,8 @@ void run(const RenderOptions& o) {
               static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
               static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
               o.png.empty() ? "" : " and ", o.png.c_str());
+  if (!denoiseError.empty())
+    throw GlowError(denoiseError + "; " + o.out + " was written without the denoised image");
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier) {
                         (1.0 + 1e-9) +
                     1e-12 * glm::length(q.p[3] - q.p[0]);
     for (const Vec3& p : q.p) seg.hull.extend(p);
+    seg.hull = seg.hull.expanded(1e-12 * glm::length(q.p[3] - q.p[0]));  // the same hair
   }
   arcTable_[0] = 0.0;
   for (int j = 0; j < kArcIntervals; ++j) {
@@ -168,9 +169,11 @@ void StrandCurve::searchSegment(const Vec3& x, int k, double& bestT, double& bes
 }
 
 CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
-  // Branch and bound: the segment whose box is nearest first, then every other segment whose
-  // bounds do not rule it out. A refinement started in a skipped segment would end inside it,
-  // at least as far as its bound: the result is the exhaustive search's.
+  // Branch and bound: the segment whose box is nearest first, then, in index order, every other
+  // segment whose box and capsule bounds do not rule it out. A skipped segment's own samples
+  // refine to points of that segment, no nearer than its bound; its end samples are shared
+  // with the neighbours, which search them. So the result is the exhaustive search's, up to
+  // exact ties between segments.
   std::array<double, kSegments> boxD2;
   int nearest = 0;
   for (int k = 0; k < kSegments; ++k) {

@@ -59,9 +59,10 @@ class StrandCurve {
   Vec3 curvatureVector(double t) const;
 
   // Global minimum of |B(t) - x| over t in [0, 1]: every discrete local minimum of
-  // kClosestSamples samples is refined by safeguarded Newton on (B - x) . B' = 0. Segments are
-  // searched nearest bound first and skipped once their bound exceeds the best distance found
-  // (branch and bound), so a query near the curve searches one or two of the kSegments.
+  // kClosestSamples samples is refined by safeguarded Newton on (B - x) . B' = 0. The segment
+  // with the nearest box is searched first, the others only where their bounds do not exceed
+  // the best distance found (branch and bound), so a query near the curve searches one or two
+  // of the kSegments.
   CurvePoint closestPoint(const Vec3& x) const;
   // The same search over every segment: the reference the tests and benchmarks compare with.
   CurvePoint closestPointExhaustive(const Vec3& x) const;

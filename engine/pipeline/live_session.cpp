@@ -50,7 +50,12 @@ class BackgroundPriority : public tbb::task_scheduler_observer {
 
 }  // namespace
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
+#define GLOW_LEAK_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(GLOW_LEAK_SANITIZER)
 // oneTBB 2021.8 frees an observer's proxy lazily, from the worker thread that last held it; when
 // that worker is parked at exit the 40-byte proxy is never freed (oneTBB PR #1410 discusses the
 // same race behind its own leak warning). LeakSanitizer reads this hook at start-up, so every
@@ -242,7 +247,15 @@ void LiveSession::run() {
     frame->elapsedSeconds = std::chrono::duration<double>(Clock::now() - started).count();
     frame->samplesPerSecond = renderSeconds > 0.0 ? samples / renderSeconds : 0.0;
     frame->film = film->resolve();
-    if (settings.denoise) frame->denoised = denoiser.denoise(denoiserInput(frame->film), stages->scene.render.denoiser).rgb;
+    if (settings.denoise) {
+      try {
+        frame->denoised = denoiser.denoise(denoiserInput(frame->film), stages->scene.render.denoiser).rgb;
+      } catch (const GlowError& e) {  // Open Image Denoise failing at run time: show the raw image
+        std::lock_guard lock(mutex_);
+        status_.error = e.what();
+        status_.errorGeneration = generation;
+      }
+    }
     publish(frame);
     // After the first full pass, measure the solve against a converged one (once per physics).
     if (status().accuracy.glowVersion != stages->glowVersion) {

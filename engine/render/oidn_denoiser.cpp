@@ -41,7 +41,8 @@ DenoisedImage denoiseWithOpenImageDenoise(const DenoiserInput& input) {
                      normal = finiteCopy(input.normal);
   DenoisedImage out{input.width, input.height, std::vector<float>(3 * pixels, 0.0f)};
   const size_t w = static_cast<size_t>(input.width), h = static_cast<size_t>(input.height);
-  OIDNDevice device = oidnNewDevice(OIDN_DEVICE_TYPE_DEFAULT);
+  // The CPU device: the images are shared host memory, which a GPU device (OIDN 2) cannot read.
+  OIDNDevice device = oidnNewDevice(OIDN_DEVICE_TYPE_CPU);
   oidnCommitDevice(device);
   OIDNFilter filter = oidnNewFilter(device, "RT");
   oidnSetSharedFilterImage(filter, "color", color.data(), OIDN_FORMAT_FLOAT3, w, h, 0, 0, 0);

@@ -61,6 +61,8 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
       }
       const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
       const int x1 = std::min(x0 + ts, scene.width), y1 = std::min(y0 + ts, scene.height);
+      // The thread's own counter: valid because a tile runs to its end on one thread (tracePath
+      // starts no TBB work, so nothing is stolen in between); nested parallelism would break it.
       const uint64_t raysBefore = EmbreeScene::raysTracedByThisThread();
       renderTile(film, x0, y0, x1, y1, samplesPerPixel);
       rays.fetch_add(EmbreeScene::raysTracedByThisThread() - raysBefore, std::memory_order_relaxed);
