@@ -115,20 +115,6 @@ std::array<Vec3, 4> subCurve(const CubicBezier& c, double t0, double t1) {
 
 float roundedUp(double r) { return std::nextafter(static_cast<float>(r), INFINITY); }
 
-RTCRayHit embreeRay(const Ray& ray, double tfar) {
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(ray.origin.x);
-  rh.ray.org_y = static_cast<float>(ray.origin.y);
-  rh.ray.org_z = static_cast<float>(ray.origin.z);
-  rh.ray.dir_x = static_cast<float>(ray.direction.x);
-  rh.ray.dir_y = static_cast<float>(ray.direction.y);
-  rh.ray.dir_z = static_cast<float>(ray.direction.z);
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::isinf(tfar) ? INFINITY : std::nextafter(static_cast<float>(tfar), INFINITY);
-  rh.ray.mask = 0xffffffffu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  return rh;
-}
 
 enum class CurveKind { RoundLinear, RoundBezier };
 
@@ -221,7 +207,7 @@ class CurveBounds {
     HitContext ctx;
     rtcInitIntersectContext(&ctx.base);
     ctx.hits = &hits;
-    RTCRayHit rh = embreeRay(ray, clipTfar ? tMax : kInfinity);
+    RTCRayHit rh = toEmbreeRayHit(ray, clipTfar ? tMax : kInfinity);
     rtcIntersect1(scene_, &ctx.base, &rh);
     std::sort(hits.begin(), hits.end(), [](const CurveHit& a, const CurveHit& b) {
       return a.segment != b.segment ? a.segment < b.segment : a.t < b.t;
@@ -252,7 +238,7 @@ class CurveBounds {
     HitContext ctx;
     rtcInitIntersectContext(&ctx.base);
     ctx.hits = nullptr;
-    RTCRayHit rh = embreeRay(ray, tMax);
+    RTCRayHit rh = toEmbreeRayHit(ray, tMax);
     rtcIntersect1(scene_, &ctx.base, &rh);
     return ctx.count;
   }
@@ -263,7 +249,7 @@ class CurveBounds {
     HitContext ctx;
     rtcInitIntersectContext(&ctx.base);
     ctx.hits = &hits;
-    RTCRayHit rh = embreeRay(ray, kInfinity);
+    RTCRayHit rh = toEmbreeRayHit(ray, kInfinity);
     rtcIntersect1(scene_, &ctx.base, &rh);
     std::sort(hits.begin(), hits.end(), [](const CurveHit& a, const CurveHit& b) { return a.t < b.t; });
     return hits;
@@ -329,7 +315,7 @@ std::vector<float> probeHits(RTCGeometryType type, std::span<const std::array<fl
   rtcCommitScene(scene);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh = embreeRay(ray, kInfinity);
+  RTCRayHit rh = toEmbreeRayHit(ray, kInfinity);
   rtcIntersect1(scene, &ctx, &rh);
   rtcReleaseScene(scene);
   std::sort(ts.begin(), ts.end());

@@ -120,18 +120,7 @@ void primaryRays(benchmark::State& state, bool stream) {
       for (int y = r.rows().begin(); y < r.rows().end(); ++y)
         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
           const Ray ray = generateRay(scene.camera, Vec2((x + 0.5) / kWidth, (y + 0.5) / kHeight), Vec2(0.5));
-          RTCRayHit& rh = rays[n++];
-          rh.ray.org_x = static_cast<float>(ray.origin.x);
-          rh.ray.org_y = static_cast<float>(ray.origin.y);
-          rh.ray.org_z = static_cast<float>(ray.origin.z);
-          rh.ray.dir_x = static_cast<float>(ray.direction.x);
-          rh.ray.dir_y = static_cast<float>(ray.direction.y);
-          rh.ray.dir_z = static_cast<float>(ray.direction.z);
-          rh.ray.tnear = 0.0f;
-          rh.ray.tfar = INFINITY;
-          rh.ray.mask = 0xffffffffu;
-          rh.ray.flags = 0;
-          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rays[n++] = toEmbreeRayHit(ray, kInfinity);
         }
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);

@@ -17,21 +17,6 @@ void throwOnDeviceError(RTCDevice device, const char* what) {
     throw GlowError(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(static_cast<int>(err)) + ")");
 }
 
-RTCRay toRtcRay(const Ray& ray) {
-  RTCRay r{};
-  r.org_x = static_cast<float>(ray.origin.x);
-  r.org_y = static_cast<float>(ray.origin.y);
-  r.org_z = static_cast<float>(ray.origin.z);
-  r.dir_x = static_cast<float>(ray.direction.x);
-  r.dir_y = static_cast<float>(ray.direction.y);
-  r.dir_z = static_cast<float>(ray.direction.z);
-  r.tnear = 0.0f;
-  r.tfar = std::isinf(ray.tMax) ? std::numeric_limits<float>::infinity() : static_cast<float>(ray.tMax);
-  r.mask = 0xffffffffu;
-  r.flags = 0;
-  return r;
-}
-
 }  // namespace
 
 RTCDevice embreeDevice() {
@@ -118,14 +103,29 @@ thread_local uint64_t raysTraced = 0;
 
 uint64_t EmbreeScene::raysTracedByThisThread() { return raysTraced; }
 
+RTCRayHit toEmbreeRayHit(const Ray& ray, double tfar) {
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(ray.origin.x);
+  rh.ray.org_y = static_cast<float>(ray.origin.y);
+  rh.ray.org_z = static_cast<float>(ray.origin.z);
+  rh.ray.dir_x = static_cast<float>(ray.direction.x);
+  rh.ray.dir_y = static_cast<float>(ray.direction.y);
+  rh.ray.dir_z = static_cast<float>(ray.direction.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::isinf(tfar) ? std::numeric_limits<float>::infinity()
+                                 : std::nextafter(static_cast<float>(tfar), std::numeric_limits<float>::infinity());
+  rh.ray.mask = 0xffffffffu;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
   ++raysTraced;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray = toRtcRay(ray);
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = toEmbreeRayHit(ray, ray.tMax);
   rtcIntersect1(scene_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
 
@@ -149,7 +149,7 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   ++raysTraced;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay r = toRtcRay(ray);
+  RTCRay r = toEmbreeRayHit(ray, ray.tMax).ray;
   rtcOccluded1(scene_, &context, &r);
   return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }

@@ -20,6 +20,11 @@ namespace glow {
 // The process's Embree device (one thread pool, shared with TBB). Created on first use.
 RTCDevice embreeDevice();
 
+// A ray in Embree's single-precision form: origin and direction narrowed to float, the interval
+// [0, tfar] with tfar rounded up (a float query never stops short of the double ray's end),
+// every mask bit, no hit yet. The one conversion the surface and glow BVHs and the benchmarks use.
+RTCRayHit toEmbreeRayHit(const Ray& ray, double tfar);
+
 struct SurfaceHit {
   double t = 0.0;
   Vec3 position{0.0};

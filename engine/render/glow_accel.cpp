@@ -150,17 +150,7 @@ void GlowAccel::crossings(const Ray& ray, double tMax, std::vector<SegmentCrossi
   ctx.ray = &ray;
   ctx.tMax = tMax;
   ctx.out = &out;
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(ray.origin.x);
-  rh.ray.org_y = static_cast<float>(ray.origin.y);
-  rh.ray.org_z = static_cast<float>(ray.origin.z);
-  rh.ray.dir_x = static_cast<float>(ray.direction.x);
-  rh.ray.dir_y = static_cast<float>(ray.direction.y);
-  rh.ray.dir_z = static_cast<float>(ray.direction.z);
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::isinf(tMax) ? INFINITY : std::nextafter(static_cast<float>(tMax), INFINITY);
-  rh.ray.mask = 0xffffffffu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = toEmbreeRayHit(ray, tMax);
   rtcIntersect1(scene_, &ctx.base, &rh);
   std::sort(out.begin(), out.end(), [](const SegmentCrossing& a, const SegmentCrossing& b) {
     return a.strand != b.strand ? a.strand < b.strand : a.segment < b.segment;
