@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "default_scene.h"
 #include "io/preset.h"
 #include "render/camera.h"
 #include "render/denoiser.h"
@@ -84,9 +85,7 @@ struct Setup {
 const Setup& setup() {
   static const Setup s = [] {
     Setup out;
-    out.loaded = loadScene(std::string(GLOW_RESOURCE_DIR) + "/default.json");
-    out.loaded.scene.render.width = kWidth;
-    out.loaded.scene.render.height = kHeight;
+    out.loaded = bench::loadDefaultScene(kWidth, kHeight);
     out.truth = readReference(1001);
     out.converged = readReference(1002);
     for (const Reference* r : {&out.truth, &out.converged}) {

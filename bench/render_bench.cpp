@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "default_scene.h"
 #include "io/preset.h"
 #include "render/glow_scene.h"
 #include "render/renderer.h"
@@ -31,9 +32,7 @@ struct DefaultScene {
 
 const DefaultScene& defaultScene() {
   static const DefaultScene scene = [] {
-    LoadedScene loaded = loadScene(std::string(GLOW_RESOURCE_DIR) + "/default.json");
-    loaded.scene.render.width = kWidth;
-    loaded.scene.render.height = kHeight;
+    LoadedScene loaded = bench::loadDefaultScene(kWidth, kHeight);
     auto field = std::make_shared<const GlowField>(makeGlowField(loaded.scene, loaded.geometry));
     DefaultScene s;
     s.withGlow = buildRenderScene(loaded.scene, loaded.geometry, field);

@@ -29,6 +29,21 @@ Film renderFilm(const std::shared_ptr<const RenderScene>& scene, int spp, Render
   return film;
 }
 
+// A straight strand along x through the origin (constant coefficients, root width 0.05) seen
+// by an orthographic camera looking down -z, 0.4 high, `width` x 40 pixels.
+Scene orthographicStrandScene(int width) {
+  Scene scene;
+  scene.camera.projection = Projection::Orthographic;
+  scene.camera.position = Vec3(0, 0, 5);
+  scene.camera.target = Vec3(0, 0, 0);
+  scene.camera.ortho_height = 0.4;
+  scene.render.width = width;
+  scene.render.height = 40;
+  scene.discharge = constantStrandSettings(0.05);
+  scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-1, 0, 0), Vec3(1, 0, 0))});
+  return scene;
+}
+
 // Gauss-Legendre nodes and weights on [-1, 1] (Golub-Welsch would do; Newton on P_n suffices).
 void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
   x.assign(n, 0.0);
@@ -59,16 +74,8 @@ TEST(GlowLineIntegral, StraightStrandUnderAnOrthographicCameraMatchesTheClosedFo
   // which is sqrt(pi) w exp(-r0^2 / w^2) * axial up to the cut-off's erf (within 1% for
   // r0 < 0.7 R at tau = 1e-3). Pixels are box-filtered, so the expectation is averaged over
   // the pixel's footprint.
-  const DischargeSettings d = constantStrandSettings(0.05);
-  Scene scene;
-  scene.camera.projection = Projection::Orthographic;
-  scene.camera.position = Vec3(0, 0, 5);
-  scene.camera.target = Vec3(0, 0, 0);
-  scene.camera.ortho_height = 0.4;
-  scene.render.width = 8;
-  scene.render.height = 40;
-  scene.discharge = d;
-  scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-1, 0, 0), Vec3(1, 0, 0))});
+  const Scene scene = orthographicStrandScene(8);
+  const DischargeSettings& d = scene.discharge;
   const auto g = buildGlowScene(scene);
   ASSERT_TRUE(g.render->glow);
   const Film film = renderFilm(g.render, 1024, rendererOptions(scene.render));
@@ -317,15 +324,7 @@ TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
   // Orthographic view of a straight strand in front of a white wall: pixels whose ray enters
   // the active region hold albedo 0, the level-set normal (facing the camera on the axis) and
   // the distance to r = R; the others the wall's albedo and normal.
-  Scene scene;
-  scene.camera.projection = Projection::Orthographic;
-  scene.camera.position = Vec3(0, 0, 5);
-  scene.camera.target = Vec3(0, 0, 0);
-  scene.camera.ortho_height = 0.4;
-  scene.render.width = 4;
-  scene.render.height = 40;
-  scene.discharge = constantStrandSettings(0.05);
-  scene.strands.push_back(ExplicitStrand{straightCurve(Vec3(-1, 0, 0), Vec3(1, 0, 0))});
+  Scene scene = orthographicStrandScene(4);
   Transform wall;
   wall.translate = Vec3(0, 0, -1);
   wall.rotate_deg = Vec3(90, 0, 0);  // the plane's +y normal turned to +z
