@@ -16,62 +16,80 @@
 namespace {
 
 // A frame like the viewport's: background sky in the top third, a floor receding in depth, a
-// wall of another albedo and normal, and a glowing diagonal strand crossing floor and sky.
+// wall of another albedo and normal, and a glowing diagonal strand crossing floor and sky, with
+// the film's light-path split (the strand's light is emission, the surfaces' scattered light).
 // Every pixel class, depth slope and noise level the filter distinguishes occurs in it.
 struct BenchFrame {
   static constexpr int kWidth = 960, kHeight = 540;
   std::vector<float> beauty, albedo, normal, depth, variance;
   std::vector<uint32_t> sampleCount;
+  std::vector<float> emission, emissionVariance, scatteredVariance, surfaceAlbedo, surfaceNormal, surfaceDepth;
 
   BenchFrame() {
     const size_t pixels = size_t{kWidth} * kHeight;
-    beauty.resize(3 * pixels);
-    albedo.resize(3 * pixels);
-    normal.resize(3 * pixels);
-    depth.resize(pixels);
-    variance.resize(pixels);
+    for (auto* rgb : {&beauty, &albedo, &normal, &emission, &surfaceAlbedo, &surfaceNormal}) rgb->resize(3 * pixels);
+    for (auto* one : {&depth, &variance, &emissionVariance, &scatteredVariance, &surfaceDepth}) one->resize(pixels);
     sampleCount.assign(pixels, 16);
     for (int y = 0; y < kHeight; ++y)
       for (int x = 0; x < kWidth; ++x) setPixel(x, y);
   }
 
+  // Noise of a 16-sample mean of radiance rgb, per channel (shot-like; none where there is no
+  // light, as for the renderer's black sky and the zero emission of surfaces without glow in
+  // front), and the variance of its luminance.
+  static double noiseSigma(const float rgb[3]) { return 0.1 * std::sqrt(rgb[0] + rgb[1] + rgb[2]); }
+  static float luminanceVariance(double sigma) {
+    return float(sigma * sigma * (0.2126 * 0.2126 + 0.7152 * 0.7152 + 0.0722 * 0.0722));
+  }
+
   void setPixel(int x, int y) {
     const size_t p = size_t(y) * kWidth + x;
-    // Distance of the pixel from the strand y = 0.4 x + 40, in pixels.
-    const double strandDistance = std::abs(0.4 * x - y + 40.0) / std::sqrt(1.16);
-    const double strandWidth = 4.0, strandRadius = strandWidth * std::sqrt(std::log(1e3));
-    float rgb[3] = {0, 0, 0}, a[3] = {0, 0, 0}, n[3] = {0, 0, 0};
+    // The surface (or sky) behind the strand.
+    float surface[3] = {0, 0, 0}, a[3] = {0, 0, 0}, n[3] = {0, 0, 0};
     float z = glow::kInfinity;
-    if (strandDistance < strandRadius) {
-      const double s = strandDistance / strandRadius;
-      n[0] = float(s), n[2] = float(-std::sqrt(1.0 - s * s));
-      z = float(3.0 - 0.01 * strandRadius * n[2]);
-      const double glowRadiance = 2.0 * std::exp(-glow::sqr(strandDistance / strandWidth));
-      rgb[0] = float(glowRadiance), rgb[1] = float(0.5 * glowRadiance),
-      rgb[2] = float(0.2 * glowRadiance);
-    } else if (y > kHeight / 3) {
+    if (y > kHeight / 3) {
       const bool wall = x > 2 * kWidth / 3;
       const float base[3] = {wall ? 0.7f : 0.5f, wall ? 0.3f : 0.5f, wall ? 0.2f : 0.45f};
       const double irradiance = 0.3 + 0.6 * std::exp(-glow::sqr((x - 500.0) / 300.0));
-      for (int c = 0; c < 3; ++c) a[c] = base[c], rgb[c] = float(base[c] * irradiance);
+      for (int c = 0; c < 3; ++c) a[c] = base[c], surface[c] = float(base[c] * irradiance);
       (wall ? n[0] : n[1]) = -1.0f;
       z = wall ? float(4.0 + 0.002 * y) : float(2.0 + 2000.0 / y);
     }
-    glow::Pcg32 rng(glow::hashKey(2024, p));
-    const double sigma = 0.1 * std::sqrt(rgb[0] + rgb[1] + rgb[2] + 1e-3);
-    for (int c = 0; c < 3; ++c) {
-      const double u1 = rng.nextDouble(), u2 = rng.nextDouble();  // Box-Muller
-      const double gaussian = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * glow::kPi * u2);
-      beauty[3 * p + c] = float(rgb[c] + sigma * gaussian);
-      albedo[3 * p + c] = a[c];
-      normal[3 * p + c] = n[c];
+    // The strand y = 0.4 x + 40 in front of it; its distance from the pixel in pixels.
+    const double strandDistance = std::abs(0.4 * x - y + 40.0) / std::sqrt(1.16);
+    const double strandWidth = 4.0, strandRadius = strandWidth * std::sqrt(std::log(1e3));
+    float glowRgb[3] = {0, 0, 0}, ga[3] = {a[0], a[1], a[2]}, gn[3] = {n[0], n[1], n[2]};
+    float gz = z;
+    if (strandDistance < strandRadius) {
+      const double s = strandDistance / strandRadius;
+      ga[0] = ga[1] = ga[2] = 0.0f;
+      gn[0] = float(s), gn[1] = 0.0f, gn[2] = float(-std::sqrt(1.0 - s * s));
+      gz = float(3.0 - 0.01 * strandRadius * gn[2]);
+      const double glowRadiance = 2.0 * std::exp(-glow::sqr(strandDistance / strandWidth));
+      glowRgb[0] = float(glowRadiance), glowRgb[1] = float(0.5 * glowRadiance), glowRgb[2] = float(0.2 * glowRadiance);
     }
-    depth[p] = z;
-    variance[p] = float(sigma * sigma * (0.2126 * 0.2126 + 0.7152 * 0.7152 + 0.0722 * 0.0722));
+    glow::Pcg32 rng(glow::hashKey(2024, p));
+    auto gaussian = [&rng] {  // Box-Muller
+      const double u1 = rng.nextDouble(), u2 = rng.nextDouble();
+      return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * glow::kPi * u2);
+    };
+    const double surfaceSigma = noiseSigma(surface), glowSigma = noiseSigma(glowRgb);
+    for (int c = 0; c < 3; ++c) {
+      emission[3 * p + c] = float(glowRgb[c] + glowSigma * gaussian());
+      beauty[3 * p + c] = emission[3 * p + c] + float(surface[c] + surfaceSigma * gaussian());
+      albedo[3 * p + c] = ga[c], normal[3 * p + c] = gn[c];
+      surfaceAlbedo[3 * p + c] = a[c], surfaceNormal[3 * p + c] = n[c];
+    }
+    depth[p] = gz, surfaceDepth[p] = z;
+    emissionVariance[p] = luminanceVariance(glowSigma);
+    scatteredVariance[p] = luminanceVariance(surfaceSigma);
+    variance[p] = emissionVariance[p] + scatteredVariance[p];
   }
 
   glow::DenoiserInput input() const {
-    return {kWidth, kHeight, beauty, albedo, normal, depth, variance, sampleCount};
+    return {kWidth,           kHeight,          beauty,        albedo,        normal,        depth,
+            variance,         sampleCount,      emission,      emissionVariance, scatteredVariance,
+            surfaceAlbedo,    surfaceNormal,    surfaceDepth};
   }
 };
 

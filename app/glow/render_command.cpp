@@ -116,9 +116,7 @@ void run(const RenderOptions& o) {
   std::string denoiseError;  // a denoiser failing at run time must not lose the render
   if (o.denoise || scene.render.denoise) {
     try {
-      denoised = glow::denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo,
-                                             buffers.normal, buffers.depth, buffers.variance, buffers.sampleCount},
-                               scene.render.denoiser);
+      denoised = glow::denoise(denoiserInput(buffers), scene.render.denoiser);
     } catch (const GlowError& e) {
       denoiseError = e.what();
     }

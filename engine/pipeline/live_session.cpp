@@ -20,10 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-DenoiserInput denoiserInput(const FilmBuffers& f) {
-  return DenoiserInput{f.width, f.height, f.beauty, f.albedo, f.normal, f.depth, f.variance, f.sampleCount};
-}
-
 // The scene at 1/divisor of its resolution: the quick first look after an edit.
 Scene previewOf(const Scene& scene, int divisor) {
   Scene s = scene;

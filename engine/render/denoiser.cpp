@@ -8,6 +8,7 @@
 #include "render/denoiser/atrous.h"
 #include "render/denoiser/guide.h"
 #include "render/denoiser/illumination.h"
+#include "render/denoiser/light_layer.h"
 #include "render/oidn_denoiser.h"
 
 namespace glow {
@@ -30,6 +31,39 @@ void validate(const DenoiserInput& input) {
   requireSize("depth", input.depth.size(), pixels);
   requireSize("variance", input.variance.size(), pixels);
   requireSize("sampleCount", input.sampleCount.size(), pixels);
+  if (!input.hasLightPathSplit()) return;
+  requireSize("emission", input.emission.size(), 3 * pixels);
+  requireSize("emissionVariance", input.emissionVariance.size(), pixels);
+  requireSize("scatteredVariance", input.scatteredVariance.size(), pixels);
+  requireSize("surfaceAlbedo", input.surfaceAlbedo.size(), 3 * pixels);
+  requireSize("surfaceNormal", input.surfaceNormal.size(), 3 * pixels);
+  requireSize("surfaceDepth", input.surfaceDepth.size(), pixels);
+}
+
+// The whole beauty, guided by the glow-aware buffers.
+denoiser::LightLayer beautyLayer(const DenoiserInput& in) {
+  return denoiser::LightLayer{in.width, in.height, in.beauty, in.albedo, in.normal, in.depth, in.variance, in.sampleCount,
+                    /*glowPixels=*/true, /*demodulated=*/true};
+}
+
+// The emission seen directly: glow pixels keep their class; emission is not reflected light, so
+// it is not divided by an albedo.
+denoiser::LightLayer emissionLayer(const DenoiserInput& in) {
+  return denoiser::LightLayer{in.width,  in.height, in.emission, in.albedo, in.normal, in.depth, in.emissionVariance,
+                    in.sampleCount, /*glowPixels=*/true, /*demodulated=*/false};
+}
+
+// The scattered light, beauty minus emission (written to `radiance`), guided by the surfaces
+// behind the glow: every hit is a surface pixel.
+denoiser::LightLayer scatteredLayer(const DenoiserInput& in, std::vector<float>& radiance) {
+  radiance.resize(in.beauty.size());
+  for (size_t i = 0; i < radiance.size(); ++i) {
+    const float d = in.beauty[i] - in.emission[i];
+    radiance[i] = d < 0.0f ? 0.0f : d;  // rounding; a NaN stays NaN, and the pixel missing
+  }
+  return denoiser::LightLayer{in.width,         in.height,        radiance,          in.surfaceAlbedo,
+                    in.surfaceNormal, in.surfaceDepth, in.scatteredVariance, in.sampleCount,
+                    /*glowPixels=*/false, /*demodulated=*/true};
 }
 
 void requireSetting(const char* key, double value, bool inRange, const char* range) {
@@ -59,22 +93,38 @@ struct Workspace {
   DenoiserGuide guide;
   Illumination illumination;
   AtrousBuffers atrous;
+  std::vector<float> scatteredRadiance;
   DenoisedImage image;
 
   void denoise(const DenoiserInput& input, const DenoiserSettings& settings) {
     validate(input);
     validate(settings);
-    buildDenoiserGuide(input, settings, guide);
-    demodulate(input, guide, illumination);
-    filterLevels(illumination, guide, settings, atrous);
     image.width = input.width;
     image.height = input.height;
-    image.rgb.resize(input.beauty.size());
-    remodulate(illumination, input, image.rgb);
+    image.rgb.assign(input.beauty.size(), 0.0f);
+    if (!input.hasLightPathSplit()) {
+      filterAdding(beautyLayer(input), settings);
+      return;
+    }
+    filterAdding(scatteredLayer(input, scatteredRadiance), settings);
+    filterAdding(emissionLayer(input), settings);
+  }
+
+  void filterAdding(const LightLayer& layer, const DenoiserSettings& settings) {
+    buildDenoiserGuide(layer, settings, guide);
+    demodulate(layer, guide, illumination);
+    filterLevels(illumination, guide, settings, atrous);
+    remodulateAdding(illumination, layer, image.rgb);
   }
 };
 
 }  // namespace denoiser
+
+DenoiserInput denoiserInput(const FilmBuffers& f) {
+  return DenoiserInput{f.width,         f.height,           f.beauty,           f.albedo,        f.normal,
+                       f.depth,         f.variance,         f.sampleCount,      f.emission,      f.emissionVariance,
+                       f.scatteredVariance, f.surfaceAlbedo, f.surfaceNormal, f.surfaceDepth};
+}
 
 DenoisedImage denoise(const DenoiserInput& input, const DenoiserSettings& settings) {
   denoiser::Workspace workspace;

@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "render/film.h"
 #include "scene/render_settings.h"
 
 namespace glow {
@@ -27,7 +28,23 @@ struct DenoiserInput {
   std::span<const float> depth;     // camera distance; 0, +inf or non-finite where nothing was hit
   std::span<const float> variance;  // variance of the mean of beauty luminance (sample var / N)
   std::span<const uint32_t> sampleCount;  // samples per pixel; 0 means the pixel holds no data
+
+  // Optional, all given or all empty: the film's light-path split (PixelSample::emission). With
+  // it the built-in denoiser filters the emission seen directly (guided by the buffers above) and
+  // the scattered rest (guided by the first surface behind the glow) apart
+  // (render/denoiser/light_layer.h).
+  std::span<const float> emission{};           // RGB, part of the beauty
+  std::span<const float> emissionVariance{};   // variance of the mean of its luminance
+  std::span<const float> scatteredVariance{};  // the same of beauty minus emission
+  std::span<const float> surfaceAlbedo{};      // RGB, first surface behind the glow
+  std::span<const float> surfaceNormal{};      // XYZ
+  std::span<const float> surfaceDepth{};
+
+  bool hasLightPathSplit() const { return !emission.empty(); }
 };
+
+// Every buffer of a resolved film, the light-path split included.
+DenoiserInput denoiserInput(const FilmBuffers& film);
 
 // The most a-trous levels a DenoiserSettings may ask for (its last level's taps are 512 px apart).
 inline constexpr int kMaxDenoiserIterations = 10;
@@ -41,7 +58,7 @@ struct DenoiserSettings {
   // SVGF's sigma_l: the luminance weight exp(-|l_p - l_q| / (sigma_l sqrt(g3x3(Var l_p))))
   // measures differences in standard deviations of the local, prefiltered variance.
   // Larger blurs more; +inf ignores colour. Range (0, +inf].
-  float sigmaColor = 4.0f;
+  float sigmaColor = 2.0f;
   // SVGF's sigma_n: exponent of the normal weight max(0, n_p . n_q)^sigma_n.
   // Larger keeps more detail; 0 ignores normals. Range [0, +inf).
   float sigmaNormal = 128.0f;

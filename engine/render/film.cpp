@@ -32,20 +32,31 @@ Film::Film(int width, int height) : width_(width), height_(height) {
 
 void Film::addSample(int x, int y, const PixelSample& s) {
   Pixel& p = pixel(x, y);
-  Rgb radiance = s.radiance;
-  if (!isValidRadiance(radiance)) {
-    radiance = Rgb(0.0);
+  Rgb radiance = s.radiance, emission = s.emission;
+  if (!isValidRadiance(radiance) || !isValidRadiance(emission)) {
+    radiance = emission = Rgb(0.0);
     ++p.rejected;
   }
   const double y_ = luminance(radiance);
   p.radianceSum += radiance;
   p.luminanceSum += y_;
   p.luminanceSqSum += y_ * y_;
+  const double e = luminance(emission);
+  p.emissionSum += emission;
+  p.emissionLuminanceSum += e;
+  p.emissionLuminanceSqSum += e * e;
+  p.scatteredLuminanceSqSum += (y_ - e) * (y_ - e);
   if (isFinite(s.albedo)) p.albedoSum += s.albedo;
   if (isFinite(s.normal)) p.normalSum += s.normal;
   if (std::isfinite(s.depth)) {
     p.depthSum += s.depth;
     ++p.depthCount;
+  }
+  if (isFinite(s.surfaceAlbedo)) p.surfaceAlbedoSum += s.surfaceAlbedo;
+  if (isFinite(s.surfaceNormal)) p.surfaceNormalSum += s.surfaceNormal;
+  if (std::isfinite(s.surfaceDepth)) {
+    p.surfaceDepthSum += s.surfaceDepth;
+    ++p.surfaceDepthCount;
   }
   ++p.count;
 }
@@ -55,12 +66,28 @@ Rgb Film::mean(int x, int y) const {
   return p.count ? p.radianceSum / static_cast<double>(p.count) : Rgb(0.0);
 }
 
+namespace {
+// The unbiased sample variance of n values from their sum and sum of squares, divided by n.
+double varianceOfMean(double sum, double sqSum, uint32_t count) {
+  if (count < 2) return 0.0;
+  const double n = count;
+  return std::max(0.0, (sqSum - sum * sum / n) / (n - 1.0)) / n;
+}
+}  // namespace
+
 double Film::varianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  if (p.count < 2) return 0.0;
-  const double n = p.count;
-  const double sampleVariance = std::max(0.0, (p.luminanceSqSum - p.luminanceSum * p.luminanceSum / n) / (n - 1.0));
-  return sampleVariance / n;
+  return glow::varianceOfMean(p.luminanceSum, p.luminanceSqSum, p.count);
+}
+
+double Film::emissionVarianceOfMean(int x, int y) const {
+  const Pixel& p = pixel(x, y);
+  return glow::varianceOfMean(p.emissionLuminanceSum, p.emissionLuminanceSqSum, p.count);
+}
+
+double Film::scatteredVarianceOfMean(int x, int y) const {
+  const Pixel& p = pixel(x, y);
+  return glow::varianceOfMean(p.luminanceSum - p.emissionLuminanceSum, p.scatteredLuminanceSqSum, p.count);
 }
 
 uint64_t Film::rejectedSamples() const {
@@ -85,6 +112,12 @@ FilmBuffers Film::resolve() const {
   b.normal.resize(3 * n);
   b.depth.resize(n);
   b.variance.resize(n);
+  b.emission.resize(3 * n);
+  b.emissionVariance.resize(n);
+  b.scatteredVariance.resize(n);
+  b.surfaceAlbedo.resize(3 * n);
+  b.surfaceNormal.resize(3 * n);
+  b.surfaceDepth.resize(n);
   b.sampleCount.resize(n);
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
@@ -95,9 +128,15 @@ FilmBuffers Film::resolve() const {
         b.beauty[3 * i + c] = toFloat(p.radianceSum[c] * inv);
         b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);
         b.normal[3 * i + c] = toFloat(p.normalSum[c] * inv);
+        b.emission[3 * i + c] = toFloat(p.emissionSum[c] * inv);
+        b.surfaceAlbedo[3 * i + c] = toFloat(p.surfaceAlbedoSum[c] * inv);
+        b.surfaceNormal[3 * i + c] = toFloat(p.surfaceNormalSum[c] * inv);
       }
       b.depth[i] = p.depthCount ? toFloat(p.depthSum / p.depthCount) : INFINITY;
+      b.surfaceDepth[i] = p.surfaceDepthCount ? toFloat(p.surfaceDepthSum / p.surfaceDepthCount) : INFINITY;
       b.variance[i] = toFloat(varianceOfMean(x, y));
+      b.emissionVariance[i] = toFloat(emissionVarianceOfMean(x, y));
+      b.scatteredVariance[i] = toFloat(scatteredVarianceOfMean(x, y));
       b.sampleCount[i] = p.count;
     }
   return b;

@@ -17,9 +17,18 @@ namespace glow {
 // What one camera sample contributes.
 struct PixelSample {
   Rgb radiance{0.0};
+  // The part of `radiance` the camera sees directly or through mirrors and glass: the glow's and
+  // the environment's emission found before the path's first non-specular vertex. The rest is
+  // light scattered by a surface; the denoiser filters the two apart.
+  Rgb emission{0.0};
   Rgb albedo{0.0};          // first-hit albedo (zero on glow, see MODEL.md section 4)
   Vec3 normal{0.0};         // first-hit world-space normal (zero where nothing was hit)
   double depth = kInfinity; // camera distance to the first hit (+inf where nothing was hit)
+  // The same of the first surface, looking through the glow (the surface behind a strand): the
+  // guide of the scattered light, which the glow does not occlude (it is optically thin).
+  Rgb surfaceAlbedo{0.0};
+  Vec3 surfaceNormal{0.0};
+  double surfaceDepth = kInfinity;
 };
 
 // The resolved film, row-major from the top-left pixel, in the layout the denoiser and the
@@ -33,6 +42,12 @@ struct FilmBuffers {
   std::vector<float> normal;    // mean first-hit normal, XYZ (not renormalised)
   std::vector<float> depth;     // mean camera distance over the samples that hit; +inf if none
   std::vector<float> variance;  // variance of the mean of the beauty's luminance, s^2 / N
+  std::vector<float> emission;  // mean of PixelSample::emission, RGB
+  std::vector<float> emissionVariance;   // variance of the mean of its luminance
+  std::vector<float> scatteredVariance;  // the same of the beauty minus the emission
+  std::vector<float> surfaceAlbedo;  // mean first-surface albedo behind the glow, RGB
+  std::vector<float> surfaceNormal;  // mean first-surface normal behind the glow, XYZ
+  std::vector<float> surfaceDepth;   // mean first-surface distance behind the glow; +inf if none
   std::vector<uint32_t> sampleCount;
 };
 
@@ -52,6 +67,8 @@ class Film {
   // Variance of the mean of the luminance: the unbiased sample variance divided by N
   // (0 with fewer than two samples).
   double varianceOfMean(int x, int y) const;
+  double emissionVarianceOfMean(int x, int y) const;
+  double scatteredVarianceOfMean(int x, int y) const;
   uint64_t rejectedSamples() const;
   uint64_t totalSamples() const;
 
@@ -63,10 +80,17 @@ class Film {
     Vec3 radianceSum{0.0};
     double luminanceSum = 0.0;
     double luminanceSqSum = 0.0;
+    Vec3 emissionSum{0.0};
+    double emissionLuminanceSum = 0.0, emissionLuminanceSqSum = 0.0;
+    double scatteredLuminanceSqSum = 0.0;  // its sum is luminanceSum - emissionLuminanceSum
     Vec3 albedoSum{0.0};
     Vec3 normalSum{0.0};
     double depthSum = 0.0;
     uint32_t depthCount = 0;
+    Vec3 surfaceAlbedoSum{0.0};
+    Vec3 surfaceNormalSum{0.0};
+    double surfaceDepthSum = 0.0;
+    uint32_t surfaceDepthCount = 0;
     uint32_t count = 0;
     uint32_t rejected = 0;
   };

@@ -42,12 +42,40 @@ void requireSize(std::span<const float> image, const FilmBuffers& film, const ch
                     std::to_string(image.size()));
 }
 
+// How the film's float buffers map to EXR channels, in file order after R G B A: the one table
+// the writer and the reader share. `exposurePower` says how the camera's exposure scale applies
+// (radiance once, variance squared, features not at all).
+struct ChannelGroup {
+  std::vector<float> FilmBuffers::*buffer;
+  std::vector<std::string> names;  // one per value of a pixel
+  int exposurePower;
+};
+
+const std::vector<ChannelGroup>& featureChannels() {
+  static const std::vector<ChannelGroup> groups = {
+      {&FilmBuffers::albedo, {"albedo.R", "albedo.G", "albedo.B"}, 0},
+      {&FilmBuffers::normal, {"normal.X", "normal.Y", "normal.Z"}, 0},
+      {&FilmBuffers::depth, {"depth.Z"}, 0},
+      {&FilmBuffers::variance, {"variance"}, 2},
+      {&FilmBuffers::emission, {"emission.R", "emission.G", "emission.B"}, 1},
+      {&FilmBuffers::emissionVariance, {"emission.variance"}, 2},
+      {&FilmBuffers::scatteredVariance, {"scattered.variance"}, 2},
+      {&FilmBuffers::surfaceAlbedo, {"surface.albedo.R", "surface.albedo.G", "surface.albedo.B"}, 0},
+      {&FilmBuffers::surfaceNormal, {"surface.normal.X", "surface.normal.Y", "surface.normal.Z"}, 0},
+      {&FilmBuffers::surfaceDepth, {"surface.depth.Z"}, 0},
+  };
+  return groups;
+}
+
+double exposureFactor(double scale, int power) { return power == 0 ? 1.0 : (power == 1 ? scale : scale * scale); }
+
 }  // namespace
 
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options) {
   requireSize(options.denoised, film, "writeExr: denoised image");
-  std::vector<std::string> names = {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B",
-                                    "normal.X", "normal.Y", "normal.Z", "depth.Z", "variance", "samplecount"};
+  std::vector<std::string> names = {"R", "G", "B", "A"};
+  for (const ChannelGroup& g : featureChannels()) names.insert(names.end(), g.names.begin(), g.names.end());
+  names.push_back("samplecount");
   const bool denoised = !options.denoised.empty();
   if (denoised) names.insert(names.end(), {"denoised.R", "denoised.G", "denoised.B"});
   const int nc = static_cast<int>(names.size());
@@ -55,7 +83,7 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
   OIIO::ImageSpec spec(film.width, film.height, nc, OIIO::TypeDesc::FLOAT);
   spec.channelnames = names;
   spec.alpha_channel = 3;
-  spec.z_channel = 10;
+  spec.z_channel = 10;  // depth.Z, after R G B A, albedo and normal
   spec.attribute("compression", "zip");
   spec.attribute(kPresetAttribute, options.presetJson);
   for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
@@ -65,18 +93,51 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
   std::vector<float> pixels(n * nc);
   for (size_t i = 0; i < n; ++i) {
     float* p = &pixels[i * nc];
-    for (int c = 0; c < 3; ++c) {
-      p[c] = static_cast<float>(film.beauty[3 * i + c] * s);
-      p[4 + c] = film.albedo[3 * i + c];
-      p[7 + c] = film.normal[3 * i + c];
-      if (denoised) p[13 + c] = static_cast<float>(options.denoised[3 * i + c] * s);
+    for (int c = 0; c < 3; ++c) *p++ = static_cast<float>(film.beauty[3 * i + c] * s);
+    *p++ = 1.0f;
+    for (const ChannelGroup& g : featureChannels()) {
+      const size_t stride = g.names.size();
+      const double factor = exposureFactor(s, g.exposurePower);
+      for (size_t c = 0; c < stride; ++c) *p++ = static_cast<float>((film.*g.buffer)[stride * i + c] * factor);
     }
-    p[3] = 1.0f;
-    p[10] = film.depth[i];
-    p[11] = static_cast<float>(film.variance[i] * s * s);
-    p[12] = static_cast<float>(film.sampleCount[i]);
+    *p++ = static_cast<float>(film.sampleCount[i]);
+    if (denoised)
+      for (int c = 0; c < 3; ++c) *p++ = static_cast<float>(options.denoised[3 * i + c] * s);
   }
   writeAtomically(path, "openexr", spec, pixels.data());
+}
+
+ExrFilm readExr(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw GlowError("cannot read " + path + ": " + OIIO::geterror());
+  const OIIO::ImageSpec spec = in->spec();
+  const size_t n = static_cast<size_t>(spec.width) * spec.height, nc = static_cast<size_t>(spec.nchannels);
+  std::vector<float> data(n * nc);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw GlowError("cannot read the pixels of " + path + ": " + in->geterror());
+  // OpenEXR stores channels sorted by name: find each by its name.
+  auto channel = [&](const std::string& name) {
+    for (size_t c = 0; c < nc; ++c)
+      if (spec.channelnames[c] == name) return c;
+    throw GlowError(path + " has no channel '" + name + "' (not written by this version of glow render?)");
+  };
+  auto read = [&](const std::vector<std::string>& names, std::vector<float>& out) {
+    out.resize(n * names.size());
+    for (size_t k = 0; k < names.size(); ++k) {
+      const size_t c = channel(names[k]);
+      for (size_t i = 0; i < n; ++i) out[names.size() * i + k] = data[i * nc + c];
+    }
+  };
+  ExrFilm out;
+  out.film.width = spec.width;
+  out.film.height = spec.height;
+  read({"R", "G", "B"}, out.film.beauty);
+  for (const ChannelGroup& g : featureChannels()) read(g.names, out.film.*g.buffer);
+  std::vector<float> count;
+  read({"samplecount"}, count);
+  out.film.sampleCount.assign(count.begin(), count.end());
+  out.presetJson = spec.get_string_attribute(kPresetAttribute);
+  return out;
 }
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options) {

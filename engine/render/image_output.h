@@ -23,9 +23,19 @@ struct ExrOptions {
   std::span<const float> denoised;
 };
 
-// Channels, in order: R G B A, albedo.R albedo.G albedo.B, normal.X normal.Y normal.Z, depth.Z,
-// variance, samplecount [, denoised.R denoised.G denoised.B]. All 32-bit float, ZIP-compressed.
+// Channels, in order: R G B A, albedo.R/G/B, normal.X/Y/Z, depth.Z, variance (MODEL.md section
+// 4's buffers), then the light-path split: emission.R/G/B, emission.variance, scattered.variance,
+// surface.albedo.R/G/B, surface.normal.X/Y/Z, surface.depth.Z; then samplecount
+// [, denoised.R/G/B]. All 32-bit float, ZIP-compressed.
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options);
+
+// An EXR written by writeExr, read back: the film's buffers in the file's units (the exposure
+// stays applied) and the preset it stores. Throws GlowError naming the file and a missing channel.
+struct ExrFilm {
+  FilmBuffers film;
+  std::string presetJson;
+};
+ExrFilm readExr(const std::string& path);
 
 struct PngOptions {
   double exposureScale = 1.0;

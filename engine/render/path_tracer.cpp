@@ -154,6 +154,11 @@ Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u
 // ray enters an active region before any surface, else the surface's albedo and normal.
 void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, PixelSample& out) {
   const double tEnd = hit ? hit->t : kInfinity;
+  if (hit) {
+    out.surfaceAlbedo = bsdfAlbedo(scene.bsdfs[hit->mesh]);
+    out.surfaceNormal = hit->shadingNormal;
+    out.surfaceDepth = hit->t;
+  }
   if (scene.glow) {
     if (const auto g = traceActiveRegion(*scene.glow, ray, tEnd)) {
       out.albedo = Rgb(0.0);
@@ -162,10 +167,9 @@ void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optiona
       return;
     }
   }
-  if (!hit) return;
-  out.albedo = bsdfAlbedo(scene.bsdfs[hit->mesh]);
-  out.normal = hit->shadingNormal;
-  out.depth = hit->t;
+  out.albedo = out.surfaceAlbedo;
+  out.normal = out.surfaceNormal;
+  out.depth = out.surfaceDepth;
 }
 
 }  // namespace
@@ -176,16 +180,23 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
   Rgb L(0.0), beta(1.0);
   Ray ray = cameraRay;
   LastScatter last;
+  // Until the path reaches a non-specular vertex, what it finds is emission seen directly or
+  // through mirrors and glass (PixelSample::emission); after it, scattered light.
+  bool seenDirectly = true;
+  auto add = [&](const Rgb& c) {
+    L += c;
+    if (seenDirectly) out.emission += c;
+  };
   double lineU = scene.glow ? sampler.get1D() : 0.0;
   const LightStrategy strategy = settings.lightStrategy;
 
   for (int depth = 0;; ++depth) {
     const std::optional<SurfaceHit> hit = scene.surfaces->intersect(ray);
-    if (scene.glow) L += beta * glowAlongRay(scene, ray, hit ? hit->t : kInfinity, lineU, last, strategy);
+    if (scene.glow) add(beta * glowAlongRay(scene, ray, hit ? hit->t : kInfinity, lineU, last, strategy));
     if (depth == 0) recordFeatures(scene, ray, hit, out);
     if (!hit) {
       const Rgb Le = evalEnvironment(scene.environment, ray.direction);
-      if (!isBlack(Le)) L += beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(scene.environment, ray.direction));
+      if (!isBlack(Le)) add(beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(scene.environment, ray.direction)));
       break;
     }
     if (depth >= settings.maxDepth) break;
@@ -195,6 +206,7 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
     const Vertex v{*hit, bsdf, frame, frame.toLocal(-ray.direction)};
     const VertexSamples u = drawVertexSamples(sampler, scene.glow != nullptr);
 
+    if (!isSpecular(bsdf)) seenDirectly = false;
     const bool lightSampled = !isSpecular(bsdf) && usesLightSampling(strategy);
     if (lightSampled) {
       L += beta * sampleEnvironmentLight(scene, v, u.environment, settings);

@@ -45,9 +45,19 @@ struct Film {
         variance(depth.size()),
         sampleCount(depth.size(), 16) {}
 
+  // The light-path split, when a test gives it (DenoiserInput::hasLightPathSplit).
+  std::vector<float> emission, emissionVariance, scatteredVariance, surfaceAlbedo, surfaceNormal, surfaceDepth;
+
   size_t index(int x, int y) const { return size_t(y) * width + x; }
   DenoiserInput input() const {
-    return {width, height, beauty, albedo, normal, depth, variance, sampleCount};
+    return {.width = width, .height = height, .beauty = beauty, .albedo = albedo, .normal = normal,
+            .depth = depth, .variance = variance, .sampleCount = sampleCount};
+  }
+  DenoiserInput inputWithSplit() const {
+    DenoiserInput in = input();
+    in.emission = emission, in.emissionVariance = emissionVariance, in.scatteredVariance = scatteredVariance;
+    in.surfaceAlbedo = surfaceAlbedo, in.surfaceNormal = surfaceNormal, in.surfaceDepth = surfaceDepth;
+    return in;
   }
 };
 
@@ -334,6 +344,82 @@ TEST(Denoiser, NeverMixesGlowWithBackground) {
 }
 
 // ---- Robustness, determinism, contract (test 4) ----------------------------------------------
+
+// ---- A sub-pixel strand in front of a lit wall: mixed pixels (test 4) -----------------------
+
+// A vertical strand of width w = 0.188 px in front of a shaded wall, as the film resolves it: its
+// active region (R = 0.495 px) covers 99% of the column on its axis, whose mean albedo is then 1%
+// of the wall's (the uncovered fraction), and whose depth mixes the level set's with the wall's. The wall stays lit and
+// visible behind the glow (optically thin): beauty = the strand's emission (the pixel integral of
+// its Gaussian profile) + the wall's scattered light. The light-path split holds both parts and
+// the wall's own features.
+struct MixedPixelScene {
+  static constexpr int kWidth = 96, kHeight = 64;
+  static constexpr double kAxisX = 48.5, kWidthW = 0.188, kPeak = 20.0;
+  const double activeRadius = kWidthW * std::sqrt(std::log(1e3));
+  const double colour[3] = {1.0, 0.55, 0.25};
+  const float wallAlbedo[3] = {0.8f, 0.6f, 0.4f};
+  Film truth{kWidth, kHeight};
+  std::vector<double> coverage;  // of each column by the active region
+
+  MixedPixelScene() : coverage(kWidth) {
+    for (auto* rgb : {&truth.emission, &truth.surfaceAlbedo, &truth.surfaceNormal}) rgb->assign(3 * truth.depth.size(), 0.0f);
+    for (auto* one : {&truth.emissionVariance, &truth.scatteredVariance, &truth.surfaceDepth}) one->assign(truth.depth.size(), 0.0f);
+    for (int x = 0; x < kWidth; ++x) {
+      const double lo = std::clamp(kAxisX - activeRadius, double(x), x + 1.0);
+      const double hi = std::clamp(kAxisX + activeRadius, double(x), x + 1.0);
+      coverage[x] = hi - lo;
+    }
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const size_t p = truth.index(x, y);
+        // The pixel integral of kPeak exp(-(u - axis)^2 / w^2) over u in [x, x + 1].
+        const double glow = kPeak * 0.5 * std::sqrt(kPi) * kWidthW *
+                            (std::erf((x + 1 - kAxisX) / kWidthW) - std::erf((x - kAxisX) / kWidthW));
+        const double shading = 1.0 + 0.5 * std::sin(2 * kPi * x / 70.0) * std::cos(2 * kPi * y / 50.0);
+        const double c = coverage[x];
+        for (int k = 0; k < 3; ++k) {
+          truth.emission[3 * p + k] = float(glow * colour[k]);
+          truth.beauty[3 * p + k] = float(glow * colour[k] + wallAlbedo[k] * shading);
+          truth.surfaceAlbedo[3 * p + k] = wallAlbedo[k];
+          truth.albedo[3 * p + k] = float((1.0 - c) * wallAlbedo[k]);
+        }
+        truth.surfaceNormal[3 * p + 2] = -1.0f;
+        truth.normal[3 * p + 2] = -1.0f;  // the level set's normal faces the camera on the axis too
+        truth.surfaceDepth[p] = 4.0f;
+        truth.depth[p] = float(c * 3.0 + (1.0 - c) * 4.0);
+      }
+  }
+
+  // Almost converged: noise of 0.3% of the signal's square root on each part, and its variances.
+  Film nearlyConverged(uint64_t seed) const {
+    Film film = addNoise(truth, [&](size_t p) { return 3e-3 * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
+    for (size_t p = 0; p < truth.depth.size(); ++p) {
+      const double share = luminanceOf(truth.emission, p) / luminanceOf(truth.beauty, p);
+      film.emissionVariance[p] = float(share * film.variance[p]);
+      film.scatteredVariance[p] = float((1.0 - share) * film.variance[p]);
+      for (int k = 0; k < 3; ++k)  // the noise split the same way
+        film.emission[3 * p + k] = truth.emission[3 * p + k] +
+                                   float(share * (film.beauty[3 * p + k] - truth.beauty[3 * p + k]));
+    }
+    return film;
+  }
+};
+
+TEST(Denoiser, LightPathSplitKeepsANearlyConvergedImageWithMixedPixels) {
+  // Issue 5: denoising an already converged image must not raise its error by more than 5%.
+  const MixedPixelScene scene;
+  const Film film = scene.nearlyConverged(21);
+  const double raw = rmse(film.beauty, scene.truth.beauty, anyPixel);
+  const double split = rmse(denoise(film.inputWithSplit()).rgb, scene.truth.beauty, anyPixel);
+  const double whole = rmse(denoise(film.input()).rgb, scene.truth.beauty, anyPixel);
+  RecordProperty("split_over_raw", std::to_string(split / raw));
+  RecordProperty("beauty_only_over_raw", std::to_string(whole / raw));
+  EXPECT_LT(split, 1.05 * raw);
+  // The scene shows the failure the split avoids: the beauty alone, demodulated by the mixed
+  // column's 1% albedo, has its variance inflated 1e4-fold and spread to the neighbours.
+  EXPECT_GT(whole, 1.05 * raw);
+}
 
 TEST(Denoiser, NeverOutputsNonFiniteValues) {
   const RegionScene scene;

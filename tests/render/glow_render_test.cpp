@@ -350,6 +350,45 @@ TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
   }
 }
 
+// The film's light-path split (PixelSample::emission): the emission is exactly what the camera
+// sees of the glow, the rest is light the wall scatters, and the surface buffers see through the
+// glow to the wall.
+TEST(LightPathSplit, EmissionIsTheGlowTheCameraSeesAndTheSurfaceBuffersSeeThroughIt) {
+  const Scene alone = orthographicStrandScene(4);
+  Scene withWall = alone;
+  Transform wall;
+  wall.translate = Vec3(0, 0, -1);
+  wall.rotate_deg = Vec3(90, 0, 0);
+  withWall.meshes.push_back(testing::sceneMesh("wall", PlaneMesh{Vec2(10, 10), 0}, DiffuseMaterial{Rgb(0.9)}, wall));
+  const auto a = buildGlowScene(alone), b = buildGlowScene(withWall);
+  const FilmBuffers strand = renderFilm(a.render, 4, rendererOptions(alone.render)).resolve();
+  const FilmBuffers lit = renderFilm(b.render, 4, rendererOptions(withWall.render)).resolve();
+  const double R = 0.05 * std::sqrt(std::log(1000.0));
+  int glowPixels = 0;
+  for (size_t i = 0; i < strand.depth.size(); ++i) {
+    const double y = 0.2 - (static_cast<double>(i / 4) + 0.5) * 0.01;
+    for (int c = 0; c < 3; ++c) {
+      const size_t k = 3 * i + c;
+      EXPECT_EQ(strand.emission[k], strand.beauty[k]) << i;  // nothing to scatter the light
+      // The camera's samples of the glow do not depend on what lies behind it.
+      EXPECT_NEAR(lit.emission[k], strand.beauty[k], 1e-6 * strand.beauty[k]) << i;
+      EXPECT_LE(lit.emission[k], lit.beauty[k] * (1.0f + 1e-6f)) << i;
+      EXPECT_NEAR(lit.surfaceAlbedo[k], 0.9f, 1e-6) << i;
+    }
+    EXPECT_NEAR(lit.surfaceNormal[3 * i + 2], 1.0f, 1e-6) << i;
+    EXPECT_NEAR(lit.surfaceDepth[i], 6.0f, 1e-4) << i;
+    if (std::abs(y) > R + 0.006) {  // rays that miss the active region see no emission
+      EXPECT_EQ(lit.emission[3 * i], 0.0f) << i;
+      EXPECT_GT(lit.beauty[3 * i], 0.0f) << i;  // but the wall the glow lights
+    } else if (std::abs(y) < R - 0.006) {
+      ++glowPixels;
+      EXPECT_GT(lit.emission[3 * i], 0.0f) << i;
+      EXPECT_GT(lit.beauty[3 * i] - lit.emission[3 * i], 0.0f) << i;  // the wall behind the glow
+    }
+  }
+  EXPECT_GT(glowPixels, 10);
+}
+
 TEST(GlowRobustness, ExtremeDischargeSettingsNeverGiveANonFinitePixel) {
   // Corners of the solver's stability sweep, raw explicit integrators with far too few steps,
   // widths from a micron to a metre, point-wise evaluation: every buffer stays finite.

@@ -60,7 +60,7 @@ TEST(ExrOutput, RoundTripKeepsEveryChannelAndThePreset) {
   const OIIO::ImageSpec& spec = in->spec();
   ASSERT_EQ(spec.width, 12);
   ASSERT_EQ(spec.height, 8);
-  ASSERT_EQ(spec.nchannels, 16);
+  ASSERT_EQ(spec.nchannels, 28);  // 13 MODEL.md buffers, 12 of the light-path split, denoised.R/G/B
   std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
   ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()));
   // OpenEXR stores channels sorted by name; find each by name.
@@ -80,7 +80,14 @@ TEST(ExrOutput, RoundTripKeepsEveryChannelAndThePreset) {
       EXPECT_FLOAT_EQ(at(std::string("albedo.") + rgb[c], p), film.albedo[3 * p + c]);
       EXPECT_FLOAT_EQ(at(std::string("normal.") + xyz[c], p), film.normal[3 * p + c]);
       EXPECT_FLOAT_EQ(at(std::string("denoised.") + rgb[c], p), 2.0f * denoised[3 * p + c]);
+      EXPECT_FLOAT_EQ(at(std::string("emission.") + rgb[c], p), 2.0f * film.emission[3 * p + c]);
+      EXPECT_FLOAT_EQ(at(std::string("surface.albedo.") + rgb[c], p), film.surfaceAlbedo[3 * p + c]);
+      EXPECT_FLOAT_EQ(at(std::string("surface.normal.") + xyz[c], p), film.surfaceNormal[3 * p + c]);
     }
+    const float surfaceZ = at("surface.depth.Z", p);
+    EXPECT_TRUE(surfaceZ == film.surfaceDepth[p] || (std::isinf(surfaceZ) && std::isinf(film.surfaceDepth[p])));
+    EXPECT_FLOAT_EQ(at("emission.variance", p), 4.0f * film.emissionVariance[p]);
+    EXPECT_FLOAT_EQ(at("scattered.variance", p), 4.0f * film.scatteredVariance[p]);
     EXPECT_FLOAT_EQ(at("A", p), 1.0f);
     const float z = at("depth.Z", p);
     EXPECT_TRUE(z == film.depth[p] || (std::isinf(z) && std::isinf(film.depth[p])));
@@ -182,7 +189,7 @@ TEST(RenderCommand, DenoisesWithTheChosenDenoiser) {
       << readAll(dir / "log.txt");
   auto in = OIIO::ImageInput::open((dir / "builtin.exr").string());
   ASSERT_TRUE(in);
-  EXPECT_EQ(in->spec().nchannels, 16);  // 13 + denoised.R/G/B
+  EXPECT_EQ(in->spec().nchannels, 28);  // 25 + denoised.R/G/B
   in->close();
   const int status = run(base + "--denoise --denoiser oidn -o " + (dir / "oidn.exr").string(), dir / "log.txt");
   const std::string log = readAll(dir / "log.txt");

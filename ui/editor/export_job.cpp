@@ -53,9 +53,7 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
         const FilmBuffers buffers = film.resolve();
         DenoisedImage denoised;
         if (request.denoise)
-          denoised = denoise(DenoiserInput{buffers.width, buffers.height, buffers.beauty, buffers.albedo, buffers.normal,
-                                           buffers.depth, buffers.variance, buffers.sampleCount},
-                             scene.render.denoiser);
+          denoised = denoise(denoiserInput(buffers), scene.render.denoiser);
         ExrOptions exr;
         exr.exposureScale = exposureScale(scene.camera);
         exr.presetJson = presetToText(scene);

@@ -69,9 +69,13 @@ void updateLevelGuideRow(const Illumination& in, const DenoiserGuide& guide, flo
   }
   // From variance to scale in a loop of its own: std::sqrt may set errno, a branch that would
   // keep the loop above from vectorising.
+  const size_t spansPerRow = (static_cast<size_t>(width) + kSettledSpan - 1) / kSettledSpan;
+  uint8_t* needsFiltering = &out.spanNeedsFiltering[static_cast<size_t>(y) * spansPerRow];
+  std::fill(needsFiltering, needsFiltering + spansPerRow, uint8_t{0});
   for (ptrdiff_t p = row; p < row + width; ++p) {
-    const float standardDeviation = std::sqrt(out.luminanceScale[p] + kVarianceFloor);
     const bool hasSample = in.sampleClass[p] != kNoSample;
+    needsFiltering[(p - row) / kSettledSpan] |= !hasSample || out.luminanceScale[p] != 0.0f;
+    const float standardDeviation = std::sqrt(out.luminanceScale[p] + kVarianceFloor);
     out.luminanceScale[p] = keepIf(hasSample, 1.0f / (sigmaColor * standardDeviation));
   }
 }
@@ -81,12 +85,25 @@ void updateLevelGuide(const Illumination& in, const DenoiserGuide& guide, float 
   const size_t pixels = in.variance.size();
   out.luminance.resize(pixels);
   out.luminanceScale.resize(pixels);
+  out.spanNeedsFiltering.resize(static_cast<size_t>(guide.height) *
+                                ((static_cast<size_t>(guide.width) + kSettledSpan - 1) / kSettledSpan));
   forEachRow(guide.height, [&](int y) { updateLevelGuideRow(in, guide, sigmaColor, y, out); });
 }
 
-// One row of filterLevel: the sums of atrous.h over the 25 taps of each pixel. Most of the
-// denoiser's running time is spent here.
-GLOW_DENOISER_HOT_LOOP
+void copyPixels(const Illumination& in, ptrdiff_t begin, ptrdiff_t end, Illumination& out) {
+  for (ptrdiff_t p = begin; p < end; ++p) {
+    for (int c = 0; c < 3; ++c) out.rgb[c][p] = in.rgb[c][p];
+    out.variance[p] = in.variance[p];
+    out.sampleClass[p] = in.sampleClass[p];
+  }
+}
+
+void filterPixels(const Illumination& in, const LevelGuide& level, const DenoiserGuide& guide,
+                  const TapRows<5>& rows, const std::array<std::array<float, 5>, 5>& inverseDistance,
+                  int step, int y, int begin, int end, Illumination& out);
+
+// One row of filterLevel: the sums of atrous.h over the 25 taps of each pixel, run by run.
+// Most of the denoiser's running time is spent in filterPixels.
 void filterLevelRow(const Illumination& in, const LevelGuide& level, const DenoiserGuide& guide,
                     int step, int y, Illumination& out) {
   const TapRows<5> rows(guide, y, step, kB3Spline);
@@ -99,8 +116,26 @@ void filterLevelRow(const Illumination& in, const LevelGuide& level, const Denoi
     }
   const int width = guide.width;  // a local: the stores below might alias guide.width
   const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
+  const size_t spansPerRow = (static_cast<size_t>(width) + kSettledSpan - 1) / kSettledSpan;
+  for (size_t span = 0; span < spansPerRow; ++span) {
+    const int begin = static_cast<int>(span) * kSettledSpan, end = std::min(width, begin + kSettledSpan);
+    if (!level.spanNeedsFiltering[static_cast<size_t>(y) * spansPerRow + span]) {
+      copyPixels(in, row + begin, row + end, out);
+      continue;
+    }
+    filterPixels(in, level, guide, rows, inverseDistance, step, y, begin, end, out);
+  }
+}
+
+// The taps of pixels [begin, end) of row y: the sums of atrous.h.
+GLOW_DENOISER_HOT_LOOP
+void filterPixels(const Illumination& in, const LevelGuide& level, const DenoiserGuide& guide,
+                  const TapRows<5>& rows, const std::array<std::array<float, 5>, 5>& inverseDistance,
+                  int step, int y, int begin, int end, Illumination& out) {
+  const int width = guide.width;  // a local: the stores below might alias guide.width
+  const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
 #pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
-  for (int x = 0; x < width; ++x) {
+  for (int x = begin; x < end; ++x) {
     const ptrdiff_t p = row + x;
     float weightSum = 0.0f, rSum = 0.0f, gSum = 0.0f, bSum = 0.0f, varianceSum = 0.0f;
 #pragma GCC unroll 5

@@ -1,6 +1,9 @@
 #pragma once
 // The levels of the edge-avoiding a-trous wavelet transform (Dammertz et al. 2010) with the
 // variance-driven edge-stopping functions and variance propagation of SVGF (Schied et al. 2017).
+#include <cstdint>
+#include <vector>
+
 #include "render/denoiser/guide.h"
 #include "render/denoiser/illumination.h"
 
@@ -12,7 +15,14 @@ struct LevelGuide {
   // 1 / (sigma_l sqrt(g3x3(Var_p))), the luminance exponent per unit of luminance; 0 where the
   // pixel holds no sample, whose luminance means nothing.
   Plane<float> luminanceScale;
+  // Per run of kSettledSpan pixels of a row (row-major, ceil(width / kSettledSpan) per row):
+  // 1 where some pixel needs filtering, 0 where each holds a sample whose prefiltered variance is
+  // exactly zero. A noise-free neighbourhood has nothing to denoise, so such runs keep their
+  // values; in the emission layer (light_layer.h) that is most of the image.
+  std::vector<uint8_t> spanNeedsFiltering;
 };
+
+inline constexpr int kSettledSpan = 32;
 
 // Working storage of filterLevels, kept by the caller so that a stream of images reuses it.
 struct AtrousBuffers {
@@ -28,7 +38,8 @@ struct AtrousBuffers {
 //                 -|z_p - z_q| / (sigma_z |grad z_p| |p - q|)          depth (SVGF)
 //                 -(sigma_n / 2) |n_p - n_q|^2 - |a_p - a_q|^2 / sigma_a^2)   normal, albedo
 //             * [class of p = class of q's sample] (kNoSample where q holds none)
-// A pixel without a sample takes no luminance weight: it is filled from its neighbours.
+// A pixel without a sample takes no luminance weight: it is filled from its neighbours. Runs of
+// pixels with samples and a prefiltered variance of exactly zero are copied (LevelGuide).
 // Runs levels 0 .. settings.iterations - 1 over `illumination`, in place.
 void filterLevels(Illumination& illumination, const DenoiserGuide& guide,
                   const DenoiserSettings& settings, AtrousBuffers& buffers);

@@ -18,8 +18,9 @@ constexpr float kMinRelativeDepthSlope = 1e-3f;
 
 bool isHit(float depth) { return isUsable(depth) && depth > 0.0f; }
 
-PixelClass classify(float depth, std::span<const float, 3> albedo) {
+PixelClass classify(float depth, std::span<const float, 3> albedo, bool glowPixels) {
   if (!isHit(depth)) return PixelClass::Background;
+  if (!glowPixels) return PixelClass::Surface;
   const bool anyAlbedo = albedo[0] > 0.0f || albedo[1] > 0.0f || albedo[2] > 0.0f;
   return anyAlbedo ? PixelClass::Surface : PixelClass::Glow;
 }
@@ -28,11 +29,11 @@ PixelClass classify(float depth, std::span<const float, 3> albedo) {
 // (sigma_n / 2) |n_p - n_q|^2 = sigma_n (1 - n_p . n_q), the first-order form of SVGF's
 // max(0, n_p . n_q)^sigma_n around n_p = n_q (and Dammertz et al.'s Gaussian normal weight), so
 // normal and albedo weights become one squared distance and share one exp() per tap.
-void setPixel(const DenoiserInput& input, const DenoiserSettings& settings, size_t p,
+void setPixel(const LightLayer& layer, const DenoiserSettings& settings, size_t p,
               DenoiserGuide& guide) {
-  const std::span<const float, 3> albedo = input.albedo.subspan(3 * p).first<3>();
-  const std::span<const float, 3> normal = input.normal.subspan(3 * p).first<3>();
-  const PixelClass pixelClass = classify(input.depth[p], albedo);
+  const std::span<const float, 3> albedo = layer.albedo.subspan(3 * p).first<3>();
+  const std::span<const float, 3> normal = layer.normal.subspan(3 * p).first<3>();
+  const PixelClass pixelClass = classify(layer.depth[p], albedo, layer.glowPixels);
   const bool hit = pixelClass != PixelClass::Background;  // background has no geometry
   float length = 0.0f;
   if (hit && std::all_of(normal.begin(), normal.end(), isUsable))
@@ -47,7 +48,7 @@ void setPixel(const DenoiserInput& input, const DenoiserSettings& settings, size
   for (int k = 0; k < 3; ++k)
     guide.featurePairs[k][p] = packBfloat16Pair(feature[2 * k], feature[2 * k + 1]);
   guide.pixelClass[p] = static_cast<int32_t>(pixelClass);
-  guide.depth[p] = hit ? input.depth[p] : 0.0f;
+  guide.depth[p] = hit ? layer.depth[p] : 0.0f;
 }
 
 // |grad z_p| of SVGF's depth weight, the larger of the two axes. Per axis, the smaller one-sided
@@ -71,11 +72,11 @@ float depthSlope(const DenoiserGuide& guide, int x, int y) {
 
 }  // namespace
 
-void buildDenoiserGuide(const DenoiserInput& input, const DenoiserSettings& settings,
+void buildDenoiserGuide(const LightLayer& layer, const DenoiserSettings& settings,
                         DenoiserGuide& guide) {
-  const size_t pixels = static_cast<size_t>(input.width) * static_cast<size_t>(input.height);
-  guide.width = input.width;
-  guide.height = input.height;
+  const size_t pixels = static_cast<size_t>(layer.width) * static_cast<size_t>(layer.height);
+  guide.width = layer.width;
+  guide.height = layer.height;
   guide.pixelClass.resize(pixels);
   for (auto& plane : guide.featurePairs) plane.resize(pixels);
   guide.depth.resize(pixels);
@@ -83,7 +84,7 @@ void buildDenoiserGuide(const DenoiserInput& input, const DenoiserSettings& sett
 
   forEachRow(guide.height, [&](int y) {
     for (size_t p = size_t(y) * guide.width; p < size_t(y + 1) * guide.width; ++p)
-      setPixel(input, settings, p, guide);
+      setPixel(layer, settings, p, guide);
   });
   // The slopes read the classes and depths of neighbouring rows: a second pass.
   forEachRow(guide.height, [&](int y) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "render/denoiser.h"
+#include "render/denoiser/light_layer.h"
 #include "render/denoiser/plane.h"
 
 namespace glow::denoiser {
@@ -32,8 +33,8 @@ struct DenoiserGuide {
   Plane<float> depthScale;
 };
 
-// Overwrites `guide` with the guide of `input`, reusing its storage.
-void buildDenoiserGuide(const DenoiserInput& input, const DenoiserSettings& settings,
+// Overwrites `guide` with the guide of `layer`, reusing its storage.
+void buildDenoiserGuide(const LightLayer& layer, const DenoiserSettings& settings,
                         DenoiserGuide& guide);
 
 }  // namespace glow::denoiser

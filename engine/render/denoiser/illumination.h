@@ -10,6 +10,7 @@
 
 #include "render/denoiser.h"
 #include "render/denoiser/guide.h"
+#include "render/denoiser/light_layer.h"
 #include "render/denoiser/plane.h"
 
 namespace glow::denoiser {
@@ -33,11 +34,12 @@ struct Illumination {
   }
 };
 
-// Overwrites `illumination` with the usable beauty of `input` divided by its albedo, reusing
-// its storage. Missing pixels get zero colour and variance.
-void demodulate(const DenoiserInput& input, const DenoiserGuide& guide, Illumination& illumination);
+// Overwrites `illumination` with the usable radiance of `layer`, divided by its albedo if the
+// layer is demodulated, reusing its storage. Missing pixels get zero colour and variance.
+void demodulate(const LightLayer& layer, const DenoiserGuide& guide, Illumination& illumination);
 
-// Multiplies the albedo back in and writes interleaved RGB (3 floats per pixel).
-void remodulate(const Illumination& illumination, const DenoiserInput& input, std::span<float> rgb);
+// Multiplies the albedo back in (if the layer is demodulated) and adds the result to `rgb`,
+// interleaved RGB (3 floats per pixel).
+void remodulateAdding(const Illumination& illumination, const LightLayer& layer, std::span<float> rgb);
 
 }  // namespace glow::denoiser
