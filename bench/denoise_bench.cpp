@@ -127,6 +127,16 @@ BENCHMARK(BM_DenoiseReused)
     ->UseRealTime()
     ->ComputeStatistics("min", fastest);
 
+// The same frame without the light-path split: one layer, the whole beauty (what the split costs).
+void BM_DenoiseReusedBeautyOnly(benchmark::State& state) {
+  const BenchFrame frame;
+  glow::DenoiserInput input = frame.input();
+  input.emission = {};
+  glow::Denoiser denoiser;
+  for (auto _ : state) benchmark::DoNotOptimize(denoiser.denoise(input).rgb.data());
+}
+BENCHMARK(BM_DenoiseReusedBeautyOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", fastest);
+
 }  // namespace
 
 BENCHMARK_MAIN();
