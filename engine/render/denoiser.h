@@ -5,6 +5,8 @@
 // and depth buffers. Surfaces are filtered as irradiance (colour divided by albedo). Glow pixels
 // (albedo exactly zero, level-set normal) and background pixels (no hit) are classes of their
 // own that never exchange light with each other or with surfaces, so a strand's edge stays crisp.
+// Given the film's light-path split, the emission the camera sees directly and the light the
+// surfaces scatter are filtered apart, each with its own guide (render/denoiser/light_layer.h).
 //
 // The result is a pure function of the input: the same on any thread count, always finite.
 #include <cstdint>
