@@ -43,7 +43,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "default_scene.h"
+#include "support/default_scene.h"
 #include "io/preset.h"
 #include "render/embree_scene.h"
 #include "render/glow_scene.h"
@@ -69,7 +69,7 @@ struct Fixture {
 
 const Fixture& fixture() {
   static const Fixture f = [] {
-    LoadedScene loaded = bench::loadDefaultScene(kWidth, kHeight);
+    LoadedScene loaded = test::loadDefaultScene(kWidth, kHeight);
     auto field = std::make_shared<const GlowField>(makeGlowField(loaded.scene, loaded.geometry));
     Fixture fx;
     fx.scene = buildRenderScene(loaded.scene, loaded.geometry, field);

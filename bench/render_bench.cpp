@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "default_scene.h"
+#include "support/default_scene.h"
 #include "io/preset.h"
 #include "render/glow_scene.h"
 #include "render/renderer.h"
@@ -32,7 +32,7 @@ struct DefaultScene {
 
 const DefaultScene& defaultScene() {
   static const DefaultScene scene = [] {
-    LoadedScene loaded = bench::loadDefaultScene(kWidth, kHeight);
+    LoadedScene loaded = test::loadDefaultScene(kWidth, kHeight);
     auto field = std::make_shared<const GlowField>(makeGlowField(loaded.scene, loaded.geometry));
     DefaultScene s;
     s.withGlow = buildRenderScene(loaded.scene, loaded.geometry, field);

@@ -31,7 +31,15 @@ void validate(const DenoiserInput& input) {
   requireSize("depth", input.depth.size(), pixels);
   requireSize("variance", input.variance.size(), pixels);
   requireSize("sampleCount", input.sampleCount.size(), pixels);
-  if (!input.hasLightPathSplit()) return;
+  if (!input.hasLightPathSplit()) {
+    const bool partOfASplit = !input.emissionVariance.empty() || !input.scatteredVariance.empty() ||
+                              !input.surfaceAlbedo.empty() || !input.surfaceNormal.empty() || !input.surfaceDepth.empty();
+    if (partOfASplit)
+      throw GlowError("denoiser input: buffer 'emission' is empty but other buffers of the light-path split are given "
+                      "(give all of emission, emissionVariance, scatteredVariance, surfaceAlbedo, surfaceNormal, "
+                      "surfaceDepth, or none)");
+    return;
+  }
   requireSize("emission", input.emission.size(), 3 * pixels);
   requireSize("emissionVariance", input.emissionVariance.size(), pixels);
   requireSize("scatteredVariance", input.scatteredVariance.size(), pixels);
@@ -43,14 +51,14 @@ void validate(const DenoiserInput& input) {
 // The whole beauty, guided by the glow-aware buffers.
 denoiser::LightLayer beautyLayer(const DenoiserInput& in) {
   return denoiser::LightLayer{in.width, in.height, in.beauty, in.albedo, in.normal, in.depth, in.variance, in.sampleCount,
-                    /*glowPixels=*/true, /*demodulated=*/true};
+                    /*glowIsOwnClass=*/true, /*demodulated=*/true};
 }
 
 // The emission seen directly: glow pixels keep their class; emission is not reflected light, so
 // it is not divided by an albedo.
 denoiser::LightLayer emissionLayer(const DenoiserInput& in) {
   return denoiser::LightLayer{in.width,  in.height, in.emission, in.albedo, in.normal, in.depth, in.emissionVariance,
-                    in.sampleCount, /*glowPixels=*/true, /*demodulated=*/false};
+                    in.sampleCount, /*glowIsOwnClass=*/true, /*demodulated=*/false};
 }
 
 // The scattered light, beauty minus emission (written to `radiance`), guided by the surfaces
@@ -63,7 +71,7 @@ denoiser::LightLayer scatteredLayer(const DenoiserInput& in, std::vector<float>&
   }
   return denoiser::LightLayer{in.width,         in.height,        radiance,          in.surfaceAlbedo,
                     in.surfaceNormal, in.surfaceDepth, in.scatteredVariance, in.sampleCount,
-                    /*glowPixels=*/false, /*demodulated=*/true};
+                    /*glowIsOwnClass=*/false, /*demodulated=*/true};
 }
 
 void requireSetting(const char* key, double value, bool inRange, const char* range) {
@@ -103,27 +111,38 @@ struct Workspace {
     image.height = input.height;
     image.rgb.assign(input.beauty.size(), 0.0f);
     if (!input.hasLightPathSplit()) {
-      filterAdding(beautyLayer(input), settings);
+      filterLayerInto(beautyLayer(input), settings);
       return;
     }
-    filterAdding(scatteredLayer(input, scatteredRadiance), settings);
-    filterAdding(emissionLayer(input), settings);
+    filterLayerInto(scatteredLayer(input, scatteredRadiance), settings);
+    filterLayerInto(emissionLayer(input), settings);
   }
 
-  void filterAdding(const LightLayer& layer, const DenoiserSettings& settings) {
+  void filterLayerInto(const LightLayer& layer, const DenoiserSettings& settings) {
     buildDenoiserGuide(layer, settings, guide);
     demodulate(layer, guide, illumination);
     filterLevels(illumination, guide, settings, atrous);
-    remodulateAdding(illumination, layer, image.rgb);
+    remodulateInto(illumination, layer, image.rgb);
   }
 };
 
 }  // namespace denoiser
 
 DenoiserInput denoiserInput(const FilmBuffers& f) {
-  return DenoiserInput{f.width,         f.height,           f.beauty,           f.albedo,        f.normal,
-                       f.depth,         f.variance,         f.sampleCount,      f.emission,      f.emissionVariance,
-                       f.scatteredVariance, f.surfaceAlbedo, f.surfaceNormal, f.surfaceDepth};
+  return DenoiserInput{.width = f.width,
+                       .height = f.height,
+                       .beauty = f.beauty,
+                       .albedo = f.albedo,
+                       .normal = f.normal,
+                       .depth = f.depth,
+                       .variance = f.variance,
+                       .sampleCount = f.sampleCount,
+                       .emission = f.emission,
+                       .emissionVariance = f.emissionVariance,
+                       .scatteredVariance = f.scatteredVariance,
+                       .surfaceAlbedo = f.surfaceAlbedo,
+                       .surfaceNormal = f.surfaceNormal,
+                       .surfaceDepth = f.surfaceDepth};
 }
 
 DenoisedImage denoise(const DenoiserInput& input, const DenoiserSettings& settings) {

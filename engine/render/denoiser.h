@@ -80,8 +80,10 @@ struct DenoisedImage {
 };
 
 // Throws GlowError naming the offending buffer or setting when sizes or ranges are wrong.
-// Pixels whose beauty, albedo, normal or variance is non-finite (or whose sample count is 0)
-// count as missing: they lend no weight to their neighbours and are filled from them.
+// Pixels whose radiance, albedo, normal or variance is non-finite (or whose sample count is 0)
+// count as missing, layer by layer (with the light-path split: emission and its variance, or
+// beauty minus emission with the surface buffers and the scattered variance): they lend no
+// weight to their neighbours and are filled from them.
 DenoisedImage denoise(const DenoiserInput& input, const DenoiserSettings& settings = {});
 // The denoiser a preset chose (render.denoiser): the built-in filter with default settings, or
 // Open Image Denoise (render/oidn_denoiser.h; throws GlowError in builds without it).

@@ -68,7 +68,7 @@ Rgb Film::mean(int x, int y) const {
 
 namespace {
 // The unbiased sample variance of n values from their sum and sum of squares, divided by n.
-double varianceOfMean(double sum, double sqSum, uint32_t count) {
+double varianceOfMeanFromSums(double sum, double sqSum, uint32_t count) {
   if (count < 2) return 0.0;
   const double n = count;
   return std::max(0.0, (sqSum - sum * sum / n) / (n - 1.0)) / n;
@@ -77,17 +77,17 @@ double varianceOfMean(double sum, double sqSum, uint32_t count) {
 
 double Film::varianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return glow::varianceOfMean(p.luminanceSum, p.luminanceSqSum, p.count);
+  return varianceOfMeanFromSums(p.luminanceSum, p.luminanceSqSum, p.count);
 }
 
 double Film::emissionVarianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return glow::varianceOfMean(p.emissionLuminanceSum, p.emissionLuminanceSqSum, p.count);
+  return varianceOfMeanFromSums(p.emissionLuminanceSum, p.emissionLuminanceSqSum, p.count);
 }
 
 double Film::scatteredVarianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return glow::varianceOfMean(p.luminanceSum - p.emissionLuminanceSum, p.scatteredLuminanceSqSum, p.count);
+  return varianceOfMeanFromSums(p.luminanceSum - p.emissionLuminanceSum, p.scatteredLuminanceSqSum, p.count);
 }
 
 uint64_t Film::rejectedSamples() const {

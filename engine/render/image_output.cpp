@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -71,10 +72,26 @@ double exposureFactor(double scale, int power) { return power == 0 ? 1.0 : (powe
 
 }  // namespace
 
+namespace {
+void requireBufferSize(size_t actual, size_t expected, const std::string& what) {
+  if (actual != expected)
+    throw GlowError("writeExr: film buffer '" + what + "' has " + std::to_string(actual) + " values, expected " +
+                    std::to_string(expected));
+}
+}  // namespace
+
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options) {
   requireSize(options.denoised, film, "writeExr: denoised image");
+  const size_t n = pixelCount(film);
+  requireBufferSize(film.beauty.size(), 3 * n, "R G B");
+  requireBufferSize(film.sampleCount.size(), n, "samplecount");
   std::vector<std::string> names = {"R", "G", "B", "A"};
-  for (const ChannelGroup& g : featureChannels()) names.insert(names.end(), g.names.begin(), g.names.end());
+  int depthChannel = -1;
+  for (const ChannelGroup& g : featureChannels()) {
+    requireBufferSize((film.*g.buffer).size(), g.names.size() * n, g.names.front());
+    if (g.buffer == &FilmBuffers::depth) depthChannel = static_cast<int>(names.size());
+    names.insert(names.end(), g.names.begin(), g.names.end());
+  }
   names.push_back("samplecount");
   const bool denoised = !options.denoised.empty();
   if (denoised) names.insert(names.end(), {"denoised.R", "denoised.G", "denoised.B"});
@@ -83,13 +100,12 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
   OIIO::ImageSpec spec(film.width, film.height, nc, OIIO::TypeDesc::FLOAT);
   spec.channelnames = names;
   spec.alpha_channel = 3;
-  spec.z_channel = 10;  // depth.Z, after R G B A, albedo and normal
+  spec.z_channel = depthChannel;
   spec.attribute("compression", "zip");
   spec.attribute(kPresetAttribute, options.presetJson);
   for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
 
   const double s = options.exposureScale;
-  const size_t n = pixelCount(film);
   std::vector<float> pixels(n * nc);
   for (size_t i = 0; i < n; ++i) {
     float* p = &pixels[i * nc];
@@ -135,7 +151,14 @@ ExrFilm readExr(const std::string& path) {
   for (const ChannelGroup& g : featureChannels()) read(g.names, out.film.*g.buffer);
   std::vector<float> count;
   read({"samplecount"}, count);
-  out.film.sampleCount.assign(count.begin(), count.end());
+  out.film.sampleCount.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!(count[i] >= 0.0f && count[i] <= 4294967295.0f && count[i] == std::floor(count[i])))
+      throw GlowError(path + ": samplecount of pixel (" + std::to_string(i % spec.width) + ", " +
+                      std::to_string(i / spec.width) + ") is " + std::to_string(count[i]) +
+                      ", not a whole number of samples");
+    out.film.sampleCount[i] = static_cast<uint32_t>(count[i]);
+  }
   out.presetJson = spec.get_string_attribute(kPresetAttribute);
   return out;
 }

@@ -151,7 +151,8 @@ Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u
 }
 
 // The first hit's feature buffers (MODEL.md section 4): the glow's level set where the camera
-// ray enters an active region before any surface, else the surface's albedo and normal.
+// ray enters an active region before any surface, else the surface's albedo and normal; and the
+// first surface's, looking through the glow (PixelSample::surfaceAlbedo and the rest).
 void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, PixelSample& out) {
   const double tEnd = hit ? hit->t : kInfinity;
   if (hit) {

@@ -391,19 +391,23 @@ struct MixedPixelScene {
       }
   }
 
-  // Almost converged: noise of 0.3% of the signal's square root on each part, and its variances.
-  Film nearlyConverged(uint64_t seed) const {
-    Film film = addNoise(truth, [&](size_t p) { return 3e-3 * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
+  // Shot-like noise of `scale` times the square root of the signal, split between emission and
+  // scattered light in proportion to their luminance (so their variances are share^2 and
+  // (1 - share)^2 of the beauty's).
+  Film noisy(double scale, uint64_t seed) const {
+    Film film = addNoise(truth, [&](size_t p) { return scale * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
     for (size_t p = 0; p < truth.depth.size(); ++p) {
       const double share = luminanceOf(truth.emission, p) / luminanceOf(truth.beauty, p);
-      film.emissionVariance[p] = float(share * film.variance[p]);
-      film.scatteredVariance[p] = float((1.0 - share) * film.variance[p]);
-      for (int k = 0; k < 3; ++k)  // the noise split the same way
+      film.emissionVariance[p] = float(share * share * film.variance[p]);
+      film.scatteredVariance[p] = float((1.0 - share) * (1.0 - share) * film.variance[p]);
+      for (int k = 0; k < 3; ++k)
         film.emission[3 * p + k] = truth.emission[3 * p + k] +
                                    float(share * (film.beauty[3 * p + k] - truth.beauty[3 * p + k]));
     }
     return film;
   }
+  // Almost converged: noise of 0.3% of the signal's square root.
+  Film nearlyConverged(uint64_t seed) const { return noisy(3e-3, seed); }
 };
 
 TEST(Denoiser, LightPathSplitKeepsANearlyConvergedImageWithMixedPixels) {
@@ -481,25 +485,58 @@ TEST(Denoiser, KeepsAFlatImageOfAnySizeFlat) {
   }
 }
 
+// The non-finite values of the split's own buffers are missing samples too.
+TEST(Denoiser, NeverOutputsNonFiniteValuesFromTheLightPathSplit) {
+  const MixedPixelScene scene;
+  Film film = scene.noisy(0.05, 31);
+  film.emission[3 * film.index(10, 10)] = kNaN;
+  film.emission[3 * film.index(48, 20) + 1] = kInf;
+  film.surfaceAlbedo[3 * film.index(30, 30) + 2] = kNaN;
+  film.surfaceNormal[3 * film.index(47, 40)] = -kInf;
+  film.surfaceDepth[film.index(49, 50)] = kNaN;
+  film.emissionVariance[film.index(48, 60)] = -1.0f;
+  film.scatteredVariance[film.index(70, 5)] = kNaN;
+  const DenoisedImage denoised = denoise(film.inputWithSplit());
+  for (size_t i = 0; i < denoised.rgb.size(); ++i) ASSERT_TRUE(std::isfinite(denoised.rgb[i])) << "value " << i;
+}
+
+// A film of one sample per pixel has no sample variance (the film reports 0): the denoiser
+// estimates it from the neighbourhood, so the first pass of the viewport is denoised too.
+TEST(Denoiser, EstimatesTheVarianceOfSingleSamplePixels) {
+  const RegionScene scene;
+  Film film = scene.noisy(12);
+  for (size_t p = 0; p < film.depth.size(); ++p) film.variance[p] = 0.0f, film.sampleCount[p] = 1;
+  const double ratio =
+      rmse(film.beauty, scene.truth.beauty, anyPixel) / rmse(denoise(film.input()).rgb, scene.truth.beauty, anyPixel);
+  RecordProperty("rmse_ratio", std::to_string(ratio));
+  EXPECT_GT(ratio, 3.0);
+}
+
+// One film without and one with the light-path split.
+std::vector<Film> threadTestFilms() { return {RegionScene().noisy(5), MixedPixelScene().noisy(0.05, 6)}; }
+DenoiserInput inputOf(const Film& film) { return film.emission.empty() ? film.input() : film.inputWithSplit(); }
+
 TEST(Denoiser, IsBitIdenticalOnAnyThreadCount) {
-  const Film film = RegionScene().noisy(5);
-  auto denoiseOn = [&](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    return denoise(film.input()).rgb;
-  };
-  const std::vector<float> serial = denoiseOn(1), parallel = denoiseOn(2);
-  ASSERT_EQ(serial.size(), parallel.size());
-  EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0);
+  for (const Film& film : threadTestFilms()) {
+    auto denoiseOn = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      return denoise(inputOf(film)).rgb;
+    };
+    const std::vector<float> serial = denoiseOn(1), parallel = denoiseOn(2);
+    ASSERT_EQ(serial.size(), parallel.size());
+    EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0);
+  }
 }
 
 TEST(Denoiser, ReusedDenoiserMatchesOneShotCalls) {
   const Film large = RegionScene().noisy(1);
   const Film small = addNoise(
       StrandScene().truth, [](size_t) { return 0.05; }, 2);
+  const Film split = MixedPixelScene().noisy(0.05, 3);
   Denoiser denoiser;
-  for (const Film* film : {&large, &small, &large}) {
-    const std::vector<float> expected = denoise(film->input()).rgb;
-    const DenoisedImage& reused = denoiser.denoise(film->input());
+  for (const Film* film : {&large, &split, &small, &large, &split}) {
+    const std::vector<float> expected = denoise(inputOf(*film)).rgb;
+    const DenoisedImage& reused = denoiser.denoise(inputOf(*film));
     ASSERT_EQ(reused.rgb.size(), expected.size());
     EXPECT_EQ(std::memcmp(reused.rgb.data(), expected.data(), expected.size() * sizeof(float)), 0);
   }
@@ -516,6 +553,15 @@ TEST(Denoiser, RejectsMismatchedBuffersAndSettings) {
   EXPECT_THROW(denoise(valid.input(), {.sigmaAlbedo = kNaN}), GlowError);
   EXPECT_THROW(denoise(valid.input(), {.sigmaDepth = -1.0f}), GlowError);
   EXPECT_NO_THROW(denoise(valid.input(), {.sigmaColor = kInf, .sigmaNormal = 0.0f}));
+  // The light-path split: all of it at the right sizes, or none of it.
+  Film split = MixedPixelScene().noisy(0.05, 4);
+  EXPECT_NO_THROW(denoise(split.inputWithSplit()));
+  split.surfaceDepth.pop_back();
+  EXPECT_THROW(denoise(split.inputWithSplit()), GlowError);
+  const MixedPixelScene mixed;
+  DenoiserInput partial = mixed.truth.inputWithSplit();
+  partial.emission = {};
+  EXPECT_THROW(denoise(partial), GlowError);
 }
 
 TEST(DenoiserNumerics, ExpNegativeMatchesStdExp) {

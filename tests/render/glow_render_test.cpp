@@ -387,6 +387,23 @@ TEST(LightPathSplit, EmissionIsTheGlowTheCameraSeesAndTheSurfaceBuffersSeeThroug
     }
   }
   EXPECT_GT(glowPixels, 10);
+
+  // Through glass the glow is still seen directly: with a pane between camera and strand, and no
+  // other surface, everything the camera finds is emission.
+  Scene behindGlass = alone;
+  Transform pane;
+  pane.translate = Vec3(0, 0, 2);
+  pane.rotate_deg = Vec3(90, 0, 0);
+  behindGlass.meshes.push_back(
+      testing::sceneMesh("pane", PlaneMesh{Vec2(10, 10), 0}, DielectricMaterial{1.5, 0.0, Rgb(1.0)}, pane));
+  const auto c = buildGlowScene(behindGlass);
+  const FilmBuffers glass = renderFilm(c.render, 4, rendererOptions(behindGlass.render)).resolve();
+  double seen = 0.0;
+  for (size_t k = 0; k < glass.beauty.size(); ++k) {
+    EXPECT_EQ(glass.emission[k], glass.beauty[k]) << k;
+    seen += glass.emission[k];
+  }
+  EXPECT_GT(seen, 0.0);
 }
 
 TEST(GlowRobustness, ExtremeDischargeSettingsNeverGiveANonFinitePixel) {

@@ -13,6 +13,8 @@
 #include "io/preset.h"
 #include "render/image_output.h"
 #include "render/oidn_denoiser.h"
+#include "glow_scenes.h"
+#include "render/renderer.h"
 #include "test_scenes.h"
 
 namespace glow {
@@ -101,6 +103,82 @@ TEST(ExrOutput, RoundTripKeepsEveryChannelAndThePreset) {
   EXPECT_EQ(back.render, scene.render);
   EXPECT_EQ(back.camera, scene.camera);
   in->close();
+  fs::remove_all(dir);
+}
+
+// readExr gives back what writeExr wrote, every buffer of a film with glow in view (so the
+// light-path split's buffers differ from the glow-aware ones), and names what a file lacks.
+TEST(ExrOutput, ReadExrGivesBackEveryBufferOfTheFilm) {
+  const fs::path dir = scratchDir("readexr");
+  Scene scene = testing::materialsScene(16, 12);
+  scene.discharge = testing::constantStrandSettings(0.05);
+  scene.strands.push_back(ExplicitStrand{testing::straightCurve(Vec3(-1.5, 0.7, 0.8), Vec3(1.5, 0.7, 0.8))});
+  const auto g = testing::buildGlowScene(scene);
+  const Renderer renderer(g.render, rendererOptions(scene.render));
+  Film film(16, 12);
+  renderer.renderPass(film, 4);
+  const FilmBuffers b = film.resolve();
+  ExrOptions options;
+  options.presetJson = presetToText(scene);
+  writeExr((dir / "film.exr").string(), b, options);
+  const ExrFilm back = readExr((dir / "film.exr").string());
+  EXPECT_EQ(back.presetJson, options.presetJson);
+  ASSERT_EQ(back.film.width, 16);
+  ASSERT_EQ(back.film.height, 12);
+  auto same = [](const std::vector<float>& x, const std::vector<float>& y, const char* what) {
+    ASSERT_EQ(x.size(), y.size()) << what;
+    for (size_t i = 0; i < x.size(); ++i)
+      EXPECT_TRUE(x[i] == y[i] || (std::isinf(x[i]) && std::isinf(y[i]))) << what << " " << i;
+  };
+  same(back.film.beauty, b.beauty, "beauty");
+  same(back.film.albedo, b.albedo, "albedo");
+  same(back.film.normal, b.normal, "normal");
+  same(back.film.depth, b.depth, "depth");
+  same(back.film.variance, b.variance, "variance");
+  same(back.film.emission, b.emission, "emission");
+  same(back.film.emissionVariance, b.emissionVariance, "emissionVariance");
+  same(back.film.scatteredVariance, b.scatteredVariance, "scatteredVariance");
+  same(back.film.surfaceAlbedo, b.surfaceAlbedo, "surfaceAlbedo");
+  same(back.film.surfaceNormal, b.surfaceNormal, "surfaceNormal");
+  same(back.film.surfaceDepth, b.surfaceDepth, "surfaceDepth");
+  EXPECT_EQ(back.film.sampleCount, b.sampleCount);
+  int glowInFront = 0;
+  for (size_t i = 0; i < b.albedo.size(); ++i) glowInFront += b.albedo[i] != b.surfaceAlbedo[i];
+  EXPECT_GT(glowInFront, 0) << "the strand should cover some surface pixels";
+
+  // The same file without one channel, and with a sample count that is not a count.
+  auto in = OIIO::ImageInput::open((dir / "film.exr").string());
+  ASSERT_TRUE(in);
+  OIIO::ImageSpec spec = in->spec();
+  std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()));
+  in->close();
+  auto rewrite = [&](const std::string& name, const OIIO::ImageSpec& outSpec, const std::vector<float>& pixels) {
+    auto out = OIIO::ImageOutput::create("openexr");
+    ASSERT_TRUE(out->open((dir / name).string(), outSpec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+    out->close();
+  };
+  int countChannel = 0;
+  while (spec.channelnames[countChannel] != "samplecount") ++countChannel;
+  std::vector<float> badCount = data;
+  badCount[static_cast<size_t>(spec.nchannels) * (2 * 16 + 3) + countChannel] = -1.0f;  // pixel (3, 2)
+  rewrite("badcount.exr", spec, badCount);
+  OIIO::ImageSpec renamed = spec;
+  for (std::string& name : renamed.channelnames)
+    if (name == "surface.depth.Z") name = "other.Z";
+  rewrite("missing.exr", renamed, data);
+  auto errorOf = [&](const std::string& name) {
+    try {
+      readExr((dir / name).string());
+    } catch (const GlowError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(errorOf("badcount.exr").find("samplecount of pixel (3, 2) is -1"), std::string::npos) << errorOf("badcount.exr");
+  EXPECT_NE(errorOf("missing.exr").find("no channel 'surface.depth.Z'"), std::string::npos) << errorOf("missing.exr");
+  EXPECT_NE(errorOf("absent.exr").find("cannot read"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -3,11 +3,13 @@
 // 1002) in tests/data, made by scripts/make-denoise-references.sh: the truth that issue 5's
 // denoiser criteria are measured against, shared by the test and the benchmark.
 #include <cmath>
+#include <limits>
 #include <span>
 #include <string>
 
 #include "io/preset.h"
 #include "render/image_output.h"
+#include "support/default_scene.h"
 
 namespace glow::test {
 
@@ -18,15 +20,11 @@ inline std::string denoiseReferencePath(int seed) {
 }
 
 // The default scene at the references' size, with its meshes.
-inline LoadedScene referenceScene() {
-  LoadedScene loaded = loadScene(std::string(GLOW_RESOURCE_DIR) + "/default.json");
-  loaded.scene.render.width = kReferenceWidth;
-  loaded.scene.render.height = kReferenceHeight;
-  return loaded;
-}
+inline LoadedScene referenceScene() { return loadDefaultScene(kReferenceWidth, kReferenceHeight); }
 
 // Empty when `reference` is a render of `scene` (its seed and sample count aside), else what
-// to do: the references go stale when the default scene or what the renderer computes changes.
+// to do. This sees a changed default scene; a change to what the renderer computes it cannot
+// see: rerun the script after one.
 inline std::string staleReference(const ExrFilm& reference, const Scene& scene) {
   Scene stored = parsePreset(reference.presetJson, "reference", scene.base_dir);
   stored.render.seed = scene.render.seed;
@@ -37,8 +35,10 @@ inline std::string staleReference(const ExrFilm& reference, const Scene& scene) 
   return "the reference renders are not of resources/default.json at 160x90: run scripts/make-denoise-references.sh";
 }
 
-// Root-mean-square difference over every value (the criteria's RMSE of linear RGB).
+// Root-mean-square difference over every value (the criteria's RMSE of linear RGB); infinite
+// when the sizes differ.
 inline double rmse(std::span<const float> image, std::span<const float> truth) {
+  if (image.size() != truth.size() || image.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0.0;
   for (size_t i = 0; i < image.size(); ++i) sum += (double(image[i]) - truth[i]) * (double(image[i]) - truth[i]);
   return std::sqrt(sum / static_cast<double>(image.size()));

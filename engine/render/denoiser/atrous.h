@@ -15,14 +15,16 @@ struct LevelGuide {
   // 1 / (sigma_l sqrt(g3x3(Var_p))), the luminance exponent per unit of luminance; 0 where the
   // pixel holds no sample, whose luminance means nothing.
   Plane<float> luminanceScale;
-  // Per run of kSettledSpan pixels of a row (row-major, ceil(width / kSettledSpan) per row):
-  // 1 where some pixel needs filtering, 0 where each holds a sample whose prefiltered variance is
-  // exactly zero. A noise-free neighbourhood has nothing to denoise, so such runs keep their
-  // values; in the emission layer (light_layer.h) that is most of the image.
-  std::vector<uint8_t> spanNeedsFiltering;
+  // 1 where the pixel holds a sample whose prefiltered variance is exactly zero: a noise-free
+  // neighbourhood has nothing to denoise, so the pixel keeps its value.
+  Plane<uint8_t> noiseFree;
+  // Per run of kNoiseFreeRunLength pixels of a row (row-major, ceil(width / kNoiseFreeRunLength)
+  // per row): 0 where every pixel is noise-free, so the run is copied without visiting its taps.
+  // In the emission layer (light_layer.h) that is most of the image.
+  std::vector<uint8_t> runNeedsFiltering;
 };
 
-inline constexpr int kSettledSpan = 32;
+inline constexpr int kNoiseFreeRunLength = 32;
 
 // Working storage of filterLevels, kept by the caller so that a stream of images reuses it.
 struct AtrousBuffers {
@@ -38,8 +40,8 @@ struct AtrousBuffers {
 //                 -|z_p - z_q| / (sigma_z |grad z_p| |p - q|)          depth (SVGF)
 //                 -(sigma_n / 2) |n_p - n_q|^2 - |a_p - a_q|^2 / sigma_a^2)   normal, albedo
 //             * [class of p = class of q's sample] (kNoSample where q holds none)
-// A pixel without a sample takes no luminance weight: it is filled from its neighbours. Runs of
-// pixels with samples and a prefiltered variance of exactly zero are copied (LevelGuide).
+// A pixel without a sample takes no luminance weight: it is filled from its neighbours. A pixel
+// with a sample and a prefiltered variance of exactly zero keeps its value (LevelGuide).
 // Runs levels 0 .. settings.iterations - 1 over `illumination`, in place.
 void filterLevels(Illumination& illumination, const DenoiserGuide& guide,
                   const DenoiserSettings& settings, AtrousBuffers& buffers);

@@ -18,9 +18,9 @@ constexpr float kMinRelativeDepthSlope = 1e-3f;
 
 bool isHit(float depth) { return isUsable(depth) && depth > 0.0f; }
 
-PixelClass classify(float depth, std::span<const float, 3> albedo, bool glowPixels) {
+PixelClass classify(float depth, std::span<const float, 3> albedo, bool glowIsOwnClass) {
   if (!isHit(depth)) return PixelClass::Background;
-  if (!glowPixels) return PixelClass::Surface;
+  if (!glowIsOwnClass) return PixelClass::Surface;
   const bool anyAlbedo = albedo[0] > 0.0f || albedo[1] > 0.0f || albedo[2] > 0.0f;
   return anyAlbedo ? PixelClass::Surface : PixelClass::Glow;
 }
@@ -33,7 +33,7 @@ void setPixel(const LightLayer& layer, const DenoiserSettings& settings, size_t 
               DenoiserGuide& guide) {
   const std::span<const float, 3> albedo = layer.albedo.subspan(3 * p).first<3>();
   const std::span<const float, 3> normal = layer.normal.subspan(3 * p).first<3>();
-  const PixelClass pixelClass = classify(layer.depth[p], albedo, layer.glowPixels);
+  const PixelClass pixelClass = classify(layer.depth[p], albedo, layer.glowIsOwnClass);
   const bool hit = pixelClass != PixelClass::Background;  // background has no geometry
   float length = 0.0f;
   if (hit && std::all_of(normal.begin(), normal.end(), isUsable))

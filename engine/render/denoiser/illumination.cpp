@@ -1,5 +1,7 @@
 #include "render/denoiser/illumination.h"
 
+#include <algorithm>
+
 #include "render/denoiser/numerics.h"
 #include "render/denoiser/parallel_rows.h"
 
@@ -41,6 +43,27 @@ void demodulatePixel(const LightLayer& layer, const DenoiserGuide& guide, size_t
   illumination.sampleClass[p] = usable ? guide.pixelClass[p] : kNoSample;
 }
 
+// A pixel of one sample has no sample variance (the film reports 0); SVGF estimates it then
+// from the spatial neighbourhood instead: here the sample variance of the luminance of the
+// same-class 3x3 neighbours that hold samples (the pixel included), one sample each. Edges in
+// the window inflate it, which only lets the filter blur a little more on a first pass.
+void estimateSingleSampleVariance(const LightLayer& layer, size_t p, Illumination& illumination) {
+  const int x = static_cast<int>(p % static_cast<size_t>(layer.width));
+  const int y = static_cast<int>(p / static_cast<size_t>(layer.width));
+  double sum = 0.0, sqSum = 0.0;
+  int count = 0;
+  for (int yq = std::max(0, y - 1); yq <= std::min(layer.height - 1, y + 1); ++yq)
+    for (int xq = std::max(0, x - 1); xq <= std::min(layer.width - 1, x + 1); ++xq) {
+      const size_t q = static_cast<size_t>(yq) * layer.width + xq;
+      if (illumination.sampleClass[q] != illumination.sampleClass[p]) continue;
+      const double l = luminance(illumination.rgb[0][q], illumination.rgb[1][q], illumination.rgb[2][q]);
+      sum += l;
+      sqSum += l * l;
+      ++count;
+    }
+  if (count >= 2) illumination.variance[p] = static_cast<float>(std::max(0.0, (sqSum - sum * sum / count) / (count - 1)));
+}
+
 }  // namespace
 
 void demodulate(const LightLayer& layer, const DenoiserGuide& guide,
@@ -51,9 +74,15 @@ void demodulate(const LightLayer& layer, const DenoiserGuide& guide,
     for (size_t p = y * width; p < (y + 1) * width; ++p)
       demodulatePixel(layer, guide, p, illumination);
   });
+  // Reads the colours and classes just written, writes only the variance of its own pixel.
+  forEachRow(layer.height, [&](int y) {
+    for (size_t p = y * width; p < (y + 1) * width; ++p)
+      if (layer.sampleCount[p] == 1 && illumination.sampleClass[p] != kNoSample)
+        estimateSingleSampleVariance(layer, p, illumination);
+  });
 }
 
-void remodulateAdding(const Illumination& illumination, const LightLayer& layer,
+void remodulateInto(const Illumination& illumination, const LightLayer& layer,
                       std::span<float> rgb) {
   const size_t rowValues = 3 * static_cast<size_t>(layer.width);
   forEachRow(layer.height, [&](int y) {

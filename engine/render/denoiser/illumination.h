@@ -40,6 +40,6 @@ void demodulate(const LightLayer& layer, const DenoiserGuide& guide, Illuminatio
 
 // Multiplies the albedo back in (if the layer is demodulated) and adds the result to `rgb`,
 // interleaved RGB (3 floats per pixel).
-void remodulateAdding(const Illumination& illumination, const LightLayer& layer, std::span<float> rgb);
+void remodulateInto(const Illumination& illumination, const LightLayer& layer, std::span<float> rgb);
 
 }  // namespace glow::denoiser

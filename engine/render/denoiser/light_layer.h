@@ -26,7 +26,7 @@ struct LightLayer {
   std::span<const uint32_t> sampleCount;
   // A hit whose albedo is exactly zero is a glow pixel, a class of its own (MODEL.md section 4);
   // otherwise every hit is a surface pixel.
-  bool glowPixels = true;
+  bool glowIsOwnClass = true;
   // Filter radiance / albedo (SVGF's untextured illumination) and multiply the albedo back.
   bool demodulated = true;
 };

@@ -1,11 +1,11 @@
 #pragma once
 // The project's default scene (resources/default.json) at a benchmark's film size, with its
-// meshes: what every renderer benchmark measures on.
+// meshes: what the renderer benchmarks measure on and the denoiser references show.
 #include <string>
 
 #include "io/preset.h"
 
-namespace glow::bench {
+namespace glow::test {
 
 inline LoadedScene loadDefaultScene(int width, int height) {
   LoadedScene loaded = loadScene(std::string(GLOW_RESOURCE_DIR) + "/default.json");
@@ -14,4 +14,4 @@ inline LoadedScene loadDefaultScene(int width, int height) {
   return loaded;
 }
 
-}  // namespace glow::bench
+}  // namespace glow::test
