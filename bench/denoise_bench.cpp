@@ -131,7 +131,8 @@ BENCHMARK(BM_DenoiseReused)
 void BM_DenoiseReusedBeautyOnly(benchmark::State& state) {
   const BenchFrame frame;
   glow::DenoiserInput input = frame.input();
-  input.emission = {};
+  input.emission = input.emissionVariance = input.scatteredVariance = {};
+  input.surfaceAlbedo = input.surfaceNormal = input.surfaceDepth = {};
   glow::Denoiser denoiser;
   for (auto _ : state) benchmark::DoNotOptimize(denoiser.denoise(input).rgb.data());
 }

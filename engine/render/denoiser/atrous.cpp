@@ -68,20 +68,16 @@ void updateLevelGuideRow(const Illumination& in, const DenoiserGuide& guide, flo
     out.luminance[p] = luminance(in.rgb[0][p], in.rgb[1][p], in.rgb[2][p]);
   }
   // From variance to scale in a loop of its own: std::sqrt may set errno, a branch that would
-  // keep the loop above from vectorising.
+  // keep the loop above from vectorising. Here too which pixels and runs are noise-free.
+  const size_t runsPerRow = (static_cast<size_t>(width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength;
+  uint8_t* needsFiltering = &out.runNeedsFiltering[static_cast<size_t>(y) * runsPerRow];
+  std::fill(needsFiltering, needsFiltering + runsPerRow, uint8_t{0});
   for (ptrdiff_t p = row; p < row + width; ++p) {
     const bool hasSample = in.sampleClass[p] != kNoSample;
     out.noiseFree[p] = hasSample && out.luminanceScale[p] == 0.0f;
+    needsFiltering[(p - row) / kNoiseFreeRunLength] |= !out.noiseFree[p];
     const float standardDeviation = std::sqrt(out.luminanceScale[p] + kVarianceFloor);
     out.luminanceScale[p] = keepIf(hasSample, 1.0f / (sigmaColor * standardDeviation));
-  }
-  const size_t runsPerRow = (static_cast<size_t>(width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength;
-  for (size_t run = 0; run < runsPerRow; ++run) {
-    const ptrdiff_t begin = row + static_cast<ptrdiff_t>(run) * kNoiseFreeRunLength;
-    const ptrdiff_t end = std::min(row + width, begin + kNoiseFreeRunLength);
-    bool needsFiltering = false;
-    for (ptrdiff_t p = begin; p < end; ++p) needsFiltering |= !out.noiseFree[p];
-    out.runNeedsFiltering[static_cast<size_t>(y) * runsPerRow + run] = needsFiltering;
   }
 }
 
@@ -92,7 +88,7 @@ void updateLevelGuide(const Illumination& in, const DenoiserGuide& guide, float 
   out.luminanceScale.resize(pixels);
   out.noiseFree.resize(pixels);
   out.runNeedsFiltering.resize(static_cast<size_t>(guide.height) *
-                               ((static_cast<size_t>(guide.width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength));
+                                ((static_cast<size_t>(guide.width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength));
   forEachRow(guide.height, [&](int y) { updateLevelGuideRow(in, guide, sigmaColor, y, out); });
 }
 
@@ -126,10 +122,14 @@ void filterLevelRow(const Illumination& in, const LevelGuide& level, const Denoi
   for (size_t run = 0; run < runsPerRow; ++run) {
     const int begin = static_cast<int>(run) * kNoiseFreeRunLength;
     const int end = std::min(width, begin + kNoiseFreeRunLength);
-    if (level.runNeedsFiltering[static_cast<size_t>(y) * runsPerRow + run])
-      filterPixels(in, level, guide, rows, inverseDistance, step, y, begin, end, out);
-    else
+    if (!level.runNeedsFiltering[static_cast<size_t>(y) * runsPerRow + run]) {
       copyPixels(in, row + begin, row + end, out);
+      continue;
+    }
+    filterPixels(in, level, guide, rows, inverseDistance, step, y, begin, end, out);
+    // The noise-free pixels of a run that needed filtering keep their values too.
+    for (ptrdiff_t p = row + begin; p < row + end; ++p)
+      if (level.noiseFree[p]) copyPixels(in, p, p + 1, out);
   }
 }
 
@@ -167,15 +167,13 @@ void filterPixels(const Illumination& in, const LevelGuide& level, const Denoise
         bSum += w * in.rgb[2][q];
         varianceSum += w * w * in.variance[q];
       }
-    // Zero weight: no sample of the pixel's class within reach, the pixel stays missing. A
-    // noise-free pixel keeps its value (hasWeight holds for it: its own tap counts).
+    // Zero weight: no sample of the pixel's class within reach, the pixel stays missing.
     const bool hasWeight = weightSum > 0.0f;
-    const bool keep = level.noiseFree[p];
     const float inverseWeight = keepIf(hasWeight, 1.0f / weightSum);
-    out.rgb[0][p] = select(keep, in.rgb[0][p], rSum * inverseWeight);
-    out.rgb[1][p] = select(keep, in.rgb[1][p], gSum * inverseWeight);
-    out.rgb[2][p] = select(keep, in.rgb[2][p], bSum * inverseWeight);
-    out.variance[p] = select(keep, in.variance[p], varianceSum * inverseWeight * inverseWeight);
+    out.rgb[0][p] = rSum * inverseWeight;
+    out.rgb[1][p] = gSum * inverseWeight;
+    out.rgb[2][p] = bSum * inverseWeight;
+    out.variance[p] = varianceSum * inverseWeight * inverseWeight;
     const int32_t pixelClass = guide.pixelClass[p];  // loaded before the select: no branch
     out.sampleClass[p] = hasWeight ? pixelClass : kNoSample;
   }

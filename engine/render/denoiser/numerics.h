@@ -31,12 +31,6 @@ inline float keepIf(bool keep, float value) {
   return std::bit_cast<float>(std::bit_cast<uint32_t>(value) & (0u - static_cast<uint32_t>(keep)));
 }
 
-// `a` where `first`, else `b`, with the same bit operations (a NaN or inf in the other is dropped).
-inline float select(bool first, float a, float b) {
-  const uint32_t mask = 0u - static_cast<uint32_t>(first);
-  return std::bit_cast<float>((std::bit_cast<uint32_t>(a) & mask) | (std::bit_cast<uint32_t>(b) & ~mask));
-}
-
 // Two floats in one 32-bit word as bfloat16, a float's upper 16 bits (rounded to nearest): 8
 // mantissa bits, a relative resolution of 0.4%, for half the bytes. Unpacking is a shift or a
 // mask, which vectorises on every instruction set.
