@@ -41,16 +41,18 @@ inline float insideRow(int x, int dx, int width) {
   return keepIf(static_cast<unsigned>(x + dx) < static_cast<unsigned>(width), 1.0f);
 }
 
-// One row of updateLevelGuide. SVGF prefilters the variance with a 3x3 Gaussian so that single
-// outliers neither open nor close the filter; here only same-class samples take part.
+size_t runsPerRow(int width) { return (static_cast<size_t>(width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength; }
+
+// Pixels [begin, end) of row y of updateLevelGuide. SVGF prefilters the variance with a 3x3
+// Gaussian so that single outliers neither open nor close the filter; here only same-class
+// samples take part. Returns whether some pixel of the run is not noise-free.
 GLOW_DENOISER_HOT_LOOP
-void updateLevelGuideRow(const Illumination& in, const DenoiserGuide& guide, float sigmaColor,
-                         int y, LevelGuide& out) {
-  const TapRows<3> rows(guide, y, 1, kGaussian3);
+bool updateLevelGuidePixels(const Illumination& in, const DenoiserGuide& guide, float sigmaColor,
+                            const TapRows<3>& rows, int y, int begin, int end, LevelGuide& out) {
   const int width = guide.width;  // a local: the stores below might alias guide.width
   const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
 #pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
-  for (int x = 0; x < width; ++x) {
+  for (int x = begin; x < end; ++x) {
     const ptrdiff_t p = row + x;
     float weightSum = 0.0f, varianceSum = 0.0f;
 #pragma GCC unroll 3
@@ -68,28 +70,51 @@ void updateLevelGuideRow(const Illumination& in, const DenoiserGuide& guide, flo
     out.luminance[p] = luminance(in.rgb[0][p], in.rgb[1][p], in.rgb[2][p]);
   }
   // From variance to scale in a loop of its own: std::sqrt may set errno, a branch that would
-  // keep the loop above from vectorising. Here too which pixels and runs are noise-free.
-  const size_t runsPerRow = (static_cast<size_t>(width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength;
-  uint8_t* needsFiltering = &out.runNeedsFiltering[static_cast<size_t>(y) * runsPerRow];
-  std::fill(needsFiltering, needsFiltering + runsPerRow, uint8_t{0});
-  for (ptrdiff_t p = row; p < row + width; ++p) {
+  // keep the loop above from vectorising. Here too which pixels are noise-free.
+  bool needsFiltering = false;
+  for (ptrdiff_t p = row + begin; p < row + end; ++p) {
     const bool hasSample = in.sampleClass[p] != kNoSample;
     out.noiseFree[p] = hasSample && out.luminanceScale[p] == 0.0f;
-    needsFiltering[(p - row) / kNoiseFreeRunLength] |= !out.noiseFree[p];
+    needsFiltering |= !out.noiseFree[p];
     const float standardDeviation = std::sqrt(out.luminanceScale[p] + kVarianceFloor);
     out.luminanceScale[p] = keepIf(hasSample, 1.0f / (sigmaColor * standardDeviation));
   }
+  return needsFiltering;
+}
+
+// Whether run r of row y and the runs around it were all noise-free at the previous level: then
+// they were copied unchanged, the run's 3x3 windows read the same values as then, and its guide
+// still holds (the run is noise-free again).
+bool settledSincePreviousLevel(const LevelGuide& level, int height, size_t runs, int y, size_t r) {
+  for (int yq = std::max(0, y - 1); yq <= std::min(height - 1, y + 1); ++yq)
+    for (size_t rq = r > 0 ? r - 1 : 0; rq <= std::min(runs - 1, r + 1); ++rq)
+      if (level.runNeededFiltering[static_cast<size_t>(yq) * runs + rq]) return false;
+  return true;
 }
 
 void updateLevelGuide(const Illumination& in, const DenoiserGuide& guide, float sigmaColor,
-                      LevelGuide& out) {
-  const size_t pixels = in.variance.size();
+                      bool firstLevel, LevelGuide& out) {
+  const size_t pixels = in.variance.size(), runs = runsPerRow(guide.width);
   out.luminance.resize(pixels);
   out.luminanceScale.resize(pixels);
   out.noiseFree.resize(pixels);
-  out.runNeedsFiltering.resize(static_cast<size_t>(guide.height) *
-                                ((static_cast<size_t>(guide.width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength));
-  forEachRow(guide.height, [&](int y) { updateLevelGuideRow(in, guide, sigmaColor, y, out); });
+  const size_t flags = static_cast<size_t>(guide.height) * runs;
+  std::swap(out.runNeedsFiltering, out.runNeededFiltering);
+  out.runNeedsFiltering.resize(flags);
+  if (firstLevel) out.runNeededFiltering.assign(flags, 1);  // nothing is settled yet
+  forEachRow(guide.height, [&](int y) {
+    const TapRows<3> rows(guide, y, 1, kGaussian3);
+    for (size_t r = 0; r < runs; ++r) {
+      uint8_t& needsFiltering = out.runNeedsFiltering[static_cast<size_t>(y) * runs + r];
+      if (settledSincePreviousLevel(out, guide.height, runs, y, r)) {
+        needsFiltering = 0;
+        continue;
+      }
+      const int begin = static_cast<int>(r) * kNoiseFreeRunLength;
+      const int end = std::min(guide.width, begin + kNoiseFreeRunLength);
+      needsFiltering = updateLevelGuidePixels(in, guide, sigmaColor, rows, y, begin, end, out);
+    }
+  });
 }
 
 void copyPixels(const Illumination& in, ptrdiff_t begin, ptrdiff_t end, Illumination& out) {
@@ -118,12 +143,14 @@ void filterLevelRow(const Illumination& in, const LevelGuide& level, const Denoi
     }
   const int width = guide.width;  // a local: the stores below might alias guide.width
   const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
-  const size_t runsPerRow = (static_cast<size_t>(width) + kNoiseFreeRunLength - 1) / kNoiseFreeRunLength;
-  for (size_t run = 0; run < runsPerRow; ++run) {
+  const size_t runs = runsPerRow(width);
+  for (size_t run = 0; run < runs; ++run) {
     const int begin = static_cast<int>(run) * kNoiseFreeRunLength;
     const int end = std::min(width, begin + kNoiseFreeRunLength);
-    if (!level.runNeedsFiltering[static_cast<size_t>(y) * runsPerRow + run]) {
-      copyPixels(in, row + begin, row + end, out);
+    const size_t flag = static_cast<size_t>(y) * runs + run;
+    if (!level.runNeedsFiltering[flag]) {
+      // Noise-free at the level before too: it was copied then, both buffers hold it already.
+      if (level.runNeededFiltering[flag]) copyPixels(in, row + begin, row + end, out);
       continue;
     }
     filterPixels(in, level, guide, rows, inverseDistance, step, y, begin, end, out);
@@ -192,7 +219,7 @@ void filterLevel(const Illumination& in, const LevelGuide& level, const Denoiser
 void filterLevels(Illumination& illumination, const DenoiserGuide& guide,
                   const DenoiserSettings& settings, AtrousBuffers& buffers) {
   for (int level = 0; level < settings.iterations; ++level) {
-    updateLevelGuide(illumination, guide, settings.sigmaColor, buffers.levelGuide);
+    updateLevelGuide(illumination, guide, settings.sigmaColor, level == 0, buffers.levelGuide);
     filterLevel(illumination, buffers.levelGuide, guide, level, buffers.filtered);
     std::swap(illumination, buffers.filtered);
   }

@@ -20,8 +20,10 @@ struct LevelGuide {
   Plane<uint8_t> noiseFree;
   // Per run of kNoiseFreeRunLength pixels of a row (row-major, ceil(width / kNoiseFreeRunLength)
   // per row): 0 where every pixel is noise-free, so the run is copied without visiting its taps.
-  // In the emission layer (light_layer.h) that is most of the image.
-  std::vector<uint8_t> runNeedsFiltering;
+  // In the emission layer (light_layer.h) that is most of the image. The previous level's flags
+  // beside them: a run noise-free then, with the runs around it, needs neither its guide updated
+  // nor its copy made again.
+  std::vector<uint8_t> runNeedsFiltering, runNeededFiltering;
 };
 
 inline constexpr int kNoiseFreeRunLength = 32;
