@@ -8,12 +8,14 @@
 // The two 4096-spp renders are tests/data/default_scene_160x90_4096spp_seed{1001,1002}.exr, made
 // by scripts/make-denoise-references.sh with `glow render` (minutes each). Their stored preset must
 // be the default scene's; a stale reference stops the benchmark with the command to run.
-// Run: build/bench/denoise_quality_bench     (about a minute)
+// Run: build/bench/denoise_quality_bench     (about a minute; also where the 16-spp error is:
+// the variance share of the emission, the oracle of a perfect filter per layer, a settings sweep)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,27 +72,87 @@ std::vector<float> denoised(const FilmBuffers& f) {
   return denoise(denoiserInput(f)).rgb;
 }
 
-// Renders `spp` samples per pixel (denoised or not) per iteration; the counter is the RMSE of
-// the last image against the reference, in the EXR's units (exposure applied).
-void renderAndMeasure(benchmark::State& state, int spp, bool denoise) {
+FilmBuffers renderDefaultScene(int spp) {
   const Setup& s = setup();
   const Renderer renderer(s.scene, rendererOptions(s.loaded.scene.render));
-  const double exposure = exposureScale(s.loaded.scene.camera);
-  double error = 0.0;
+  Film film(kWidth, kHeight);
+  for (int pass = 0; pass < spp; ++pass) renderer.renderPass(film, 1);
+  return film.resolve();
+}
+
+// In the EXR's units: the camera's exposure applied.
+std::vector<float> exposed(std::vector<float> image) {
+  const double exposure = exposureScale(setup().loaded.scene.camera);
+  for (float& v : image) v = static_cast<float>(v * exposure);
+  return image;
+}
+
+double sum(const std::vector<float>& v) {
+  double total = 0.0;
+  for (float x : v) total += x;
+  return total;
+}
+
+// Renders `spp` samples per pixel (denoised or not) per iteration; the counter is the RMSE of
+// the last image against the reference, in the EXR's units. Raw images also report which share
+// of the summed per-pixel variance is the emission's (the light-path split).
+void renderAndMeasure(benchmark::State& state, int spp, bool denoise) {
+  double error = 0.0, emissionShare = 0.0;
   for (auto _ : state) {
-    Film film(kWidth, kHeight);
-    for (int pass = 0; pass < spp; ++pass) renderer.renderPass(film, 1);
-    const FilmBuffers buffers = film.resolve();
-    std::vector<float> image = denoise ? denoised(buffers) : buffers.beauty;
-    for (float& v : image) v = static_cast<float>(v * exposure);
-    error = test::rmse(image, s.truth.film.beauty);
+    const FilmBuffers buffers = renderDefaultScene(spp);
+    error = test::rmse(exposed(denoise ? denoised(buffers) : buffers.beauty), setup().truth.film.beauty);
+    emissionShare = sum(buffers.emissionVariance) / sum(buffers.variance);
   }
   state.counters["rmse"] = error;
+  if (!denoise) state.counters["emission_variance_share"] = emissionShare;
 }
 
 void BM_DefaultScene_Raw16(benchmark::State& state) { renderAndMeasure(state, 16, false); }
 void BM_DefaultScene_Denoised16(benchmark::State& state) { renderAndMeasure(state, 16, true); }
 void BM_DefaultScene_Raw256(benchmark::State& state) { renderAndMeasure(state, 256, false); }
+
+// Where the 16-spp error is: the raw image with one part of the light-path split replaced by the
+// reference's (what a perfect filter of that part would leave).
+void BM_DefaultScene_Oracle16(benchmark::State& state) {
+  const FilmBuffers& truth = setup().truth.film;
+  double perfectScattered = 0.0, perfectEmission = 0.0;
+  for (auto _ : state) {
+    const FilmBuffers f = renderDefaultScene(16);
+    const std::vector<float> beauty = exposed(f.beauty), emission = exposed(f.emission);
+    std::vector<float> withTrueScattered(beauty.size()), withTrueEmission(beauty.size());
+    for (size_t i = 0; i < beauty.size(); ++i) {
+      withTrueScattered[i] = emission[i] + (truth.beauty[i] - truth.emission[i]);
+      withTrueEmission[i] = truth.emission[i] + (beauty[i] - emission[i]);
+    }
+    perfectScattered = test::rmse(withTrueScattered, truth.beauty);
+    perfectEmission = test::rmse(withTrueEmission, truth.beauty);
+  }
+  state.counters["rmse_perfect_scattered"] = perfectScattered;
+  state.counters["rmse_perfect_emission"] = perfectEmission;
+}
+
+// The built-in denoiser's best over 48 settings on the 16-spp image: what tuning could buy.
+void BM_DefaultScene_SettingsSweep16(benchmark::State& state) {
+  double best = std::numeric_limits<double>::infinity();
+  DenoiserSettings bestSettings;
+  for (auto _ : state) {
+    const FilmBuffers f = renderDefaultScene(16);
+    for (int iterations : {4, 5, 6})
+      for (float sigmaColor : {0.5f, 1.0f, 2.0f, 4.0f})
+        for (float sigmaAlbedo : {0.1f, 0.3f})
+          for (float sigmaNormal : {32.0f, 128.0f}) {
+            const DenoiserSettings settings{.iterations = iterations, .sigmaColor = sigmaColor,
+                                            .sigmaNormal = sigmaNormal, .sigmaAlbedo = sigmaAlbedo};
+            const double error = test::rmse(exposed(denoise(denoiserInput(f), settings).rgb), setup().truth.film.beauty);
+            if (error < best) best = error, bestSettings = settings;
+          }
+  }
+  state.counters["best_rmse"] = best;
+  state.counters["best_iterations"] = bestSettings.iterations;
+  state.counters["best_sigma_color"] = bestSettings.sigmaColor;
+  state.counters["best_sigma_albedo"] = bestSettings.sigmaAlbedo;
+  state.counters["best_sigma_normal"] = bestSettings.sigmaNormal;
+}
 
 // The converged render, raw and denoised.
 void BM_DefaultScene_Converged(benchmark::State& state) {
@@ -106,6 +168,8 @@ BENCHMARK(BM_DefaultScene_Raw16)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DefaultScene_Denoised16)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DefaultScene_Raw256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DefaultScene_Converged)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_DefaultScene_Oracle16)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_DefaultScene_SettingsSweep16)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace glow
