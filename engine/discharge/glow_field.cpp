@@ -203,7 +203,10 @@ EmissionSample GlowField::sampleEmission(double uStrand, double uArc, const Vec2
   const double jacobian = std::max(1e-6, 1.0 - glm::dot(offset, g.curve.curvatureVector(t)));
   const double disc = std::exp(-out.r * out.r / widthSq) / (kPi * widthSq * keep);
   out.pdf = strandSelectionProbability(out.strand) * arc.pdf * disc / jacobian;
-  out.emission = strandEmission(out.strand, out.position);
+  // The point's closest curve point is B(t) (the offset is normal to the tangent and shorter than
+  // the radius of curvature), so its emission needs no closest-point search: the pdf above
+  // already makes that assumption, and strandEmission(out.position) agrees (glow_field_test).
+  out.emission = profile(out.strand, arc.s).emissionAt(out.r) * g.colour;
   return out;
 }
 

@@ -327,10 +327,13 @@ TEST(GlowField, SamplingPdfIsConsistentAndUnbiased) {
   Pcg32 rng(7);
   Vec3 estimate(0.0);
   const int samples = 100000;
-  int consistent = 0;
+  int consistent = 0, sameEmission = 0;
   for (int i = 0; i < samples; ++i) {
     const EmissionSample e = field.sampleEmission(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()));
     estimate += e.emission / e.pdf / double(samples);
+    // The sample's emission, from its (s, r), is the field's at its position (closest point).
+    const Vec3 atPosition = field.strandEmission(e.strand, e.position);
+    sameEmission += glm::length(e.emission - atPosition) <= 1e-6 * glm::length(atPosition) + 1e-300;
     // The mixture pdf at the point is this strand's pdf plus the other's (zero unless they overlap).
     consistent += field.emissionPdf(e.position) >= e.pdf * (1.0 - 1e-6);
   }
@@ -338,6 +341,7 @@ TEST(GlowField, SamplingPdfIsConsistentAndUnbiased) {
   std::printf("[ sample] emission / pdf: (%.4f, %.4f, %.4f), expected (%.4f, %.4f, %.4f)\n", estimate.x,
               estimate.y, estimate.z, expected.x, expected.y, expected.z);
   EXPECT_GT(consistent, samples * 0.999);
+  EXPECT_GT(sameEmission, samples * 0.999);
 }
 
 TEST(GlowField, PointWiseAndCachedAgree) {
