@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (naming the option); a malformed command line exits with 2, as
+    // docs/cli.md says, whatever CLI11's own code for the kind of error.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const glow::GlowError& e) {
     std::cerr << "glow: error: " << e.what() << "\n";
     return 1;

@@ -257,6 +257,24 @@ TEST(RenderCommand, WritesExrAndPngAndReportsTheRate) {
   fs::remove_all(dir);
 }
 
+// docs/cli.md's exit codes: 0 for --help, 2 for a malformed command line (with the parser's
+// message naming the option), 1 for an error found while running (`glow: error:`).
+TEST(RenderCommand, ExitCodesTellAMalformedCommandLineFromAFailedRun) {
+  const fs::path dir = scratchDir("exit");
+  savePreset(testing::materialsScene(8, 6), (dir / "scene.json").string());
+  const std::string render = std::string(GLOW_CLI_PATH) + " render ";
+  EXPECT_EQ(run(render + "--help", dir / "log.txt"), 0) << readAll(dir / "log.txt");
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --spp 0 -o " + (dir / "a.exr").string(), dir / "log.txt"), 2);
+  EXPECT_NE(readAll(dir / "log.txt").find("--spp"), std::string::npos) << readAll(dir / "log.txt");
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --no-such-option -o " + (dir / "a.exr").string(), dir / "log.txt"), 2);
+  EXPECT_NE(readAll(dir / "log.txt").find("--no-such-option"), std::string::npos) << readAll(dir / "log.txt");
+  EXPECT_EQ(run(render + (dir / "scene.json").string(), dir / "log.txt"), 2);  // -o is required
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --resolution 0x5 -o " + (dir / "a.exr").string(), dir / "log.txt"), 1);
+  EXPECT_NE(readAll(dir / "log.txt").find("glow: error:"), std::string::npos) << readAll(dir / "log.txt");
+  EXPECT_FALSE(fs::exists(dir / "a.exr"));
+  fs::remove_all(dir);
+}
+
 // --denoise writes denoised.R/G/B; Open Image Denoise is refused before rendering in builds
 // without it (and used, giving the same channels, in builds with it).
 TEST(RenderCommand, DenoisesWithTheChosenDenoiser) {

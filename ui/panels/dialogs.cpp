@@ -95,7 +95,7 @@ void finishFileDialog(EditorContext& ctx, const std::string& path) {
     case FileDialog::Purpose::SavePresetAs: savePreset(ctx, path); break;
     case FileDialog::Purpose::AddMesh: addMeshFile(ctx, path); break;
     case FileDialog::Purpose::ExportExr: ctx.exportRequest.path = path; break;
-    case FileDialog::Purpose::ExportPng: ctx.exportRequest.path = path; ctx.pngExportPath = path; break;
+    case FileDialog::Purpose::ExportPng: ctx.pngExportPath = path; break;  // not the EXR dialog's path
     default: break;
   }
 }
