@@ -2,14 +2,20 @@
 //  * camera-path throughput on resources/default.json at 960x540 (samples per second, with and
 //    without its glow), and in the same run the raw Embree primary-ray rate on the same scene
 //    and camera (single rays and ray streams), the yardstick the path tracer is held to;
+//  * the same pass's rays alone: every query one pass made, recorded and traced again through
+//    Embree with no shading around it, the most throughput shading work could ever leave;
 //  * time to reach a given RMSE on a glowing tube over a diffuse plane, NEE+MIS against
 //    BSDF-only sampling.
 // Run: build/bench/render_bench     (medians of 5 repetitions, 3 for BSDF-only; about 15 minutes)
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
 #include <tbb/blocked_range2d.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -18,6 +24,7 @@
 #include "support/default_scene.h"
 #include "io/preset.h"
 #include "render/glow_scene.h"
+#include "render/query_log.h"
 #include "render/renderer.h"
 
 namespace glow {
@@ -59,6 +66,89 @@ void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderSc
 void BM_DefaultScene_CameraPaths(benchmark::State& state) { renderSamples(state, defaultScene().withGlow); }
 // The same without the glow (strands not solved): what the glow costs.
 void BM_DefaultScene_CameraPathsNoGlow(benchmark::State& state) { renderSamples(state, defaultScene().withoutGlow); }
+
+// The queries of one 1-spp pass of the path tracer, in the order it made them. Recorded on one
+// thread (TBB limited to the caller, so one thread-local log sees every tile in turn); the film
+// and the queries do not depend on the thread count.
+struct RecordedPass {
+  std::vector<LoggedQuery> queries;
+  uint64_t surfaceRays = 0;  // PassResult::rays of the recorded pass
+};
+
+RecordedPass recordPass(const std::shared_ptr<const RenderScene>& scene) {
+  RecordedPass pass;
+  const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
+  Film film(kWidth, kHeight);
+  logRayQueriesOfThisThread(&pass.queries);
+  pass.surfaceRays = Renderer(scene, defaultScene().options).renderPass(film, 1).rays;
+  logRayQueriesOfThisThread(nullptr);
+  return pass;
+}
+
+const RecordedPass& recordedPass(bool withGlow) {
+  static const RecordedPass glow = recordPass(defaultScene().withGlow);
+  static const RecordedPass noGlow = recordPass(defaultScene().withoutGlow);
+  return withGlow ? glow : noGlow;
+}
+
+// Traces a recorded pass again: its surface rays through the surface BVH (rtcIntersect1 and
+// rtcOccluded1, as the raw primary-ray rate is measured) and, with `glowBounds`, its glow
+// queries through GlowAccel::crossings. Consecutive runs of queries stay together on a thread,
+// so the rays keep the coherence they had in the pass. Items: the pass's samples, so the rate is
+// the samples per second the path tracer would reach if everything but these queries were free.
+void replayPass(benchmark::State& state, bool withGlow, bool glowBounds) {
+  const RecordedPass& pass = recordedPass(withGlow);
+  const RenderScene& scene = *defaultScene().withGlow;
+  const RTCScene rtc = scene.surfaces->handle();
+  uint64_t surfaceRays = 0, glowQueries = 0;
+  for (const LoggedQuery& q : pass.queries) (q.kind == RayQuery::GlowCrossings ? glowQueries : surfaceRays)++;
+  if (surfaceRays != pass.surfaceRays) {
+    state.SkipWithError("the recorded pass lost surface rays");
+    return;
+  }
+  constexpr size_t kChunk = 1024;
+  const size_t chunks = (pass.queries.size() + kChunk - 1) / kChunk;
+  uint64_t hits = 0;
+  for (auto _ : state) {
+    std::atomic<uint64_t> passHits{0};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks, 1), [&](const tbb::blocked_range<size_t>& r) {
+      thread_local std::vector<SegmentCrossing> crossings;
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      uint64_t h = 0;
+      for (size_t i = r.begin() * kChunk; i < std::min(pass.queries.size(), r.end() * kChunk); ++i) {
+        const LoggedQuery& q = pass.queries[i];
+        RTCRayHit rh = toEmbreeRayHit(q.ray, q.ray.tMax);
+        switch (q.kind) {
+          case RayQuery::SurfaceClosestHit:
+            rtcIntersect1(rtc, &context, &rh);
+            h += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            break;
+          case RayQuery::SurfaceAnyHit:
+            rtcOccluded1(rtc, &context, &rh.ray);
+            h += rh.ray.tfar < 0.0f;
+            break;
+          case RayQuery::GlowCrossings:
+            if (!glowBounds) break;
+            scene.glow->accel().crossings(q.ray, q.ray.tMax, crossings);
+            h += crossings.size();
+            break;
+        }
+      }
+      passHits += h;
+    });
+    hits += passHits;
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+  state.counters["rays_per_sample"] = static_cast<double>(surfaceRays) / (kWidth * kHeight);
+  state.counters["glow_queries_per_sample"] = static_cast<double>(glowQueries) / (kWidth * kHeight);
+}
+// The surface rays of a pass with the glow; the same with its glow-bound queries; the surface
+// rays of a pass without the glow.
+void BM_DefaultScene_CameraPathRays(benchmark::State& state) { replayPass(state, true, false); }
+void BM_DefaultScene_CameraPathRaysAndGlowBounds(benchmark::State& state) { replayPass(state, true, true); }
+void BM_DefaultScene_CameraPathRaysNoGlow(benchmark::State& state) { replayPass(state, false, false); }
 
 // GlowField queries at points the renderer asks about: 4096 points drawn by power from the
 // default scene's glow (sampleEmission), so each lies in an active region like a line-integral
@@ -242,6 +332,12 @@ BENCHMARK(BM_DefaultScene_PrimaryRayStreams)->Unit(benchmark::kMillisecond)->Use
 BENCHMARK(BM_DefaultScene_CameraPathsNoGlow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DefaultScene_CameraPaths)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_CameraPathRaysNoGlow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_CameraPathRays)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_CameraPathRaysAndGlowBounds)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Glow_ClosestPoint)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Glow_ClosestPointExhaustive)->Unit(benchmark::kMicrosecond)->MinTime(0.5);

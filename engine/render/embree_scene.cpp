@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/query_log.h"
 
 namespace glow {
 
@@ -123,6 +124,7 @@ RTCRayHit toEmbreeRayHit(const Ray& ray, double tfar) {
 
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
   ++raysTraced;
+  recordRayQuery(RayQuery::SurfaceClosestHit, ray);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh = toEmbreeRayHit(ray, ray.tMax);
@@ -147,6 +149,7 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
 
 bool EmbreeScene::occluded(const Ray& ray) const {
   ++raysTraced;
+  recordRayQuery(RayQuery::SurfaceAnyHit, ray);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r = toEmbreeRayHit(ray, ray.tMax).ray;

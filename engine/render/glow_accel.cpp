@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/query_log.h"
 #include "render/embree_scene.h"
 
 namespace glow {
@@ -145,6 +146,7 @@ GlowAccel::~GlowAccel() {
 void GlowAccel::crossings(const Ray& ray, double tMax, std::vector<SegmentCrossing>& out) const {
   out.clear();
   if (primitives_.empty()) return;
+  recordRayQuery(RayQuery::GlowCrossings, Ray{ray.origin, ray.direction, tMax});
   CrossingContext ctx;
   rtcInitIntersectContext(&ctx.base);
   ctx.ray = &ray;

@@ -3,11 +3,13 @@
 // rate against a high-sample reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
 
 #include "glow_scenes.h"
+#include "render/query_log.h"
 
 namespace glow {
 namespace {
@@ -115,6 +117,30 @@ TEST(RayCount, CountsCameraBounceAndShadowRays) {
   const auto [paths, samplesAgain] = rays(4, 2);
   EXPECT_GT(paths, samplesAgain);  // hits add bounce rays and, the environment being lit, shadow rays
   EXPECT_EQ(rays(4, 1).first, paths);
+}
+
+// The query log the ray-replay benchmark records a pass with sees every ray the pass counts,
+// closest-hit and any-hit shadow rays both (opaque shadows, so shadow rays are any-hit queries),
+// and nothing once it is unset.
+TEST(RayCount, TheQueryLogRecordsEveryCountedRay) {
+  const Scene scene = materialsScene(16, 12);
+  const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
+  RendererOptions options = rendererOptions(scene.render);
+  options.integrator.transmissiveShadows = false;
+  const Renderer renderer(testing::build(scene), options);
+  Film film(scene.render.width, scene.render.height);
+  std::vector<LoggedQuery> log;
+  logRayQueriesOfThisThread(&log);
+  const PassResult r = renderer.renderPass(film, 2);
+  logRayQueriesOfThisThread(nullptr);
+  ASSERT_EQ(log.size(), r.rays);
+  const auto count = [&](RayQuery kind) {
+    return std::count_if(log.begin(), log.end(), [&](const LoggedQuery& q) { return q.kind == kind; });
+  };
+  EXPECT_GE(count(RayQuery::SurfaceClosestHit), static_cast<long>(r.samples));  // a camera ray each
+  EXPECT_GT(count(RayQuery::SurfaceAnyHit), 0);
+  renderer.renderPass(film, 1);
+  EXPECT_EQ(log.size(), r.rays);
 }
 
 TEST(Cancellation, AChangedGenerationStopsThePassBetweenTiles) {
