@@ -109,13 +109,14 @@ void replayPass(benchmark::State& state, bool withGlow, bool glowBounds) {
   constexpr size_t kChunk = 1024;
   const size_t chunks = (pass.queries.size() + kChunk - 1) / kChunk;
   uint64_t hits = 0;
+  std::atomic<uint64_t> glowCrossings{0};
   for (auto _ : state) {
     std::atomic<uint64_t> passHits{0};
     tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks, 1), [&](const tbb::blocked_range<size_t>& r) {
       thread_local std::vector<SegmentCrossing> crossings;
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
-      uint64_t h = 0;
+      uint64_t h = 0, g = 0;
       for (size_t i = r.begin() * kChunk; i < std::min(pass.queries.size(), r.end() * kChunk); ++i) {
         const LoggedQuery& q = pass.queries[i];
         RTCRayHit rh = toEmbreeRayHit(q.ray, q.ray.tMax);
@@ -131,16 +132,20 @@ void replayPass(benchmark::State& state, bool withGlow, bool glowBounds) {
           case RayQuery::GlowCrossings:
             if (!glowBounds) break;
             scene.glow->accel().crossings(q.ray, q.ray.tMax, crossings);
-            h += crossings.size();
+            g += crossings.size();
             break;
         }
       }
       passHits += h;
+      glowCrossings += g;
     });
     hits += passHits;
   }
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+  if (glowBounds && glowQueries > 0)  // capsules a glow query enters: each is a line-sample estimate
+    state.counters["crossings_per_glow_query"] =
+        static_cast<double>(glowCrossings) / (static_cast<double>(state.iterations()) * glowQueries);
   state.counters["rays_per_sample"] = static_cast<double>(surfaceRays) / (kWidth * kHeight);
   state.counters["glow_queries_per_sample"] = static_cast<double>(glowQueries) / (kWidth * kHeight);
 }
