@@ -143,7 +143,7 @@ void replayPass(benchmark::State& state, bool withGlow, bool glowBounds) {
   }
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
-  if (glowBounds && glowQueries > 0)  // capsules a glow query enters: each is a line-sample estimate
+  if (glowBounds && glowQueries > 0)  // capsules a glow query enters (line integrals, level-set traces)
     state.counters["crossings_per_glow_query"] =
         static_cast<double>(glowCrossings) / (static_cast<double>(state.iterations()) * glowQueries);
   state.counters["rays_per_sample"] = static_cast<double>(surfaceRays) / (kWidth * kHeight);

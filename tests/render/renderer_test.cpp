@@ -121,26 +121,41 @@ TEST(RayCount, CountsCameraBounceAndShadowRays) {
 
 // The query log the ray-replay benchmark records a pass with sees every ray the pass counts,
 // closest-hit and any-hit shadow rays both (opaque shadows, so shadow rays are any-hit queries),
-// and nothing once it is unset.
+// the glow's bound queries of every ray that collects the glow (after that ray's own closest-hit
+// query and along the same ray: the line integral, and for camera rays the feature buffers'
+// level-set trace), and nothing once it is unset.
 TEST(RayCount, TheQueryLogRecordsEveryCountedRay) {
-  const Scene scene = materialsScene(16, 12);
+  Scene scene = materialsScene(16, 12);
+  scene.discharge = testing::constantStrandSettings(0.03);
+  scene.strands.push_back(ExplicitStrand{testing::straightCurve(Vec3(-1, 1.2, 0.2), Vec3(1, 0.9, -0.2))});
   const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
   RendererOptions options = rendererOptions(scene.render);
   options.integrator.transmissiveShadows = false;
-  const Renderer renderer(testing::build(scene), options);
+  const Renderer renderer(testing::buildGlowScene(scene).render, options);
   Film film(scene.render.width, scene.render.height);
   std::vector<LoggedQuery> log;
   logRayQueriesOfThisThread(&log);
   const PassResult r = renderer.renderPass(film, 2);
   logRayQueriesOfThisThread(nullptr);
-  ASSERT_EQ(log.size(), r.rays);
   const auto count = [&](RayQuery kind) {
     return std::count_if(log.begin(), log.end(), [&](const LoggedQuery& q) { return q.kind == kind; });
   };
+  const long glowQueries = count(RayQuery::GlowCrossings);
+  EXPECT_EQ(static_cast<uint64_t>(log.size() - glowQueries), r.rays);
   EXPECT_GE(count(RayQuery::SurfaceClosestHit), static_cast<long>(r.samples));  // a camera ray each
   EXPECT_GT(count(RayQuery::SurfaceAnyHit), 0);
+  EXPECT_GE(glowQueries, static_cast<long>(r.samples));  // every camera ray collects the glow
+  const LoggedQuery* lastClosestHit = nullptr;
+  for (size_t i = 0; i < log.size(); ++i) {
+    if (log[i].kind == RayQuery::SurfaceClosestHit) lastClosestHit = &log[i];
+    if (log[i].kind != RayQuery::GlowCrossings) continue;
+    ASSERT_NE(lastClosestHit, nullptr) << "glow query " << i;
+    ASSERT_EQ(log[i].ray.origin, lastClosestHit->ray.origin) << "glow query " << i;
+    ASSERT_EQ(log[i].ray.direction, lastClosestHit->ray.direction) << "glow query " << i;
+  }
+  const size_t recorded = log.size();
   renderer.renderPass(film, 1);
-  EXPECT_EQ(log.size(), r.rays);
+  EXPECT_EQ(log.size(), recorded);
 }
 
 TEST(Cancellation, AChangedGenerationStopsThePassBetweenTiles) {
