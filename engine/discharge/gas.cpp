@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 namespace glow {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "io/field_visitors.h"
+#include "core/field_visitors.h"
 
 namespace glow {
 

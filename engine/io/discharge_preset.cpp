@@ -1,7 +1,7 @@
 #include "io/discharge_preset.h"
 
+#include "core/field_visitors.h"
 #include "discharge/gas.h"
-#include "io/field_visitors.h"
 
 namespace glow {
 

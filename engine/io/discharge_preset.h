@@ -1,7 +1,7 @@
 #pragma once
 // The preset's "discharge" section (scene-wide) and its per-mesh / per-strand overrides.
+#include "core/json_reader.h"
 #include "discharge/discharge_settings.h"
-#include "io/json_reader.h"
 
 namespace glow {
 

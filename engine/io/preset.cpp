@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
+#include "core/field_visitors.h"
 #include "io/atomic_file.h"
 #include "io/discharge_preset.h"
-#include "io/field_visitors.h"
 #include "io/mesh_file.h"
 
 namespace glow {

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "io/field_visitors.h"
+#include "core/field_visitors.h"
 #include "scene/scene.h"
 
 namespace glow {

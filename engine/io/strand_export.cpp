@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "core/colormap.h"
+#include "core/json_reader.h"
 #include "io/atomic_file.h"
-#include "io/json_reader.h"
 #include "io/mesh_file.h"
 
 namespace glow {

@@ -1,8 +1,8 @@
 #pragma once
 // The camera as the preset describes it. Pinhole and thin lens are perspective cameras with a
 // vertical field of view; orthographic maps a film of `ortho_height` world units.
+#include "core/field_visitors.h"
 #include "core/math.h"
-#include "io/field_visitors.h"
 
 namespace glow {
 

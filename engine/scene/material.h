@@ -5,8 +5,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/field_visitors.h"
 #include "core/math.h"
-#include "io/field_visitors.h"
 
 namespace glow {
 

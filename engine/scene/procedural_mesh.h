@@ -6,8 +6,8 @@
 #include <string>
 #include <variant>
 
+#include "core/field_range.h"
 #include "core/math.h"
-#include "io/field_range.h"
 #include "scene/triangle_mesh.h"
 
 namespace glow {

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/field_visitors.h"
 #include "core/math.h"
-#include "io/field_visitors.h"
 
 namespace glow {
 

@@ -1,8 +1,8 @@
 #pragma once
 // An object-to-world transform as artists set it: translate, Euler rotation in degrees (XYZ
 // order, as Blender's default: X is applied first), and per-axis scale.
+#include "core/field_range.h"
 #include "core/math.h"
-#include "io/field_range.h"
 
 namespace glow {
 

@@ -3,7 +3,7 @@
 // are fractions of the strand length L.
 #include <cstdint>
 
-#include "io/field_range.h"
+#include "core/field_range.h"
 
 namespace glow {
 

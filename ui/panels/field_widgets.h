@@ -1,12 +1,12 @@
 #pragma once
-// ImGui widgets for any settings struct with visitFields (engine/io/field_visitors.h): the same
+// ImGui widgets for any settings struct with visitFields (engine/core/field_visitors.h): the same
 // list of keys, ranges and meanings that drives the preset reader draws the editor's panels, with
 // the meaning as the tooltip. Wide positive ranges get logarithmic sliders, as in Houdini.
 #include <string>
 
 #include <imgui.h>
 
-#include "io/field_visitors.h"
+#include "core/field_visitors.h"
 
 namespace glow::ui {
 

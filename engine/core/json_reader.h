@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/field_range.h"
 #include "core/math.h"
-#include "io/field_range.h"
 
 namespace glow {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 namespace glow {
 
