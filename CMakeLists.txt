@@ -36,9 +36,7 @@ find_package(Threads REQUIRED)
 
 enable_testing()
 add_subdirectory(engine)
-if(GLOW_BUILD_EDITOR)
-  add_subdirectory(ui)
-endif()
+add_subdirectory(ui)  # glow_ui_core always (its tests need no display); glow_ui with the editor
 add_subdirectory(app)
 if(GLOW_BUILD_TESTS)
   add_subdirectory(tests)

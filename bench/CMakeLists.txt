@@ -6,6 +6,6 @@ foreach(src ${GLOW_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
                                              GLOW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support
-  target_link_libraries(${name} PRIVATE glow_engine benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE glow_engine glow_ui_core benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

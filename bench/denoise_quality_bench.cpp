@@ -22,9 +22,9 @@
 
 #include "core/error.h"
 #include "io/preset.h"
+#include "pipeline/scene_glow.h"
 #include "render/camera.h"
 #include "render/denoiser.h"
-#include "render/glow_scene.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
 #include "support/denoise_references.h"

@@ -43,11 +43,11 @@
 #include <vector>
 
 #include "core/error.h"
-#include "support/default_scene.h"
 #include "io/preset.h"
+#include "pipeline/scene_glow.h"
 #include "render/embree_scene.h"
-#include "render/glow_scene.h"
 #include "render/render_scene.h"
+#include "support/default_scene.h"
 
 namespace glow {
 namespace {

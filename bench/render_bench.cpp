@@ -21,11 +21,11 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "support/default_scene.h"
 #include "io/preset.h"
-#include "render/glow_scene.h"
+#include "pipeline/scene_glow.h"
 #include "render/query_log.h"
 #include "render/renderer.h"
+#include "support/default_scene.h"
 
 namespace glow {
 namespace {
@@ -156,11 +156,12 @@ void BM_DefaultScene_CameraPathRaysAndGlowBounds(benchmark::State& state) { repl
 void BM_DefaultScene_CameraPathRaysNoGlow(benchmark::State& state) { replayPass(state, false, false); }
 
 // GlowField queries at points the renderer asks about: 4096 points drawn by power from the
-// default scene's glow (sampleEmission), so each lies in an active region like a line-integral
+// default scene's glow (GlowEmissionSampler::sample), so each lies in an active region like a line-integral
 // or light sample. Closest point by branch and bound against the exhaustive search, and the
 // light sample itself.
 struct GlowQueries {
   const GlowField* field = nullptr;
+  const GlowEmissionSampler* sampler = nullptr;
   std::vector<EmissionSample> points;
 };
 
@@ -168,9 +169,10 @@ const GlowQueries& glowQueries() {
   static const GlowQueries q = [] {
     GlowQueries out;
     out.field = &defaultScene().withGlow->glow->field();
+    out.sampler = &defaultScene().withGlow->glow->sampler();
     Pcg32 rng(7);
     for (int i = 0; i < 4096; ++i)
-      out.points.push_back(out.field->sampleEmission(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
+      out.points.push_back(out.sampler->sample(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
     return out;
   }();
   return q;
@@ -194,7 +196,7 @@ void BM_Glow_SampleEmission(benchmark::State& state) {
   Pcg32 rng(8);
   for (auto _ : state)
     for (size_t i = 0; i < q.points.size(); ++i)
-      benchmark::DoNotOptimize(q.field->sampleEmission(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
+      benchmark::DoNotOptimize(q.sampler->sample(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(q.points.size()));
 }
 

@@ -11,7 +11,7 @@ target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
-target_link_libraries(glow_tests PRIVATE glow_engine GTest::gtest_main)
+target_link_libraries(glow_tests PRIVATE glow_engine glow_ui_core GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")

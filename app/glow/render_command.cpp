@@ -3,7 +3,6 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,11 +12,9 @@
 #include "commands.h"
 #include "core/error.h"
 #include "io/preset.h"
-#include "render/denoiser.h"
+#include "pipeline/final_render.h"
+#include "pipeline/stage_cache.h"
 #include "render/oidn_denoiser.h"
-#include "render/glow_scene.h"
-#include "render/image_output.h"
-#include "render/renderer.h"
 
 namespace glow::cli {
 
@@ -34,8 +31,6 @@ struct RenderOptions {
   bool denoise = false;
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
 };
-
-using Clock = std::chrono::steady_clock;
 
 void applyResolution(const std::string& text, RenderSettings& r) {
   int w = 0, h = 0;
@@ -78,8 +73,7 @@ void run(const RenderOptions& o) {
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
-  LoadedScene loaded = loadScene(o.preset);
-  Scene& scene = loaded.scene;
+  Scene scene = readPresetFile(o.preset);
   if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
@@ -89,57 +83,38 @@ void run(const RenderOptions& o) {
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
 
-  std::vector<std::string> messages;
-  auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
-  for (const std::string& m : messages) std::cerr << "glow render: note: " << m << "\n";
-  const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
-  Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
+  // The same stages the editor builds, then the one final-render path (pipeline/final_render.h).
+  StageCache stages;
+  std::shared_ptr<const SceneStages> built;
+  try {
+    built = stages.update(scene);  // reads the meshes
+  } catch (const GlowError& e) {
+    throw GlowError(o.preset + ": " + e.what());
+  }
+  for (const std::string& m : built->strands->messages) std::cerr << "glow render: note: " << m << "\n";
+  FinalRenderSettings settings;
+  settings.samplesPerPixel = targetSpp;
+  settings.seconds = o.seconds;
+  settings.denoise = o.denoise || scene.render.denoise;
+  settings.denoiser = scene.render.denoiser;
 
   Progress progress(isatty(STDERR_FILENO));
-  const auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  int64_t done = 0;
-  uint64_t samples = 0;
-  while (done < targetSpp && !(o.seconds && elapsed() >= *o.seconds)) {
-    samples += renderer.renderPass(film, 1).samples;
-    ++done;
-    const double t = elapsed();
-    // Whichever limit is nearer decides how far along the render is.
-    const double bySamples = static_cast<double>(done) / targetSpp, byTime = o.seconds ? t / *o.seconds : 0.0;
-    progress.update(std::max(bySamples, byTime), done, t, samples / t);
-  }
+  const std::optional<FinalImage> image =
+      renderFinal(built->render, rendererOptions(scene.render), settings, {}, [&](const FinalRenderProgress& p) {
+        progress.update(p.fraction, p.samplesPerPixel, p.seconds, p.samplesPerSecond);
+      });
   progress.finish();
-  const double seconds = elapsed();
-
-  const FilmBuffers buffers = film.resolve();
-  DenoisedImage denoised;
-  std::string denoiseError;  // a denoiser failing at run time must not lose the render
-  if (o.denoise || scene.render.denoise) {
-    try {
-      denoised = glow::denoise(denoiserInput(buffers), scene.render.denoiser);
-    } catch (const GlowError& e) {
-      denoiseError = e.what();
-    }
-  }
-  const double exposure = exposureScale(scene.camera);
-  ExrOptions exr;
-  exr.exposureScale = exposure;
-  exr.presetJson = presetToText(scene);
-  exr.attributes = {{"glow:spp", std::to_string(done)},
-                    {"glow:render_seconds", std::to_string(seconds)},
-                    {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
-  exr.denoised = denoised.rgb;
-  writeExr(o.out, buffers, exr);
-  if (!o.png.empty())
-    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb});
-  if (film.rejectedSamples() > 0)
-    std::cerr << "glow render: note: " << film.rejectedSamples() << " samples were NaN or infinite and counted as black\n";
+  writeFinalExr(o.out, *image, scene);
+  if (!o.png.empty()) writeFinalPng(o.png, *image, scene, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted);
+  if (image->rejectedSamples > 0)
+    std::cerr << "glow render: note: " << image->rejectedSamples << " samples were NaN or infinite and counted as black\n";
+  const double seconds = image->renderSeconds;
   std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
               static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
-              static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
-              o.png.empty() ? "" : " and ", o.png.c_str());
-  if (!denoiseError.empty())
-    throw GlowError(denoiseError + "; " + o.out + " was written without the denoised image");
+              static_cast<long long>(image->samplesPerPixel), seconds, image->samples / std::max(seconds, 1e-9) * 1e-6,
+              o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
+  if (!image->denoiseError.empty())
+    throw GlowError(image->denoiseError + "; " + o.out + " was written without the denoised image");
 }
 
 }  // namespace

@@ -63,7 +63,8 @@ void run(const StrandsOptions& o) {
     for (const Strand& s : strands) roots[m].push_back(s.root);
     set.strands.insert(set.strands.end(), strands.begin(), strands.end());
   }
-  for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
+  const StrandSet handDrawn = generateStrands({}, handDrawnCurves(scene));
+  set.strands.insert(set.strands.end(), handDrawn.strands.begin(), handDrawn.strands.end());
 
   writeStrandsJson(o.out, set);
   for (const auto& msg : set.messages) std::cerr << "glow strands: note: " << msg << "\n";

@@ -80,6 +80,7 @@ struct DischargeSettings {
     v("intensity_scale", intensityScale, Range{0.0, 1e10}, "c_x: emitted energy per ionising collision (renderer units)");
     v("solver", solver, "how the transport is integrated");
   }
+  bool operator==(const DischargeSettings&) const = default;
 };
 
 }  // namespace glow

@@ -1,10 +1,12 @@
 #pragma once
-// The solved glow of a scene (DESIGN.md data flow: StrandSet -> GlowField -> Renderer): every
-// strand's geometry, transport solution and colour, with the queries the renderer needs
-// (MODEL.md sections 2-4): emission at a point, the closest point (s, r) on a strand, a
-// lower bound of the distance to the active region for sphere tracing, the per-strand emission
-// profile along s for a ray's line integral, and light sampling by emitted power.
+// The solved glow of a scene (DESIGN.md data flow: StrandSet -> GlowField -> GlowLight): every
+// strand's geometry, transport solution, colour and bounds, with the per-strand queries the
+// renderer needs (MODEL.md sections 2-4): the emission of a strand at a point, the closest point
+// (s, r) on a strand, and the emission profile along s for a ray's line integral. How the
+// renderer samples it (by emitted power) is render/glow_emission.h; queries that sum over all
+// strands serve only the tests (tests/support/glow_queries.h).
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -12,7 +14,6 @@
 #include "discharge/bounds.h"
 #include "discharge/discharge_settings.h"
 #include "discharge/gas.h"
-#include "discharge/strand_bvh.h"
 #include "discharge/strand_curve.h"
 #include "discharge/strand_solver.h"
 
@@ -36,18 +37,6 @@ struct StrandSample {
   // Emission density (before colour) at distance r from the curve: the Gaussian cross-section
   // c_x alpha Gamma exp(-r^2 / w^2) / (pi w^2) inside R(s), zero outside.
   double emissionAt(double r) const;
-};
-
-// A point drawn by emitted power (MODEL.md section 4, next-event estimation). With `emission`
-// the selected strand's emission at `position`, emission / pdf is an unbiased estimate of the
-// glow's total emission integral (one strand per sample, chosen with probability P_i / P).
-struct EmissionSample {
-  Vec3 position{0.0};
-  Vec3 emission{0.0};  // RGB emission of strand `strand` at `position` [W/m^3, renderer units]
-  double pdf = 0.0;    // per unit volume, including the strand's selection probability
-  size_t strand = 0;
-  double s = 0.0;
-  double r = 0.0;
 };
 
 // One solved strand.
@@ -82,25 +71,19 @@ class GlowField {
   size_t strandCount() const { return strands_.size(); }
   const GlowStrand& strand(size_t i) const { return strands_[i]; }
   const Bounds3& bounds() const { return bounds_; }
-  double totalPower() const { return strandCdf_.empty() ? 0.0 : strandCdf_.back(); }
+  double totalPower() const { return totalPower_; }
 
   // --- Point queries ---------------------------------------------------------------------
-  // RGB emission at x, summed over the strands whose active region holds it.
-  Vec3 emission(const Vec3& x) const;
+  // RGB emission of one strand at x (zero outside its active region and beyond its end planes).
   Vec3 strandEmission(size_t strand, const Vec3& x) const;
-  // strandEmission and strandPdf of one point from one closest-point query (a BSDF-sampled
-  // ray's line-integral sample needs both for its MIS weight).
-  struct EmissionAndPdf {
-    Vec3 emission{0.0};
-    double pdf = 0.0;
-  };
-  EmissionAndPdf strandEmissionAndPdf(size_t strand, const Vec3& x) const;
   // The closest point (s, r) of the strand's curve to x.
   CurvePoint closestPoint(size_t strand, const Vec3& x) const;
-  // A lower bound of the distance from x to the active regions (0 inside): sphere tracing
-  // never steps over the level set r = R(s).
-  double activeRegionDistance(const Vec3& x) const;
-  double activeRegionDistance(size_t strand, const Vec3& x) const;
+  // The closest point when x lies in the strand's glow, the tube around the curve between its
+  // end planes (inside its bounds); nullopt elsewhere. Rounded caps would be light the renderer's
+  // sampler never proposes.
+  std::optional<CurvePoint> tubePoint(size_t strand, const Vec3& x) const;
+  // The emission at x of strand `strand` given its closest point p to x.
+  Vec3 emissionAt(size_t strand, const CurvePoint& p) const;
 
   // --- Along a strand (a ray's line integral) ----------------------------------------------
   // Gamma, w, alpha, c_x alpha Gamma at arc length s, in the strand's evaluation mode.
@@ -113,28 +96,10 @@ class GlowField {
   }
   const Vec3& colour(size_t strand) const { return strands_[strand].colour; }
 
-  // --- Light sampling by power -------------------------------------------------------------
-  // Strand by total power (uStrand), s by its power CDF (uArc), then r and the angle from the
-  // truncated Gaussian cross-section (uDisc). pdf = 0 when the glow emits nothing.
-  EmissionSample sampleEmission(double uStrand, double uArc, const Vec2& uDisc) const;
-  // The density, per unit volume, with which sampleEmission proposes x: the mixture over strands.
-  double emissionPdf(const Vec3& x) const;
-  // The density with which sampleEmission proposes x from strand `strand`, selection
-  // probability included: the EmissionSample::pdf of that strand's points.
-  double strandPdf(size_t strand, const Vec3& x) const;
-  double strandSelectionProbability(size_t strand) const;
-
  private:
-  bool beyondEnds(const GlowStrand& g, const CurvePoint& p, const Vec3& x) const;
-  // Emission and pdf at x of strand `strand`, whose closest point to x is p (inside its bounds,
-  // within its end planes).
-  Vec3 emissionAt(size_t strand, const CurvePoint& p) const;
-  double pdfAt(size_t strand, const CurvePoint& p, const Vec3& x) const;
-
   std::vector<GlowStrand> strands_;
-  std::vector<double> strandCdf_;  // running sum of strand powers
+  double totalPower_ = 0.0;
   Bounds3 bounds_;
-  StrandBvh bvh_;
 };
 
 }  // namespace glow

@@ -51,6 +51,7 @@ struct SolverSettings {
     v("policy", policy, Choices<StabilityPolicy>{{{"default", StabilityPolicy::Default}, {"raw", StabilityPolicy::Raw}}},
       "default: sub-step explicit integrators inside their stability bound; raw: exactly the steps asked, clamped and flagged");
   }
+  bool operator==(const SolverSettings&) const = default;
 };
 
 // The names used by presets and the command line ("euler", "midpoint", "rk4", "rk45",

@@ -51,12 +51,35 @@ DischargeSettings readDischarge(ObjectReader& reader, const DischargeSettings& b
   return s;
 }
 
+namespace {
+
+Json profileJson(const std::vector<IonDensityKnot>& knots) {
+  Json profile = Json::array();
+  for (const IonDensityKnot& k : knots) profile.push_back(Json::array({k.u, k.factor}));
+  return profile;
+}
+
+}  // namespace
+
 Json writeDischarge(const DischargeSettings& s) {
   Json out = Json::object();
   writeFields(s, out);
-  Json profile = Json::array();
-  for (const IonDensityKnot& k : s.ionDensityProfile) profile.push_back(Json::array({k.u, k.factor}));
-  out["ion_density_profile"] = profile;
+  out["ion_density_profile"] = profileJson(s.ionDensityProfile);
+  return out;
+}
+
+DischargeOverride readDischargeOverride(ObjectReader& reader, const DischargeSettings& scene) {
+  const DischargeSettings resolved = readDischarge(reader, scene);
+  DischargeOverride o;
+  recordPresentFields(reader, resolved, o);
+  if (reader.has("ion_density_profile")) o.ionDensityProfile = resolved.ionDensityProfile;
+  return o;
+}
+
+Json writeDischargeOverride(const DischargeOverride& o) {
+  Json out = Json::object();
+  writeOverrides<DischargeSettings>(o, out);
+  if (o.ionDensityProfile) out["ion_density_profile"] = profileJson(*o.ionDensityProfile);
   return out;
 }
 

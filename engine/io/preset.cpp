@@ -97,13 +97,12 @@ Material readMaterial(ObjectReader& parent) {
   return m;
 }
 
-// A discharge override is validated against the scene's settings now, and kept as written.
-Json readDischargeOverride(ObjectReader& parent, const DischargeSettings& sceneDischarge) {
+// A discharge override is validated against the scene's settings now, and kept as the keys it sets.
+DischargeOverride readOverrideOf(ObjectReader& parent, const DischargeSettings& sceneDischarge) {
   const Json* value = parent.optional("discharge");
-  if (!value) return Json::object();
+  if (!value) return {};
   ObjectReader r(*value, parent.pathOf("discharge"), parent.source());
-  readDischarge(r, sceneDischarge);
-  return *value;
+  return readDischargeOverride(r, sceneDischarge);
 }
 
 Transform readTransform(ObjectReader& parent) {
@@ -123,7 +122,7 @@ SceneMesh readMesh(const Json& value, const std::string& path, const JsonSource&
   mesh.transform = readTransform(r);
   mesh.material = readMaterial(r);
   mesh.strands = readSection(r, "strands", StrandSettings{});
-  mesh.discharge_override = readDischargeOverride(r, scene.discharge);
+  mesh.discharge_override = readOverrideOf(r, scene.discharge);
   r.finish();
   return mesh;
 }
@@ -140,7 +139,7 @@ ExplicitStrand readExplicitStrand(const Json& value, const std::string& path, co
   if (glm::length(strand.curve.p[3] - strand.curve.p[0]) == 0.0 && strand.curve.p[1] == strand.curve.p[0] &&
       strand.curve.p[2] == strand.curve.p[0])
     r.fail("points", "all four control points coincide: the strand has no length");
-  strand.discharge_override = readDischargeOverride(r, scene.discharge);
+  strand.discharge_override = readOverrideOf(r, scene.discharge);
   r.finish();
   return strand;
 }
@@ -209,7 +208,7 @@ Json presetToJson(const Scene& scene) {
     j["transform"] = sectionJson(m.transform);
     j["material"] = writeTaggedVariant(m.material, "type");
     j["strands"] = sectionJson(m.strands);
-    if (!m.discharge_override.empty()) j["discharge"] = m.discharge_override;
+    if (!m.discharge_override.empty()) j["discharge"] = writeDischargeOverride(m.discharge_override);
     meshes.push_back(j);
   }
   root["meshes"] = meshes;
@@ -219,7 +218,7 @@ Json presetToJson(const Scene& scene) {
     Json points = Json::array();
     for (const Vec3& p : s.curve.p) points.push_back(toJson(p));
     j["points"] = points;
-    if (!s.discharge_override.empty()) j["discharge"] = s.discharge_override;
+    if (!s.discharge_override.empty()) j["discharge"] = writeDischargeOverride(s.discharge_override);
     strands.push_back(j);
   }
   root["strands"] = strands;

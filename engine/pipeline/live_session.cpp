@@ -20,14 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The scene at 1/divisor of its resolution: the quick first look after an edit.
-Scene previewOf(const Scene& scene, int divisor) {
-  Scene s = scene;
-  s.render.width = std::max<int64_t>(1, scene.render.width / divisor);
-  s.render.height = std::max<int64_t>(1, scene.render.height / divisor);
-  return s;
-}
-
 // Every thread that renders for the session runs at a lower priority than the UI thread, so the
 // window stays responsive on a machine whose cores the renderer would otherwise fill (DESIGN.md:
 // the UI thread never waits for rendering). Threads keep their full speed when the UI is idle.
@@ -93,7 +85,7 @@ LiveSession::~LiveSession() {
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
-    generation_.fetch_add(1);  // cancels the pass in flight
+    cancel_.fetch_add(1);  // stops the pass in flight
   }
   wake_.notify_all();
   worker_.join();
@@ -103,6 +95,7 @@ uint64_t LiveSession::submit(const Scene& scene) {
   std::lock_guard lock(mutex_);
   pending_ = scene;
   const uint64_t g = generation_.fetch_add(1) + 1;
+  cancel_.fetch_add(1);
   status_.submitted = g;
   wake_.notify_all();
   return g;
@@ -110,6 +103,7 @@ uint64_t LiveSession::submit(const Scene& scene) {
 
 void LiveSession::setSettings(const LiveSettings& settings) {
   std::lock_guard lock(mutex_);
+  if (settings.paused && !settings_.paused) cancel_.fetch_add(1);
   settings_ = settings;
   wake_.notify_all();
 }
@@ -145,37 +139,43 @@ void LiveSession::run() {
   std::shared_ptr<const SceneStages> stages;
   std::unique_ptr<Film> film;
   std::unique_ptr<Renderer> renderer;
+  std::shared_ptr<const LiveFrame> last;  // the newest frame of this accumulation
   uint64_t generation = 0;
   Clock::time_point started;
   double renderSeconds = 0.0;
   uint64_t samples = 0;
   int spp = 0;
 
+  // Called with mutex_ held.
+  auto hasWork = [&] {
+    const bool wantsSharpness = settings_.sharpnessView && stages && (!sharpness_ || sharpness_->generation != generation);
+    return wantsSharpness || (renderer && spp < settings_.maxSamples && !settings_.paused);
+  };
+
   for (;;) {
     std::optional<Scene> scene;
     LiveSettings settings;
+    uint64_t cancelAt = 0;
     {
       std::unique_lock lock(mutex_);
-      const auto wantsSharpness = [&] {
-        return settings_.sharpnessView && stages && (!sharpness_ || sharpness_->generation != generation);
-      };
-      wake_.wait(lock, [&] {
-        return stop_ || pending_ || (renderer && spp < settings_.maxSamples) || wantsSharpness();
-      });
+      wake_.wait(lock, [&] { return stop_ || pending_ || hasWork(); });
       if (stop_) return;
       settings = settings_;
+      cancelAt = cancel_.load();
       if (pending_) {
         scene = std::move(pending_);
         pending_.reset();
         generation = generation_.load();
       }
     }
+    const CancelToken cancel{&cancel_, cancelAt};
 
     if (scene) {
+      std::shared_ptr<const SceneStages> next;
       try {
         // Refused like any other unusable edit, before anything changes.
         requireDenoiser(scene->render.denoiser);
-        stages = cache.update(*scene);
+        next = cache.update(*scene);
       } catch (const GlowError& e) {
         std::lock_guard lock(mutex_);
         status_.error = e.what();
@@ -183,6 +183,10 @@ void LiveSession::run() {
         status_.counters = cache.counters();
         continue;  // keep rendering what was there before
       }
+      stages = next;
+      const RendererOptions options = rendererOptions(scene->render);
+      const bool restart = !renderer || renderer->scenePointer() != stages->render ||
+                           !(renderer->options() == options);
       {
         std::lock_guard lock(mutex_);
         stages_ = stages;
@@ -190,27 +194,44 @@ void LiveSession::run() {
         status_.error.clear();
         status_.counters = cache.counters();
         status_.timings = cache.timings();
-        status_.converged = false;
+        if (restart) {
+          status_.converged = false;
+          ++status_.restarts;
+        }
+        if (!restart && last) {
+          // Nothing the render reads changed: the image on screen is already this scene's.
+          auto relabelled = std::make_shared<LiveFrame>(*last);
+          relabelled->generation = generation;
+          relabelled->stages = stages;
+          frame_ = last = relabelled;
+        }
       }
+      if (!restart) continue;
       started = Clock::now();
       renderSeconds = 0.0;
       samples = 0;
       spp = 0;
-      const RendererOptions options = rendererOptions(scene->render);
-      // Quick low-resolution pass first, so the viewport answers an edit at once.
+      last.reset();
+      const uint64_t accumulation = status().restarts;
+      // Quick low-resolution pass first (Blender's pixel-size start), so the viewport answers an
+      // edit at once. It shares every stage with the full-resolution scene but the camera.
       if (settings.previewDivisor > 1) {
-        const Scene small = previewOf(*scene, settings.previewDivisor);
-        auto preview = buildRenderScene(small, stages->geometry, stages->glow);
-        Renderer quick(preview, options);
-        Film quickFilm(preview->width, preview->height);
-        const PassResult r = quick.renderPass(quickFilm, 1, CancelToken{&generation_, generation});
+        const RenderScene& full = *stages->render;
+        const auto small = assembleRenderScene(
+            stages->scene.camera, std::max(1, full.width / settings.previewDivisor),
+            std::max(1, full.height / settings.previewDivisor), full.surfaces, full.materials, full.environment, full.glow);
+        Renderer quick(small, options);
+        Film quickFilm(small->width, small->height);
+        const PassResult r = quick.renderPass(quickFilm, 1, cancel);
         if (r.completed) {
           auto frame = std::make_shared<LiveFrame>();
           frame->generation = generation;
+          frame->accumulation = accumulation;
           frame->preview = true;
           frame->samplesPerPixel = 1;
           frame->elapsedSeconds = std::chrono::duration<double>(Clock::now() - started).count();
-          frame->film = quickFilm.resolve();
+          frame->film = std::make_shared<const FilmBuffers>(quickFilm.resolve());
+          frame->stages = stages;
           publish(frame);
         }
       }
@@ -228,35 +249,52 @@ void LiveSession::run() {
       std::lock_guard lock(mutex_);
       sharpness_ = image;
     }
-    if (spp >= settings.maxSamples) continue;
+    if (!renderer || spp >= settings.maxSamples || settings.paused) continue;
 
     const auto t0 = Clock::now();
-    const PassResult r = renderer->renderPass(*film, settings.samplesPerPass, CancelToken{&generation_, generation});
-    if (!r.completed) continue;  // an edit arrived; its scene is pending
+    // To a target count, so a pass an edit interrupted is finished, not repeated, when the edit
+    // turns out not to change the render.
+    const int target = spp + settings.samplesPerPass;
+    const PassResult r = renderer->renderPassTo(*film, static_cast<uint32_t>(target), cancel);
     renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
     samples += r.samples;
-    spp += settings.samplesPerPass;
+    if (!r.completed) continue;  // an edit or a pause arrived
+    spp = target;
 
     auto frame = std::make_shared<LiveFrame>();
     frame->generation = generation;
+    frame->accumulation = status().restarts;
     frame->samplesPerPixel = spp;
     frame->elapsedSeconds = std::chrono::duration<double>(Clock::now() - started).count();
     frame->samplesPerSecond = renderSeconds > 0.0 ? samples / renderSeconds : 0.0;
-    frame->film = film->resolve();
+    frame->rejectedSamples = film->rejectedSamples();
+    auto buffers = std::make_shared<const FilmBuffers>(film->resolve());
+    frame->film = buffers;
+    frame->stages = stages;
+    if (settings.denoise && spp == settings.samplesPerPass) {
+      // The first full-resolution pass of an edit goes on screen before it is denoised: the
+      // viewport shows the beauty until the denoised image follows.
+      std::lock_guard lock(mutex_);
+      frame_ = last = std::make_shared<LiveFrame>(*frame);
+    }
     if (settings.denoise) {
       try {
-        frame->denoised = denoiser.denoise(denoiserInput(frame->film), stages->scene.render.denoiser).rgb;
+        frame->denoised = std::make_shared<const std::vector<float>>(
+            denoiser.denoise(denoiserInput(*buffers), stages->scene.render.denoiser).rgb);
       } catch (const GlowError& e) {  // Open Image Denoise failing at run time: show the raw image
         std::lock_guard lock(mutex_);
         status_.error = e.what();
         status_.errorGeneration = generation;
       }
     }
-    publish(frame);
+    {
+      std::lock_guard lock(mutex_);
+      frame_ = last = frame;
+    }
     // After the first full pass, measure the solve against a converged one (once per physics).
-    if (status().accuracy.glowVersion != stages->glowVersion) {
+    if (status().accuracy.glowVersion != stages->versions.glow) {
       SolveAccuracy a = estimateSolveAccuracy(*stages->glow, strandSettings(*stages->strands, resolveDischarge(stages->scene)));
-      a.glowVersion = stages->glowVersion;
+      a.glowVersion = stages->versions.glow;
       std::lock_guard lock(mutex_);
       status_.accuracy = a;
     }

@@ -1,8 +1,11 @@
 #pragma once
 // The editor's engine side (DESIGN.md "Threading"): a worker thread that owns the StageCache and
 // the progressive render. The UI thread only ever calls submit() and reads the latest results;
-// none of these calls waits for solving or rendering. Each submit bumps a generation counter that
-// the renderer checks between tiles, so an edit abandons the pass in flight at once.
+// none of these calls waits for solving or rendering. Each submit stops the pass in flight at
+// the next tile; the worker then brings the stages up to date and restarts accumulation only
+// when the render scene (or the renderer's options) changed. An edit no stage reads (a name, the
+// exposure, the final render's sample count) finishes the interrupted pass and goes on
+// accumulating the same image, published again under the new generation.
 #include <atomic>
 #include <condition_variable>
 #include <memory>
@@ -23,6 +26,7 @@ struct LiveSettings {
   int64_t maxSamples = 4096; // accumulation stops here
   bool denoise = true;       // denoise every published full-resolution pass
   bool sharpnessView = false; // also render the sharpness heat map (pipeline/sharpness_view.h)
+  bool paused = false;        // no new passes (while the editor draws its drag proxy); setting it stops the pass in flight
 };
 
 // The sharpness heat map of one scene state, display-referred RGB.
@@ -32,15 +36,19 @@ struct SharpnessImage {
   std::vector<float> rgb;
 };
 
-// One published image: the film of a finished pass (and its denoised beauty).
+// One published image: the film of a finished pass (and its denoised beauty). The buffers are
+// shared, so publishing the same image under a newer generation copies nothing.
 struct LiveFrame {
-  uint64_t generation = 0;
-  bool preview = false;  // the quick low-resolution pass
+  uint64_t generation = 0;    // the newest scene this image is the render of
+  uint64_t accumulation = 0;  // which restart of the accumulation it belongs to (LiveStatus::restarts)
+  bool preview = false;       // the quick low-resolution pass
   int samplesPerPixel = 0;
   double elapsedSeconds = 0.0;    // since the edit that started this accumulation
   double samplesPerSecond = 0.0;  // camera samples over rendering time of this accumulation
-  FilmBuffers film;
-  std::vector<float> denoised;  // RGB, empty when denoising is off or for the preview
+  uint64_t rejectedSamples = 0;   // NaN or infinite samples counted as black (Film::rejectedSamples)
+  std::shared_ptr<const FilmBuffers> film;
+  std::shared_ptr<const std::vector<float>> denoised;  // RGB; empty when denoising is off or for the preview
+  std::shared_ptr<const SceneStages> stages;  // what it is a render of (for export: the scene and metadata)
 };
 
 // How far the chosen integrator and step count are from a converged solve of the same strands
@@ -62,6 +70,7 @@ struct LiveStatus {
   StageCounters counters;
   StageTimings timings;
   bool converged = false;      // maxSamples reached
+  uint64_t restarts = 0;       // accumulations started (the first render counts one)
   SolveAccuracy accuracy;
 };
 
@@ -87,6 +96,7 @@ class LiveSession {
   void publish(std::shared_ptr<const LiveFrame> frame);
 
   std::atomic<uint64_t> generation_{0};
+  std::atomic<uint64_t> cancel_{0};  // bumped to stop the pass in flight (an edit, a pause)
   mutable std::mutex mutex_;  // guards everything below; never held while rendering
   std::condition_variable wake_;
   std::optional<Scene> pending_;

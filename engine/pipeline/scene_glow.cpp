@@ -1,29 +1,15 @@
 #include "pipeline/scene_glow.h"
 
-#include "io/discharge_preset.h"
+#include "discharge/discharge_override.h"
 
 namespace glow {
-
-namespace {
-
-// An override object applied onto `base` by the same reader that validated it at load time.
-DischargeSettings applyOverride(const nlohmann::json& override, const DischargeSettings& base, const std::string& where) {
-  if (override.empty()) return base;
-  const JsonSource source{"scene"};
-  ObjectReader reader(override, where, source);
-  return readDischarge(reader, base);
-}
-
-}  // namespace
 
 ResolvedDischarge resolveDischarge(const Scene& scene) {
   ResolvedDischarge r;
   for (size_t m = 0; m < scene.meshes.size(); ++m)
-    r.mesh.push_back(applyOverride(scene.meshes[m].discharge_override, scene.discharge,
-                                   "$.meshes[" + std::to_string(m) + "].discharge"));
+    r.mesh.push_back(applyOverride(scene.discharge, scene.meshes[m].discharge_override));
   for (size_t i = 0; i < scene.strands.size(); ++i)
-    r.explicitStrand.push_back(applyOverride(scene.strands[i].discharge_override, scene.discharge,
-                                             "$.strands[" + std::to_string(i) + "].discharge"));
+    r.explicitStrand.push_back(applyOverride(scene.discharge, scene.strands[i].discharge_override));
   return r;
 }
 
@@ -40,6 +26,12 @@ std::vector<GlowStrandInput> glowStrandInputs(const StrandSet& set, const Resolv
   out.reserve(set.strands.size());
   for (size_t i = 0; i < set.strands.size(); ++i) out.push_back({set.strands[i].curve, settings[i]});
   return out;
+}
+
+GlowField makeGlowField(const Scene& scene, const SceneGeometry& geometry, std::vector<std::string>* messages) {
+  const StrandSet strands = generateSceneStrands(scene, geometry);
+  if (messages) messages->insert(messages->end(), strands.messages.begin(), strands.messages.end());
+  return GlowField(glowStrandInputs(strands, resolveDischarge(scene)));
 }
 
 }  // namespace glow

@@ -1,6 +1,5 @@
 #include "pipeline/stage_cache.h"
 
-#include "io/discharge_preset.h"
 #include "io/mesh_file.h"
 #include "io/preset.h"
 #include "pipeline/scene_glow.h"
@@ -14,36 +13,15 @@ double millisecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// ---- What each stage reads: two scenes with equal keys give equal stage outputs. ----------
-
-bool sameStrandInputs(const Scene& a, const Scene& b) {
-  if (a.meshes.size() != b.meshes.size() || a.strands.size() != b.strands.size()) return false;
-  for (size_t i = 0; i < a.meshes.size(); ++i) {
-    const SceneMesh &x = a.meshes[i], &y = b.meshes[i];
-    if (!(x.source == y.source && x.transform == y.transform && x.strands == y.strands)) return false;
-  }
-  for (size_t i = 0; i < a.strands.size(); ++i)
-    if (a.strands[i].curve.p != b.strands[i].curve.p) return false;
-  return a.base_dir == b.base_dir;
-}
-
-bool sameDischargeInputs(const Scene& a, const Scene& b) {
-  if (writeDischarge(a.discharge) != writeDischarge(b.discharge)) return false;
-  for (size_t i = 0; i < a.meshes.size(); ++i)
-    if (a.meshes[i].discharge_override != b.meshes[i].discharge_override) return false;
-  for (size_t i = 0; i < a.strands.size(); ++i)
-    if (a.strands[i].discharge_override != b.strands[i].discharge_override) return false;
-  return true;
-}
-
-bool sameRenderInputs(const Scene& a, const Scene& b) {
-  if (a.meshes.size() != b.meshes.size()) return false;
-  for (size_t i = 0; i < a.meshes.size(); ++i) {
-    const SceneMesh &x = a.meshes[i], &y = b.meshes[i];
-    if (!(x.source == y.source && x.transform == y.transform && x.material == y.material)) return false;
-  }
-  return a.camera == b.camera && a.environment == b.environment && a.render.width == b.render.width &&
-         a.render.height == b.render.height && a.base_dir == b.base_dir;
+// Runs build() and records how long it took in `ms`.
+template <class Build>
+auto timed(double& ms, Build&& build) {
+  return [&ms, &build] {
+    const auto t0 = Clock::now();
+    auto value = build();
+    ms = millisecondsSince(t0);
+    return value;
+  };
 }
 
 }  // namespace
@@ -53,14 +31,29 @@ std::shared_ptr<const TriangleMesh> StageCache::meshFor(const Scene& scene, cons
   const std::string resolved = file ? resolvePresetPath(scene, file->path) : std::string();
   for (const CachedMesh& c : meshes_)
     if (c.source == source && c.resolvedPath == resolved) return c.mesh;
-  ++counters_.meshLoads;
+  ++meshLoads_;
   auto mesh = std::make_shared<const TriangleMesh>(file ? loadMeshFile(resolved)
                                                         : buildProceduralMesh(std::get<ProceduralMesh>(source)));
   meshes_.push_back({source, resolved, mesh});
   return mesh;
 }
 
+StageCounters StageCache::counters() const {
+  StageCounters c;
+  c.meshLoads = meshLoads_;
+  c.surfaceBuilds = surfaces_.version();
+  c.materialBuilds = materials_.version();
+  c.viewBuilds = view_.version();
+  c.environmentBuilds = environment_.version();
+  c.strandBuilds = strands_.version();
+  c.glowSolves = glow_.version();
+  c.glowLightBuilds = glowLight_.version();
+  c.renderBuilds = render_.version();
+  return c;
+}
+
 std::shared_ptr<const SceneStages> StageCache::update(const Scene& scene) {
+  const auto start = Clock::now();
   auto next = std::make_shared<SceneStages>();
   next->scene = scene;
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
@@ -77,48 +70,63 @@ std::shared_ptr<const SceneStages> StageCache::update(const Scene& scene) {
     return true;
   });
 
-  const SceneStages* prev = current_.get();
-  const bool strandsValid = prev && sameStrandInputs(prev->scene, scene);
-  if (strandsValid) {
-    next->strands = prev->strands;
-    next->strandsVersion = prev->strandsVersion;
-  } else {
-    const auto t0 = Clock::now();
-    next->strands = std::make_shared<const StrandSet>(generateSceneStrands(scene, next->geometry));
-    next->strandsVersion = (prev ? prev->strandsVersion : 0) + 1;
-    timings_.strandsMs = millisecondsSince(t0);
-    ++counters_.strandBuilds;
-  }
+  const std::vector<MeshInstance> instances = meshInstances(scene, next->geometry);
+  auto surfaces = surfaces_.get(instances, timed(timings_.surfacesMs, [&] { return buildSurfaces(instances); }));
 
-  if (strandsValid && sameDischargeInputs(prev->scene, scene)) {
-    next->glow = prev->glow;
-    next->glowVersion = prev->glowVersion;
-  } else {
-    const auto t0 = Clock::now();
-    const ResolvedDischarge discharge = resolveDischarge(scene);
-    if (strandsValid && prev->glow) {
-      // Same curves, new physics: re-solve in place of rebuilding the geometry.
-      auto glow = std::make_shared<GlowField>(*prev->glow);
-      glow->resolve(strandSettings(*next->strands, discharge));
-      next->glow = glow;
-    } else {
-      next->glow = std::make_shared<const GlowField>(glowStrandInputs(*next->strands, discharge));
+  std::vector<Material> materialKey;
+  for (const SceneMesh& m : scene.meshes) materialKey.push_back(m.material);
+  auto materials = materials_.get(materialKey, timed(timings_.materialsMs, [&] { return buildMaterials(materialKey); }));
+
+  ViewKey viewKey{scene.camera, scene.render.width, scene.render.height};
+  viewKey.camera.exposure_ev = 0.0;
+  view_.get(viewKey, [] { return std::shared_ptr<const View>(); });
+
+  EnvironmentKey environmentKey{scene.environment, scene.environment.image.empty() || scene.environment.studio
+                                                       ? std::string()
+                                                       : resolvePresetPath(scene, scene.environment.image)};
+  auto environment = environment_.get(environmentKey, timed(timings_.environmentMs, [&] {
+    return buildEnvironment(environmentKey.settings, environmentKey.imagePath);
+  }));
+
+  StrandsKey strandsKey{strandSources(scene, next->geometry), handDrawnCurves(scene)};
+  next->strands = strands_.get(strandsKey, timed(timings_.strandsMs, [&] {
+    return std::make_shared<const StrandSet>(generateStrands(strandsKey.meshes, strandsKey.handDrawn));
+  }));
+
+  GlowKey glowKey{strands_.version(), strandSettings(*next->strands, resolveDischarge(scene))};
+  const GlowField* previousGlow = glow_.value().get();
+  const bool sameCurves = previousGlow && glowSolvedOnStrands_ == strands_.version();
+  next->glow = glow_.get(glowKey, timed(timings_.glowMs, [&]() -> std::shared_ptr<const GlowField> {
+    if (sameCurves) {
+      // Same curves, new physics: re-solve keeping the curves' geometry.
+      auto glow = std::make_shared<GlowField>(*previousGlow);
+      glow->resolve(glowKey.strandSettings);
+      return glow;
     }
-    next->glowVersion = (prev ? prev->glowVersion : 0) + 1;
-    timings_.glowMs = millisecondsSince(t0);
-    ++counters_.glowSolves;
-  }
+    std::vector<GlowStrandInput> inputs;
+    inputs.reserve(next->strands->strands.size());
+    for (size_t i = 0; i < next->strands->strands.size(); ++i)
+      inputs.push_back({next->strands->strands[i].curve, glowKey.strandSettings[i]});
+    return std::make_shared<const GlowField>(inputs);
+  }));
+  glowSolvedOnStrands_ = strands_.version();
 
-  if (prev && prev->render && prev->glowVersion == next->glowVersion && sameRenderInputs(prev->scene, scene)) {
-    next->render = prev->render;
-    next->renderVersion = prev->renderVersion;
-  } else {
-    const auto t0 = Clock::now();
-    next->render = buildRenderScene(scene, next->geometry, next->glow);
-    next->renderVersion = (prev ? prev->renderVersion : 0) + 1;
-    timings_.renderMs = millisecondsSince(t0);
-    ++counters_.renderBuilds;
-  }
+  auto glowLight = glowLight_.get(glow_.version(), timed(timings_.glowLightMs, [&] { return buildGlowLight(next->glow); }));
+
+  StageVersions& v = next->versions;
+  v.surfaces = surfaces_.version();
+  v.materials = materials_.version();
+  v.view = view_.version();
+  v.environment = environment_.version();
+  v.glowLight = glowLight_.version();
+  next->render = render_.get(RenderKey{v}, [&] {
+    return assembleRenderScene(scene.camera, static_cast<int>(scene.render.width),
+                               static_cast<int>(scene.render.height), surfaces, materials, environment, glowLight);
+  });
+  v.strands = strands_.version();
+  v.glow = glow_.version();
+  v.render = render_.version();
+  timings_.renderMs = millisecondsSince(start);
   current_ = next;
   return next;
 }

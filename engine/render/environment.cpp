@@ -59,7 +59,42 @@ ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> ra
   return e;
 }
 
+std::vector<Rgb> studioRadiance(int width, int height) {
+  struct SoftLight {
+    Vec3 direction;   // towards the light
+    double radius;    // angular radius [rad]
+    double radiance;
+  };
+  // The camera of a new scene looks along -z, so +z is behind it: the key comes from above the
+  // camera's left, the fill from the right, the rim from behind the subject.
+  const SoftLight lights[] = {{glm::normalize(Vec3(-0.55, 0.75, 0.65)), glm::radians(18.0), 9.0},
+                              {glm::normalize(Vec3(0.85, 0.25, 0.45)), glm::radians(24.0), 2.5},
+                              {glm::normalize(Vec3(0.1, 0.55, -1.0)), glm::radians(14.0), 5.0}};
+  std::vector<Rgb> out(static_cast<size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const Vec3 d = latLongToDirection(Vec2((x + 0.5) / width, (y + 0.5) / height));
+      // Backdrop: 0.5 at the zenith falling to 0.3 at the horizon; a 0.12 floor below it, blended
+      // over a few degrees so the horizon has no hard edge to alias.
+      const double sky = 0.3 + 0.2 * std::max(d.y, 0.0);
+      const double blend = std::clamp(0.5 + d.y / 0.1, 0.0, 1.0);
+      double value = 0.12 + (sky - 0.12) * blend;
+      for (const SoftLight& l : lights) {
+        const double angle = std::acos(std::clamp(glm::dot(d, l.direction), -1.0, 1.0));
+        const double edge = std::clamp((l.radius - angle) / (0.35 * l.radius) + 0.5, 0.0, 1.0);
+        value += l.radiance * edge * edge * (3.0 - 2.0 * edge);  // smoothstep falloff
+      }
+      out[static_cast<size_t>(y) * width + x] = Rgb(value);
+    }
+  return out;
+}
+
 Environment makeEnvironment(const EnvironmentSettings& s, const std::string& imagePath) {
+  if (s.studio) {
+    std::vector<Rgb> radiance = studioRadiance(kStudioWidth, kStudioHeight);
+    for (Rgb& c : radiance) c *= s.intensity;
+    return makeImageEnvironment(kStudioWidth, kStudioHeight, std::move(radiance), s.rotation_deg);
+  }
   if (imagePath.empty()) return ConstantEnvironment{s.color * s.intensity};
   auto in = OIIO::ImageInput::open(imagePath);
   if (!in) throw GlowError("environment image " + imagePath + ": " + OIIO::geterror());

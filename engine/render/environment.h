@@ -1,7 +1,8 @@
 #pragma once
 // Light from infinitely far away (scene/render_settings.h EnvironmentSettings): a constant
-// colour, or a lat-long HDR image read with OpenImageIO and importance-sampled through a 2D
-// piecewise-constant distribution over its pixels (pbrt-v4 section 12.5.2, ImageInfiniteLight).
+// colour, a lat-long HDR image read with OpenImageIO, or the built-in studio (a lat-long image
+// Glow makes itself); images are importance-sampled through a 2D piecewise-constant
+// distribution over their pixels (pbrt-v4 section 12.5.2, ImageInfiniteLight).
 //
 // Lat-long convention (y up): image column u in [0,1) is the azimuth phi = 2 pi (u - 1/2) about
 // +y measured from -z towards +x, row v the polar angle theta = pi v from +y, so the image centre
@@ -39,8 +40,8 @@ struct EnvironmentSample {
   double pdf = 0.0;  // solid angle
 };
 
-// `imagePath` is the resolved path of settings.image (empty for a constant colour).
-// Throws GlowError when the image cannot be read.
+// `imagePath` is the resolved path of settings.image (empty for a constant colour; ignored with
+// settings.studio). Throws GlowError when the image cannot be read.
 Environment makeEnvironment(const EnvironmentSettings& settings, const std::string& imagePath);
 // An image environment from pixels already in memory (tests, procedural skies).
 ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> radiance, double rotationDeg);
@@ -48,6 +49,12 @@ ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> ra
 Rgb evalEnvironment(const Environment& env, const Vec3& direction);
 std::optional<EnvironmentSample> sampleEnvironment(const Environment& env, const Vec2& u);
 double pdfEnvironment(const Environment& env, const Vec3& direction);
+// The built-in studio's radiance (intensity 1) as a lat-long image of width x height: a grey
+// backdrop brighter towards the zenith, a darker floor, and three soft round lights (key above
+// the camera's side, fill to the right, rim behind), all neutral (R = G = B).
+std::vector<Rgb> studioRadiance(int width, int height);
+inline constexpr int kStudioWidth = 1024, kStudioHeight = 512;  // fine enough that the backdrop shows no bands
+
 // True when the environment emits nothing, so light sampling can skip it.
 bool isBlack(const Environment& env);
 

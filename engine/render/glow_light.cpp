@@ -18,7 +18,8 @@ double rotated(double u, size_t k) {
 
 }  // namespace
 
-GlowLight::GlowLight(std::shared_ptr<const GlowField> field) : field_(std::move(field)), accel_(*field_) {}
+GlowLight::GlowLight(std::shared_ptr<const GlowField> field)
+    : field_(std::move(field)), accel_(*field_), sampler_(*field_) {}
 
 Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const SegmentCrossing> sameStrand,
                                 const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
@@ -36,7 +37,7 @@ Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const
   const Vec3 x = ray.at(t);
   if (!accel_.mayEmit(c.strand, x)) return Rgb(0.0);
   if (!bsdfPdf || !(t > 0.0)) return field_->strandEmission(c.strand, x) / pdf;
-  const GlowField::EmissionAndPdf point = field_->strandEmissionAndPdf(c.strand, x);
+  const GlowEmissionSampler::EmissionAndPdf point = sampler_.strandEmissionAndPdf(c.strand, x);
   if (isBlack(point.emission)) return Rgb(0.0);
   return point.emission * (powerHeuristic(*bsdfPdf * pdf / (t * t), point.pdf) / pdf);
 }
@@ -57,7 +58,7 @@ Rgb GlowLight::lineIntegral(const Ray& ray, double tEnd, double u, std::optional
 
 std::optional<EmissionSample> GlowLight::sampleEmission(const Vec2& u0, const Vec2& u1) const {
   if (!emits()) return std::nullopt;
-  EmissionSample s = field_->sampleEmission(u0.x, u0.y, u1);
+  EmissionSample s = sampler_.sample(u0.x, u0.y, u1);
   if (!(s.pdf > 0.0) || !isFinite(s.emission)) return std::nullopt;
   return s;
 }

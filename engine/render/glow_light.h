@@ -6,7 +6,7 @@
 //  * along a ray, the line integral  I = integral_0^tEnd e(o + t d) dt,  estimated per segment
 //    crossing with one sample from the line sampler (glow_line_sampler.h);
 //  * from a surface point p, next-event estimation: a point x drawn by emitted power (strand by
-//    power, s by the power CDF, r from the Gaussian: GlowField::sampleEmission), a shadow ray,
+//    power, s by the power CDF, r from the Gaussian: render/glow_emission.h), a shadow ray,
 //    and the change of measure d omega dt = dV / |x - p|^2:
 //        L_direct ~ f(wo, wi) |cos theta_i| e_i(x) V(p, x) / (|x - p|^2 p_i(x)).
 //
@@ -16,7 +16,7 @@
 // reaches x = p + t wi with density
 //     p_B(x) = p_bsdf(wi) p_line,i(t | wi) / t^2      (p_line,i: strand i's line sampler),
 // light sampling proposes x as a point of strand i with density
-//     p_N,i(x) = P_i p(s) p(r) / J = GlowField::strandPdf(i, x)  (= EmissionSample::pdf).
+//     p_N,i(x) = P_i p(s) p(r) / J = GlowEmissionSampler::strandPdf(i, x)  (= EmissionSample::pdf).
 // Both sides weight a point of term i with the power heuristic of (p_N,i, p_B), so the two
 // weights of every term sum to one and the combination is unbiased; each estimator divides by
 // the density of what it actually sampled.
@@ -27,6 +27,7 @@
 
 #include "discharge/glow_field.h"
 #include "render/glow_accel.h"
+#include "render/glow_emission.h"
 #include "render/rgb.h"
 
 namespace glow {
@@ -37,6 +38,7 @@ class GlowLight {
 
   const GlowField& field() const { return *field_; }
   const GlowAccel& accel() const { return accel_; }
+  const GlowEmissionSampler& sampler() const { return sampler_; }
   bool emits() const { return field_->totalPower() > 0.0; }
 
   // Estimate of the line integral of emission along `ray` over [0, tEnd], one uniform number
@@ -58,6 +60,7 @@ class GlowLight {
 
   std::shared_ptr<const GlowField> field_;
   GlowAccel accel_;
+  GlowEmissionSampler sampler_;
 };
 
 }  // namespace glow

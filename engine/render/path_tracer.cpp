@@ -68,7 +68,7 @@ Rgb shadowTransmittance(const RenderScene& scene, Ray ray, bool transmissive, bo
   for (int crossing = 0; crossing < 16; ++crossing) {
     const std::optional<SurfaceHit> hit = scene.surfaces->intersect(ray);
     if (!hit) return T;
-    const Bsdf& bsdf = scene.bsdfs[hit->mesh];
+    const Bsdf& bsdf = scene.bsdf(hit->mesh);
     if (!isDielectric(bsdf)) return Rgb(0.0);
     const DielectricBsdf& glass = std::get<DielectricBsdf>(bsdf);
     const double cosTheta = glm::dot(ray.direction, hit->geometricNormal);
@@ -100,7 +100,7 @@ double bsdfRayWeight(LightStrategy strategy, const LastScatter& last, double lig
 // Next-event estimation of the environment: L_e(wi) f |cos| V / p_light(wi), MIS-weighted
 // against the BSDF's density for the same direction.
 Rgb sampleEnvironmentLight(const RenderScene& scene, const Vertex& v, const Vec2& u, const IntegratorSettings& settings) {
-  const auto ls = sampleEnvironment(scene.environment, u);
+  const auto ls = sampleEnvironment(*scene.environment, u);
   if (!ls) return Rgb(0.0);
   const Vec3 wi = v.frame.toLocal(ls->wi);
   const Rgb f = evalBsdf(v.bsdf, v.wo, wi) * std::abs(wi.z);
@@ -156,7 +156,7 @@ Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u
 void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, PixelSample& out) {
   const double tEnd = hit ? hit->t : kInfinity;
   if (hit) {
-    out.surfaceAlbedo = bsdfAlbedo(scene.bsdfs[hit->mesh]);
+    out.surfaceAlbedo = bsdfAlbedo(scene.bsdf(hit->mesh));
     out.surfaceNormal = hit->shadingNormal;
     out.surfaceDepth = hit->t;
   }
@@ -196,13 +196,13 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
     if (scene.glow) add(beta * glowAlongRay(scene, ray, hit ? hit->t : kInfinity, lineU, last, strategy));
     if (depth == 0) recordFeatures(scene, ray, hit, out);
     if (!hit) {
-      const Rgb Le = evalEnvironment(scene.environment, ray.direction);
-      if (!isBlack(Le)) add(beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(scene.environment, ray.direction)));
+      const Rgb Le = evalEnvironment(*scene.environment, ray.direction);
+      if (!isBlack(Le)) add(beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(*scene.environment, ray.direction)));
       break;
     }
     if (depth >= settings.maxDepth) break;
 
-    const Bsdf& bsdf = scene.bsdfs[hit->mesh];
+    const Bsdf& bsdf = scene.bsdf(hit->mesh);
     const Frame frame = Frame::fromZ(hit->shadingNormal);
     const Vertex v{*hit, bsdf, frame, frame.toLocal(-ray.direction)};
     const VertexSamples u = drawVertexSamples(sampler, scene.glow != nullptr);

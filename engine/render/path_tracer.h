@@ -28,6 +28,7 @@ struct IntegratorSettings {
   // Approximate (the refraction's offset and internal reflections are ignored, negligible for
   // thin glass); off: exact but noisy.
   bool transmissiveShadows = true;
+  bool operator==(const IntegratorSettings&) const = default;
 };
 
 // One sample of the radiance arriving along `cameraRay`, with the first hit's feature buffers.

@@ -25,25 +25,8 @@ Renderer::Renderer(std::shared_ptr<const RenderScene> scene, RendererOptions opt
   options_.tileSize = std::max(1, options_.tileSize);
 }
 
-void Renderer::renderTile(Film& film, int x0, int y0, int x1, int y1, int samplesPerPixel) const {
-  const RenderScene& scene = *scene_;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      const uint64_t pixelKey = hashKey(options_.seed, static_cast<uint64_t>(y) * scene.width + x);
-      const uint32_t first = film.sampleCount(x, y);
-      for (int s = 0; s < samplesPerPixel; ++s) {
-        Sampler sampler(options_.sampler, pixelKey, first + static_cast<uint32_t>(s));
-        // Box pixel filter: a uniform position inside the pixel (pbrt-v4 section 8.8).
-        const Vec2 jitter = sampler.get2D();
-        const Vec2 lens = sampler.get2D();
-        const Vec2 filmPoint((x + jitter.x) / scene.width, (y + jitter.y) / scene.height);
-        const Ray ray = generateRay(scene.camera, filmPoint, lens);
-        film.addSample(x, y, tracePath(scene, ray, sampler, options_.integrator));
-      }
-    }
-}
-
-PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel) const {
+template <class SamplesFor>
+PassResult Renderer::run(Film& film, const CancelToken& cancel, SamplesFor samplesFor) const {
   const RenderScene& scene = *scene_;
   if (film.width() != scene.width || film.height() != scene.height)
     throw GlowError("renderer: film is " + std::to_string(film.width()) + "x" + std::to_string(film.height()) +
@@ -64,9 +47,25 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
       // The thread's own counter: valid because a tile runs to its end on one thread (tracePath
       // starts no TBB work, so nothing is stolen in between); nested parallelism would break it.
       const uint64_t raysBefore = EmbreeScene::raysTracedByThisThread();
-      renderTile(film, x0, y0, x1, y1, samplesPerPixel);
+      uint64_t tileSamples = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const uint64_t pixelKey = hashKey(options_.seed, static_cast<uint64_t>(y) * scene.width + x);
+          const uint32_t first = film.sampleCount(x, y);
+          const uint32_t count = samplesFor(first);
+          for (uint32_t s = 0; s < count; ++s) {
+            Sampler sampler(options_.sampler, pixelKey, first + s);
+            // Box pixel filter: a uniform position inside the pixel (pbrt-v4 section 8.8).
+            const Vec2 jitter = sampler.get2D();
+            const Vec2 lens = sampler.get2D();
+            const Vec2 filmPoint((x + jitter.x) / scene.width, (y + jitter.y) / scene.height);
+            const Ray ray = generateRay(scene.camera, filmPoint, lens);
+            film.addSample(x, y, tracePath(scene, ray, sampler, options_.integrator));
+          }
+          tileSamples += count;
+        }
       rays.fetch_add(EmbreeScene::raysTracedByThisThread() - raysBefore, std::memory_order_relaxed);
-      samples.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0) * samplesPerPixel, std::memory_order_relaxed);
+      samples.fetch_add(tileSamples, std::memory_order_relaxed);
       tilesDone.fetch_add(1, std::memory_order_relaxed);
     }
   });
@@ -75,6 +74,15 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
   result.samples = samples.load();
   result.rays = rays.load();
   return result;
+}
+
+PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel) const {
+  const uint32_t n = static_cast<uint32_t>(std::max(samplesPerPixel, 0));
+  return run(film, cancel, [n](uint32_t) { return n; });
+}
+
+PassResult Renderer::renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel) const {
+  return run(film, cancel, [samplesPerPixel](uint32_t count) { return count < samplesPerPixel ? samplesPerPixel - count : 0u; });
 }
 
 }  // namespace glow

@@ -21,6 +21,7 @@ struct RendererOptions {
   SamplerKind sampler = SamplerKind::Sobol;
   uint64_t seed = 0;
   int tileSize = 16;
+  bool operator==(const RendererOptions&) const = default;
 };
 
 // The options the preset's render settings ask for (max_depth, seed).
@@ -46,12 +47,19 @@ class Renderer {
   // Adds samplesPerPixel samples to every pixel of `film` (which must match the scene's
   // resolution), continuing each pixel's sample sequence where it stopped.
   PassResult renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel = {}) const;
+  // Brings every pixel of `film` to `samplesPerPixel` samples, skipping pixels that have them:
+  // after a cancelled pass, the same call finishes it, and the film is bit for bit the one an
+  // uninterrupted pass makes (a pixel's samples are keyed by their index, added in order).
+  PassResult renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel = {}) const;
 
   const RenderScene& scene() const { return *scene_; }
+  const std::shared_ptr<const RenderScene>& scenePointer() const { return scene_; }
   const RendererOptions& options() const { return options_; }
 
  private:
-  void renderTile(Film& film, int x0, int y0, int x1, int y1, int samplesPerPixel) const;
+  // samplesFor(count) is how many samples a pixel holding `count` gets.
+  template <class SamplesFor>
+  PassResult run(Film& film, const CancelToken& cancel, SamplesFor samplesFor) const;
 
   std::shared_ptr<const RenderScene> scene_;
   RendererOptions options_;

@@ -13,11 +13,15 @@ namespace glow {
 struct EnvironmentSettings {
   Vec3 color{0.0};
   std::string image;  // empty: constant colour
+  bool studio = false;  // the built-in studio instead of color and image
   double intensity = 1.0;
   double rotation_deg = 0.0;
   template <class V> void visitFields(V&& v) {
     v("color", color, Range{0.0, 1e6}, "linear RGB radiance (used when image is empty)");
     v("image", image, "lat-long HDR image, path relative to the preset (empty: constant colour)");
+    v("studio", studio,
+      "the built-in neutral studio: soft key, fill and rim lights over a grey backdrop, made by Glow "
+      "(color and image are then ignored); scaled by intensity, turned by rotation_deg");
     v("intensity", intensity, Range{0.0, 1e6}, "scale of the colour or image");
     v("rotation_deg", rotation_deg, Range{-360.0, 360.0}, "degrees about the up axis");
   }

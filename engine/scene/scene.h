@@ -6,8 +6,7 @@
 #include <variant>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "discharge/discharge_override.h"
 #include "discharge/discharge_settings.h"
 #include "scene/camera_settings.h"
 #include "scene/material.h"
@@ -34,15 +33,17 @@ struct SceneMesh {
   Transform transform;
   Material material = DiffuseMaterial{};
   StrandSettings strands;
-  // Discharge keys that differ from the scene's (a partial "discharge" object, already
-  // validated against it); empty object when the mesh uses the scene's settings.
-  nlohmann::json discharge_override = nlohmann::json::object();
+  // Discharge keys that replace the scene's (validated against it on load); empty when the mesh
+  // uses the scene's settings.
+  DischargeOverride discharge_override{};
+  bool operator==(const SceneMesh&) const = default;
 };
 
 // A strand drawn by hand (a neon tube's column), in world space.
 struct ExplicitStrand {
   CubicBezier curve;
-  nlohmann::json discharge_override = nlohmann::json::object();
+  DischargeOverride discharge_override{};
+  bool operator==(const ExplicitStrand&) const = default;
 };
 
 struct Scene {
@@ -54,6 +55,8 @@ struct Scene {
   RenderSettings render;
   // Directory relative paths are resolved against (the preset's folder); not saved.
   std::string base_dir = ".";
+  // Value comparison, field by field: how the editor's undo tells an edit from a no-op.
+  bool operator==(const Scene&) const = default;
 };
 
 // The meshes a Scene's sources produce, in object space, one per Scene::meshes entry.

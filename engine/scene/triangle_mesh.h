@@ -24,6 +24,10 @@ inline Vec3 faceAreaNormal(const TriangleMesh& m, size_t face) {
   return glm::cross(m.positions[t[1]] - a, m.positions[t[2]] - a);
 }
 
+// The mesh in world space. A transform with negative determinant mirrors the mesh, which would
+// turn every face normal inwards: its triangles are re-wound so normals stay outward. Every
+// world-space user (the surfaces' BVH, the strands' sharpness and growth direction, the proxy
+// view) goes through here, so they agree about which side is out.
 TriangleMesh transformed(const TriangleMesh& mesh, const Mat4& toWorld);
 
 }  // namespace glow

@@ -23,6 +23,7 @@ struct CubicBezier {
   Vec3 secondDerivative(double t) const {
     return 6.0 * (1.0 - t) * (p[2] - 2.0 * p[1] + p[0]) + 6.0 * t * (p[3] - 2.0 * p[2] + p[1]);
   }
+  bool operator==(const CubicBezier&) const = default;
 };
 
 }  // namespace glow

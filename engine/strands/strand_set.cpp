@@ -33,32 +33,43 @@ std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceS
   return strands;
 }
 
-StrandSet generateSceneStrands(const Scene& scene, const SceneGeometry& geometry) {
+std::vector<StrandSource> strandSources(const Scene& scene, const SceneGeometry& geometry) {
+  std::vector<StrandSource> out;
+  for (size_t m = 0; m < scene.meshes.size() && m < geometry.meshes.size(); ++m)
+    out.push_back({geometry.meshes[m], scene.meshes[m].transform, scene.meshes[m].strands});
+  return out;
+}
+
+std::vector<CubicBezier> handDrawnCurves(const Scene& scene) {
+  std::vector<CubicBezier> out;
+  for (const ExplicitStrand& s : scene.strands) out.push_back(s.curve);
+  return out;
+}
+
+StrandSet generateStrands(std::span<const StrandSource> meshes, std::span<const CubicBezier> handDrawn) {
   StrandSet set;
-  set.sharpness.resize(scene.meshes.size());
-  for (size_t m = 0; m < scene.meshes.size() && m < geometry.meshes.size(); ++m) {
-    const SceneMesh& mesh = scene.meshes[m];
-    if (mesh.strands.count == 0) continue;
-    const TriangleMesh world = transformed(*geometry.meshes[m], mesh.transform.matrix());
+  set.sharpness.resize(meshes.size());
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    const StrandSource& mesh = meshes[m];
+    if (mesh.settings.count == 0) continue;
+    // Through transformed(), so a mirrored mesh keeps outward normals and grows outwards.
+    const TriangleMesh world = transformed(*mesh.mesh, mesh.transform.matrix());
     auto sharpness = std::make_shared<const SurfaceSharpness>(computeSharpness(world));
     set.sharpness[m] = sharpness;
-    auto strands = generateMeshStrands(world, *sharpness, mesh.strands, static_cast<int32_t>(m), set.messages);
+    auto strands = generateMeshStrands(world, *sharpness, mesh.settings, static_cast<int32_t>(m), set.messages);
     set.strands.insert(set.strands.end(), strands.begin(), strands.end());
   }
-  const auto hand = explicitStrands(scene);
-  set.strands.insert(set.strands.end(), hand.begin(), hand.end());
+  for (size_t i = 0; i < handDrawn.size(); ++i) {
+    Strand s;
+    s.curve = handDrawn[i];
+    s.explicit_index = static_cast<int32_t>(i);
+    set.strands.push_back(s);
+  }
   return set;
 }
 
-std::vector<Strand> explicitStrands(const Scene& scene) {
-  std::vector<Strand> out;
-  for (size_t i = 0; i < scene.strands.size(); ++i) {
-    Strand s;
-    s.curve = scene.strands[i].curve;
-    s.explicit_index = static_cast<int32_t>(i);
-    out.push_back(s);
-  }
-  return out;
+StrandSet generateSceneStrands(const Scene& scene, const SceneGeometry& geometry) {
+  return generateStrands(strandSources(scene, geometry), handDrawnCurves(scene));
 }
 
 }  // namespace glow

@@ -3,6 +3,7 @@
 // strands drawn by hand. First stage of the data flow after the Scene (DESIGN.md).
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,10 +33,22 @@ std::vector<Strand> generateMeshStrands(const TriangleMesh& worldMesh, const Sur
                                         const StrandSettings& settings, int32_t meshIndex,
                                         std::vector<std::string>& messages);
 
-// The hand-drawn strands of Scene::strands.
-std::vector<Strand> explicitStrands(const Scene& scene);
+// What the strands of one mesh are a function of: its object-space geometry (the very mesh, not
+// an equal copy), its transform and its strand settings.
+struct StrandSource {
+  std::shared_ptr<const TriangleMesh> mesh;
+  Transform transform;
+  StrandSettings settings;
+  bool operator==(const StrandSource&) const = default;
+};
+std::vector<StrandSource> strandSources(const Scene& scene, const SceneGeometry& geometry);
+std::vector<CubicBezier> handDrawnCurves(const Scene& scene);
 
-// Strands of the whole scene, meshes in order, then explicit strands.
+// Strands of one StrandSource per Scene::meshes entry, meshes in order, then the hand-drawn
+// curves (Scene::strands) as explicit strands: a pure function of its arguments.
+StrandSet generateStrands(std::span<const StrandSource> meshes, std::span<const CubicBezier> handDrawn);
+
+// generateStrands of the scene's meshes and hand-drawn strands.
 StrandSet generateSceneStrands(const Scene& scene, const SceneGeometry& geometry);
 
 }  // namespace glow

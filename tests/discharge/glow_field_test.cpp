@@ -1,6 +1,7 @@
 // GlowField's queries (MODEL.md sections 2 and 4): closest points against brute force, the
-// level-set distance as a lower bound for sphere tracing, the emission formula, the power CDF,
-// and light sampling against the closed-form power distribution.
+// level-set distance as a lower bound for sphere tracing (tests/support/glow_queries.h), the
+// emission formula, the power CDF, and the renderer's light sampling of the glow
+// (render/glow_emission.h) against the closed-form power distribution.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -9,6 +10,8 @@
 #include "closed_form.h"
 #include "core/rng.h"
 #include "discharge/glow_field.h"
+#include "render/glow_emission.h"
+#include "support/glow_queries.h"
 
 namespace glow {
 namespace {
@@ -153,20 +156,21 @@ TEST(GlowField, EmissionMatchesTheClosedForm) {
   // Straight strand in a uniform column: emission at distance r from the axis at height s is
   // c_x alpha0 Gamma(s) exp(-r^2 / w^2) / (pi w^2) times the gas colour (MODEL.md section 2).
   const GlowField field = fieldOf({straightStrand()}, testSettings(FieldProfile::Uniform));
+  const test::GlowQueries queries(field);
   const StrandCoefficients& c = field.strand(0).solver.coefficients();
   for (double s : {0.0, 0.13, 0.5, 0.77, 1.0})
     for (double r : {0.0, 0.004, 0.012, 0.02}) {
       const double w2 = test::exactWidthSq(c, s);
       const double expected = c.intensityScale * c.alpha0 * test::exactGamma(c, s) * std::exp(-r * r / w2) / (kPi * w2);
-      const Vec3 e = field.emission(Vec3(r, 0.0, s));
+      const Vec3 e = queries.emission(Vec3(r, 0.0, s));
       EXPECT_NEAR(e.x, expected * field.colour(0).x, 1e-9 * expected) << s << " " << r;
     }
   // Outside the active region R = w sqrt(ln 1/tau), and beyond the end planes, nothing.
   const double radius = std::sqrt(test::exactWidthSq(c, 0.5) * std::log(1.0 / c.cutoff));
-  EXPECT_EQ(field.emission(Vec3(radius * 1.001, 0, 0.5)), Vec3(0.0));
-  EXPECT_GT(field.emission(Vec3(radius * 0.999, 0, 0.5)).x, 0.0);
-  EXPECT_EQ(field.emission(Vec3(0, 0, -0.001)), Vec3(0.0));
-  EXPECT_EQ(field.emission(Vec3(0, 0, 1.001)), Vec3(0.0));
+  EXPECT_EQ(queries.emission(Vec3(radius * 1.001, 0, 0.5)), Vec3(0.0));
+  EXPECT_GT(queries.emission(Vec3(radius * 0.999, 0, 0.5)).x, 0.0);
+  EXPECT_EQ(queries.emission(Vec3(0, 0, -0.001)), Vec3(0.0));
+  EXPECT_EQ(queries.emission(Vec3(0, 0, 1.001)), Vec3(0.0));
 }
 
 TEST(GlowField, OverlappingStrandsAdd) {
@@ -177,8 +181,8 @@ TEST(GlowField, OverlappingStrandsAdd) {
   int inside = 0;
   for (int i = 0; i < 2000; ++i) {
     const Vec3 x = randomPoint(rng, one.bounds());
-    const Vec3 e = one.emission(x);
-    EXPECT_NEAR(glm::length(two.emission(x) - 2.0 * e), 0.0, 1e-12 * glm::length(e));
+    const Vec3 e = test::GlowQueries(one).emission(x);
+    EXPECT_NEAR(glm::length(test::GlowQueries(two).emission(x) - 2.0 * e), 0.0, 1e-12 * glm::length(e));
     inside += e.x > 0.0;
   }
   EXPECT_GT(inside, 10);
@@ -210,6 +214,7 @@ TEST(GlowField, LevelSetDistanceNeverOvershoots) {
   DischargeSettings s = testSettings();
   s.diffusion = 0.2;  // R grows along the strand: the bound must hold where R varies
   const GlowField field = fieldOf({curvedStrand()}, s);
+  const test::GlowQueries queries(field);
   const std::vector<Vec3> inside = activePoints(field, 0);
   ASSERT_GT(inside.size(), 5000u);
   Pcg32 rng(4);
@@ -217,11 +222,11 @@ TEST(GlowField, LevelSetDistanceNeverOvershoots) {
   int tight = 0;
   for (int i = 0; i < 1500; ++i) {
     const Vec3 x = randomPoint(rng, box);
-    const double d = field.activeRegionDistance(x);
+    const double d = queries.activeRegionDistance(x);
     double nearest = kInfinity;
     for (const Vec3& p : inside) nearest = std::min(nearest, glm::length(x - p));
     ASSERT_LE(d, nearest + 1e-12) << "overshoot at " << x.x << " " << x.y << " " << x.z;
-    if (field.emission(x).x > 0.0) {
+    if (queries.emission(x).x > 0.0) {
       EXPECT_EQ(d, 0.0);
     }
     tight += nearest < 0.5 && d > 0.5 * nearest;
@@ -233,6 +238,7 @@ TEST(GlowField, SphereTracingStopsAtTheActiveRegion) {
   DischargeSettings s = testSettings();
   s.diffusion = 0.2;
   const GlowField field = fieldOf({curvedStrand(), straightStrand()}, s);
+  const test::GlowQueries queries(field);
   Pcg32 rng(5);
   int hits = 0;
   for (int i = 0; i < 300; ++i) {
@@ -242,13 +248,13 @@ TEST(GlowField, SphereTracingStopsAtTheActiveRegion) {
     double t = 0.0;
     for (int step = 0; step < 500 && t < 3.0; ++step) {
       const Vec3 x = origin + t * dir;
-      const double d = field.activeRegionDistance(x);
+      const double d = queries.activeRegionDistance(x);
       if (d < 1e-7) {
         ++hits;
         break;
       }
       // Nothing of the glow lies inside the step just taken.
-      for (int k = 1; k <= 8; ++k) ASSERT_EQ(field.emission(x + (d * k / 8.0 * 0.999) * dir), Vec3(0.0));
+      for (int k = 1; k <= 8; ++k) ASSERT_EQ(queries.emission(x + (d * k / 8.0 * 0.999) * dir), Vec3(0.0));
       t += d;
     }
   }
@@ -300,9 +306,10 @@ TEST(GlowField, SampledArcLengthsFollowTheClosedFormPower) {
     expected[b] = (test::exactPower(c, (b + 1.0) / bins) - test::exactPower(c, double(b) / bins)) /
                   test::exactPower(c, 1.0) * samples;
   std::vector<int> counts(bins, 0);
+  const GlowEmissionSampler sampler(field);
   Pcg32 rng(6);
   for (int i = 0; i < samples; ++i) {
-    const EmissionSample e = field.sampleEmission(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()));
+    const EmissionSample e = sampler.sample(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()));
     ASSERT_GT(e.pdf, 0.0);
     counts[std::min(bins - 1, static_cast<int>(e.s * bins))]++;
   }
@@ -324,18 +331,20 @@ TEST(GlowField, SamplingPdfIsConsistentAndUnbiased) {
   Vec3 expected(0.0);
   for (size_t i = 0; i < 2; ++i)
     expected += (1.0 - field.strand(i).solver.coefficients().cutoff) * field.strand(i).power() * field.colour(i);
+  const GlowEmissionSampler sampler(field);
+  const test::GlowQueries queries(field);
   Pcg32 rng(7);
   Vec3 estimate(0.0);
   const int samples = 100000;
   int consistent = 0, sameEmission = 0;
   for (int i = 0; i < samples; ++i) {
-    const EmissionSample e = field.sampleEmission(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()));
+    const EmissionSample e = sampler.sample(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()));
     estimate += e.emission / e.pdf / double(samples);
     // The sample's emission, from its (s, r), is the field's at its position (closest point).
     const Vec3 atPosition = field.strandEmission(e.strand, e.position);
     sameEmission += glm::length(e.emission - atPosition) <= 1e-6 * glm::length(atPosition) + 1e-300;
     // The mixture pdf at the point is this strand's pdf plus the other's (zero unless they overlap).
-    consistent += field.emissionPdf(e.position) >= e.pdf * (1.0 - 1e-6);
+    consistent += queries.emissionPdf(sampler, e.position) >= e.pdf * (1.0 - 1e-6);
   }
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(estimate[k], expected[k], 0.015 * glm::length(expected)) << k;
   std::printf("[ sample] emission / pdf: (%.4f, %.4f, %.4f), expected (%.4f, %.4f, %.4f)\n", estimate.x,
@@ -361,7 +370,7 @@ TEST(GlowField, PointWiseAndCachedAgree) {
   Pcg32 rng(8);
   for (int i = 0; i < 300; ++i) {
     const Vec3 x = randomPoint(rng, a.bounds());
-    const Vec3 ea = a.emission(x), eb = b.emission(x);
+    const Vec3 ea = test::GlowQueries(a).emission(x), eb = test::GlowQueries(b).emission(x);
     if (ea.x > 0.0 && eb.x > 0.0) {
       EXPECT_NEAR(ea.x, eb.x, 1e-3 * ea.x);
     }
@@ -394,8 +403,8 @@ TEST(GlowField, ResolveIsDeterministicAndKeepsGeometry) {
   // The refitted tree answers like the one built from scratch.
   for (int i = 0; i < 300; ++i) {
     const Vec3 x = randomPoint(rng, field.bounds());
-    EXPECT_EQ(field.emission(x), before.emission(x));
-    EXPECT_EQ(field.activeRegionDistance(x), before.activeRegionDistance(x));
+    EXPECT_EQ(test::GlowQueries(field).emission(x), test::GlowQueries(before).emission(x));
+    EXPECT_EQ(test::GlowQueries(field).activeRegionDistance(x), test::GlowQueries(before).activeRegionDistance(x));
   }
 }
 
@@ -405,9 +414,10 @@ TEST(GlowField, DegenerateStrandsAreSkipped) {
   EXPECT_TRUE(field.strand(0).degenerate());
   EXPECT_EQ(field.strand(0).power(), 0.0);
   EXPECT_EQ(field.strandEmission(0, Vec3(1, 2, 3)), Vec3(0.0));
-  EXPECT_EQ(field.activeRegionDistance(0, Vec3(1, 2, 3)), kInfinity);
-  EXPECT_TRUE(std::isfinite(field.activeRegionDistance(Vec3(1, 2, 3))));
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(field.sampleEmission(i / 100.0, 0.5, Vec2(0.5)).strand, 1u);
+  EXPECT_EQ(test::activeRegionDistance(field, 0, Vec3(1, 2, 3)), kInfinity);
+  EXPECT_TRUE(std::isfinite(test::GlowQueries(field).activeRegionDistance(Vec3(1, 2, 3))));
+  const GlowEmissionSampler sampler(field);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(sampler.sample(i / 100.0, 0.5, Vec2(0.5)).strand, 1u);
 }
 
 TEST(GlowField, UnknownGasIsAnError) {

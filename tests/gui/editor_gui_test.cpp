@@ -137,6 +137,59 @@ TEST(EditorGui, ScriptedSessionOnTheDefaultScene) {
   EXPECT_LT(frames["median_ms"].get<double>(), 33.0);
 }
 
+// Display-only edits restart nothing; a camera drag shows the rasterised proxy in the same frame
+// while the path tracer waits, and the path tracer restarts once when the drag pauses.
+TEST(EditorGui, ExposureRestartsNothingAndADragShowsTheProxy) {
+  ASSERT_EQ(test::runCommand("command -v xvfb-run").exit_code, 0) << "xvfb-run is required (package xvfb)";
+  test::TempDir dir;
+  const std::string script = dir.file("drag.script");
+  std::ofstream(script) << "overlay off\n"
+                           "set /render/width 480\n"
+                           "set /render/height 270\n"
+                           "max_samples 64\n"
+                           "wait_passes 2\n"
+                           "log before\n"
+                           "set /camera/exposure_ev 1.5\n"
+                           "set /meshes/1/name \"renamed gear\"\n"
+                           "wait_frames 5\n"
+                           "log exposure\n"
+                           "screenshot " << dir.file("exposure.png") << "\n"
+                           "reset_frame_times\n"
+                           "drag_orbit 6 0 40\n"
+                           "wait_frames 20\n"
+                           "log dragging\n"
+                           "screenshot " << dir.file("proxy.png") << "\n"
+                           "wait_frames 25\n"
+                           "release\n"
+                           "wait_passes 1\n"
+                           "log after\n"
+                           "screenshot " << dir.file("after.png") << "\n"
+                           "frame_times " << dir.file("frames.json") << "\n"
+                           "quit\n";
+  const auto run = runEditor("--script " + script);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto logs = logLines(run.output);
+  ASSERT_EQ(logs.size(), 4u) << run.output;
+  const auto &before = logs[0], &exposure = logs[1], &dragging = logs[2], &after = logs[3];
+  EXPECT_EQ(exposure["restarts"], before["restarts"]) << "an exposure change or a rename restarted the render";
+  EXPECT_EQ(exposure["counters"], before["counters"]) << "an exposure change or a rename rebuilt a stage";
+  EXPECT_EQ(exposure["frame_generation"], exposure["generation"]) << "the image on screen is the edited scene's";
+  EXPECT_TRUE(dragging["proxy"].get<bool>()) << "no proxy while dragging";
+  EXPECT_EQ(dragging["restarts"], before["restarts"]) << "the path tracer restarted during the drag";
+  EXPECT_FALSE(after["proxy"].get<bool>());
+  EXPECT_GE(after["restarts"].get<int>(), before["restarts"].get<int>() + 1);
+  EXPECT_EQ(after["counters"]["surface_builds"], before["counters"]["surface_builds"]) << "orbiting rebuilt the BVH";
+
+  const Screenshot e = readPng(dir.file("exposure.png")), p = readPng(dir.file("proxy.png")), a = readPng(dir.file("after.png"));
+  EXPECT_GT(glowPixels(p), 200u) << "the proxy shows no strands in the gas colour";
+  EXPECT_GT(meanAbsoluteDifference(e, p), 1.0) << "the proxy did not follow the orbit";
+  EXPECT_GT(meanAbsoluteDifference(e, a), 1.0) << "the traced image after the drag did not move";
+  const auto frames = nlohmann::json::parse(readTextFile(dir.file("frames.json")));
+  std::cout << "[ editor   ] drag proxy draw: median " << frames["proxy_median_ms"] << " ms, p99 " << frames["proxy_p99_ms"]
+            << " ms over " << frames["proxy_frames"] << " frames\n";
+  EXPECT_GT(frames["proxy_frames"].get<int>(), 10);
+}
+
 TEST(EditorGui, BadPresetOnTheCommandLineIsAClearError) {
   test::TempDir dir;
   std::ofstream(dir.file("bad.json")) << R"({"format": "glow-preset", "version": 1, "camera": {"fov_deg": -3}})";

@@ -121,6 +121,32 @@ TEST(EnvironmentSampling, ConstantEnvironmentIsUniformAndBlackIsSkipped) {
   EXPECT_FALSE(sampleEnvironment(black, Vec2(0.5)).has_value());
 }
 
+// The built-in studio (EnvironmentSettings::studio): neutral, lit from above the camera's side,
+// scaled by intensity, and importance-sampled like any image (its pdf agrees with pdfEnvironment).
+TEST(EnvironmentStudio, IsNeutralBrightAboveAndSampledByItsPdf) {
+  EnvironmentSettings settings;
+  settings.studio = true;
+  settings.color = Vec3(5.0, 0.0, 0.0);  // ignored by the studio
+  const Environment studio = makeEnvironment(settings, "");
+  ASSERT_TRUE(std::holds_alternative<ImageEnvironment>(studio));
+  for (const Vec3& d : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0.1, 0), glm::normalize(Vec3(-0.55, 0.75, 0.65))}) {
+    const Rgb c = evalEnvironment(studio, d);
+    EXPECT_EQ(c.x, c.y);
+    EXPECT_EQ(c.y, c.z);
+    EXPECT_GT(c.x, 0.0) << "no direction is black";
+  }
+  // The key light, above and behind a camera looking along -z, outshines the floor below.
+  EXPECT_GT(evalEnvironment(studio, glm::normalize(Vec3(-0.55, 0.75, 0.65))).x, 20.0 * evalEnvironment(studio, Vec3(0, -1, 0)).x);
+  settings.intensity = 2.0;
+  EXPECT_DOUBLE_EQ(evalEnvironment(makeEnvironment(settings, ""), Vec3(0, 1, 0)).x, 2.0 * evalEnvironment(studio, Vec3(0, 1, 0)).x);
+  Pcg32 rng(9);
+  for (int i = 0; i < 500; ++i) {
+    const auto s = sampleEnvironment(studio, Vec2(rng.nextDouble(), rng.nextDouble()));
+    ASSERT_TRUE(s.has_value());
+    EXPECT_NEAR(s->pdf, pdfEnvironment(studio, s->wi), 1e-9 * s->pdf);
+  }
+}
+
 TEST(EnvironmentImage, ReadsAnHdrFileThroughOpenImageIO) {
   const std::string path = (std::filesystem::temp_directory_path() / "glow_env_test.exr").string();
   const int w = 8, h = 4;

@@ -1,7 +1,7 @@
 #pragma once
 // Scenes with glow for the renderer tests: a straight strand with constant coefficients, whose
 // emission has a closed form, optionally over a diffuse plane.
-#include "render/glow_scene.h"
+#include "pipeline/scene_glow.h"
 #include "test_scenes.h"
 
 namespace glow::testing {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <thread>
 
 #include "glow_scenes.h"
 #include "render/query_log.h"
@@ -174,6 +175,42 @@ TEST(Cancellation, AChangedGenerationStopsThePassBetweenTiles) {
   const PassResult current = renderer.renderPass(film, 1, CancelToken{&generation, 5});
   EXPECT_TRUE(current.completed);
   EXPECT_EQ(film.totalSamples(), 64u * 64u);
+}
+
+// A pass stopped part-way and finished by renderPassTo gives the film an uninterrupted pass
+// gives, bit for bit: the live session finishes a pass an edit interrupted when the edit does not
+// change the render (a rename, the exposure) instead of throwing its tiles away.
+TEST(Cancellation, APassStoppedPartWayIsFinishedBitForBit) {
+  const Scene scene = materialsScene(64, 64);
+  RendererOptions options = rendererOptions(scene.render);
+  options.tileSize = 8;
+  const Renderer renderer(testing::build(scene), options);
+  Film reference(64, 64), film(64, 64);
+  renderer.renderPassTo(reference, 1);
+  renderer.renderPassTo(reference, 3);
+  renderer.renderPassTo(film, 1);
+  // Stop the second pass soon after it starts (wherever that falls, the property holds).
+  std::atomic<uint64_t> generation{1};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    generation = 2;
+  });
+  const PassResult partial = renderer.renderPassTo(film, 3, CancelToken{&generation, 1});
+  stopper.join();
+  const uint64_t before = film.totalSamples();
+  std::printf("[ cancel ] %llu of %u samples before the stop\n", static_cast<unsigned long long>(before - 64u * 64u),
+              2u * 64u * 64u);
+  const PassResult rest = renderer.renderPassTo(film, 3);
+  EXPECT_TRUE(rest.completed);
+  EXPECT_EQ(rest.samples + before, 3u * 64u * 64u) << "the finished tiles were not rendered again";
+  if (!partial.completed) {
+    EXPECT_GT(rest.samples, 0u);
+  }
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      ASSERT_EQ(film.sampleCount(x, y), 3u);
+      ASSERT_EQ(film.mean(x, y), reference.mean(x, y)) << x << ", " << y;
+    }
 }
 
 // RMSE of a film's luminance against a reference film's, with the reference's own Monte Carlo

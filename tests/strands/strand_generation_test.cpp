@@ -7,6 +7,7 @@
 #include <set>
 
 #include "io/mesh_file.h"
+#include "io/preset.h"
 #include "scene/procedural_mesh.h"
 #include "strands/root_distribution.h"
 #include "strands/strand_curve.h"
@@ -221,6 +222,43 @@ TEST(StrandGeneration, SceneCombinesMeshesInWorldSpaceAndExplicitStrands) {
   }
   EXPECT_EQ(set.strands[50].explicit_index, 0);
   EXPECT_EQ(set.strands[50].curve.p[3], Vec3(3, 0, 0));
+}
+
+}  // namespace
+}  // namespace glow
+
+namespace glow {
+namespace {
+
+// A mirroring transform (negative scale) flips a mesh's winding; the strands must still grow out
+// of it, on each axis, and be the mirror images of the unmirrored mesh's strands (same roots by
+// the same seed, no jitter so the curves are exact).
+TEST(StrandGeneration, MirroredMeshesGrowStrandsOutwardsOnEveryAxis) {
+  Scene scene;
+  SceneMesh box;
+  box.source = ProceduralMesh{ChamferedBoxMesh{}};
+  box.strands = StrandSettings{.count = 150, .length = 0.3, .seed = 4};
+  scene.meshes.push_back(box);
+  const SceneGeometry geometry = loadSceneGeometry(scene);
+  const StrandSet plain = generateSceneStrands(scene, geometry);
+  ASSERT_EQ(plain.strands.size(), 150u);
+  for (int axis = 0; axis < 3; ++axis) {
+    Scene mirrored = scene;
+    mirrored.meshes[0].transform.scale[axis] = -1.0;
+    const StrandSet m = generateSceneStrands(mirrored, geometry);
+    ASSERT_EQ(m.strands.size(), plain.strands.size()) << "axis " << axis;
+    for (size_t i = 0; i < m.strands.size(); ++i) {
+      const CubicBezier& c = m.strands[i].curve;
+      // Outwards: the box is centred at the origin and convex, so a strand that grows out moves
+      // away from the centre.
+      ASSERT_GT(glm::dot(c.p[3] - c.p[0], c.p[0]), 0.0) << "axis " << axis << ", strand " << i << " grows inwards";
+      for (int k = 0; k < 4; ++k) {
+        Vec3 expected = plain.strands[i].curve.p[k];
+        expected[axis] = -expected[axis];
+        ASSERT_NEAR(glm::length(c.p[k] - expected), 0.0, 1e-9) << "axis " << axis << ", strand " << i << ", point " << k;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -4,26 +4,22 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
-#include "io/preset.h"
 
 namespace glow {
 
-namespace {
-std::string presetText(const Scene& s) { return presetToText(s); }
-}  // namespace
-
 SceneDocument::SceneDocument(Scene scene, std::string path) { reset(std::move(scene), std::move(path)); }
 
-bool SceneDocument::dirty() const { return presetText(scene_) != savedJson_; }
-
-Scene& SceneDocument::beginEdit() {
-  if (!before_) before_ = scene_;
-  return scene_;
+void SceneDocument::edit(const Scene& edited) {
+  if (!before_) before_ = State{scene_, revision_};
+  scene_ = edited;
+  revision_ = nextRevision();
 }
 
 void SceneDocument::commitEdit() {
   if (!before_) return;
-  if (presetText(*before_) != presetText(scene_)) {
+  if (before_->scene == scene_) {
+    revision_ = before_->revision;  // nothing changed after all
+  } else {
     undo_.push_back(std::move(*before_));
     if (undo_.size() > kMaxHistory) undo_.erase(undo_.begin());
     redo_.clear();
@@ -33,40 +29,46 @@ void SceneDocument::commitEdit() {
 
 void SceneDocument::apply(const Scene& edited) {
   commitEdit();
-  beginEdit();
-  scene_ = edited;
+  edit(edited);
   commitEdit();
 }
 
 void SceneDocument::undo() {
   commitEdit();
   if (undo_.empty()) return;
-  redo_.push_back(std::move(scene_));
-  scene_ = std::move(undo_.back());
+  redo_.push_back({std::move(scene_), revision_});
+  scene_ = std::move(undo_.back().scene);
+  revision_ = undo_.back().revision;
   undo_.pop_back();
 }
 
 void SceneDocument::redo() {
   commitEdit();
   if (redo_.empty()) return;
-  undo_.push_back(std::move(scene_));
-  scene_ = std::move(redo_.back());
+  undo_.push_back({std::move(scene_), revision_});
+  scene_ = std::move(redo_.back().scene);
+  revision_ = redo_.back().revision;
   redo_.pop_back();
 }
 
-void SceneDocument::reset(Scene scene, std::string path) {
+void SceneDocument::reset(Scene scene, std::string path, bool saved) {
   scene_ = std::move(scene);
   path_ = std::move(path);
-  savedJson_ = presetText(scene_);
+  revision_ = nextRevision();
+  savedRevision_ = saved ? revision_ : 0;
   before_.reset();
   undo_.clear();
   redo_.clear();
 }
 
 void SceneDocument::markSaved(Scene saved, std::string path) {
-  scene_ = std::move(saved);
+  // Saving rebases relative paths, which is a new state of the scene only when they moved.
+  if (!(saved == scene_)) {
+    scene_ = std::move(saved);
+    revision_ = nextRevision();
+  }
   path_ = std::move(path);
-  savedJson_ = presetText(scene_);
+  savedRevision_ = revision_;
 }
 
 // ---- RecentFiles ---------------------------------------------------------------------------

@@ -2,6 +2,12 @@
 // The open preset as the editor holds it: the Scene, where it lives on disk, whether it has
 // unsaved changes, and the undo history. Scenes are plain values, so undo keeps whole copies: a
 // preset is kilobytes, and nothing can go out of sync with a list of inverse operations.
+//
+// Every state of the scene has a revision number: a new one for every edit, the old one back on
+// undo and redo. The editor hands the scene to the renderer when the revision changes, and the
+// document is dirty when its revision is not the one last saved, so nothing is ever serialised
+// (or compared field by field, but once per gesture) to find out whether something changed.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,32 +23,43 @@ class SceneDocument {
 
   const Scene& scene() const { return scene_; }
   const std::string& path() const { return path_; }  // empty: never saved
-  bool dirty() const;
+  uint64_t revision() const { return revision_; }
+  bool dirty() const { return revision_ != savedRevision_; }
 
   // An edit in progress (a slider being dragged) changes the scene at once but becomes one undo
-  // step: beginEdit() remembers the scene before it, commitEdit() records the step if anything
-  // changed. apply() is a whole discrete edit.
-  Scene& beginEdit();
+  // step: edit() replaces the scene (remembering the one before the gesture), commitEdit() ends
+  // the gesture and records the step if the scene differs from the one before it; a gesture that
+  // ends where it began (a drag returned to its start, an Esc) gets its old revision back.
+  void edit(const Scene& edited);
   void commitEdit();
   bool editing() const { return before_.has_value(); }
-  void apply(const Scene& edited);
+  void apply(const Scene& edited);  // a whole discrete edit: edit() and commitEdit()
 
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
   void undo();
   void redo();
 
-  // Replaces the scene (after "open"): history cleared, saved state = this scene.
-  void reset(Scene scene, std::string path);
+  // Replaces the scene (after "open" or "new"): history cleared, saved state = this scene, or
+  // with `saved` false a scene that was never saved (dirty until it is).
+  void reset(Scene scene, std::string path, bool saved = true);
   // After a successful save to `path`: the saved scene (its paths rebased) becomes current.
   void markSaved(Scene saved, std::string path);
 
  private:
+  struct State {
+    Scene scene;
+    uint64_t revision = 0;
+  };
+  uint64_t nextRevision() { return ++lastRevision_; }
+
   Scene scene_;
   std::string path_;
-  std::string savedJson_;  // the preset text last saved or opened: dirty = differs from it
-  std::optional<Scene> before_;
-  std::vector<Scene> undo_, redo_;
+  uint64_t revision_ = 0;
+  uint64_t savedRevision_ = 0;
+  uint64_t lastRevision_ = 0;
+  std::optional<State> before_;  // the state when the gesture began
+  std::vector<State> undo_, redo_;
   static constexpr size_t kMaxHistory = 500;
 };
 

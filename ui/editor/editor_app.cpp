@@ -82,13 +82,14 @@ std::string windowTitle(const EditorContext& ctx) {
   return "Glow - " + name + (ctx.document.dirty() ? " *" : "");
 }
 
-// Hands the document's scene to the worker when it changed; undoes an edit the worker could not
-// build (an unreadable mesh), so the scene stays as it was, and says why in the window.
+// Hands the document's scene to the worker when its revision changed (and the view is not
+// being dragged: the proxy shows that); undoes an edit the worker could not build (an unusable
+// value the preset reader cannot catch), so the scene stays as it was, and says why.
 void syncSession(EditorContext& ctx, uint64_t& handledError) {
-  const std::string text = presetToText(ctx.document.scene());
-  if (text != ctx.submittedText) {
-    ctx.submittedText = text;
+  if (ctx.document.revision() != ctx.submittedRevision && !ctx.drag.holdRenderer(glfwGetTime())) {
+    ctx.submittedRevision = ctx.document.revision();
     ctx.submittedGeneration = ctx.session->submit(ctx.document.scene());
+    ctx.drag.submitted(ctx.submittedGeneration);
   }
   const LiveStatus status = ctx.session->status();
   if (!status.error.empty() && status.errorGeneration == ctx.submittedGeneration && handledError != status.errorGeneration) {
@@ -176,6 +177,8 @@ int runEditor(const EditorOptions& options) {
         else addMeshFile(ctx, path);
       }
       gDroppedPaths.clear();
+      finishMeshImports(ctx);
+      ctx.drag.nextFrame();
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();

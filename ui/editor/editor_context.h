@@ -2,6 +2,7 @@
 // What the editor's panels share: the document, the live session, the selection, the viewport's
 // display choices, open dialogs and the background export. Panels are free functions that take
 // this context; none of them ever waits for the worker threads.
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,13 +11,12 @@
 #include "editor/export_job.h"
 #include "pipeline/live_session.h"
 #include "render/tonemap.h"
+#include "viewport/display_image.h"
+#include "viewport/drag_pacer.h"
 
 struct GLFWwindow;
 
 namespace glow::ui {
-
-enum class DisplayBuffer { Beauty, Denoised, Albedo, Normal, Depth, Sharpness };
-inline constexpr const char* kDisplayNames[] = {"Beauty", "Denoised", "Albedo", "Normal", "Depth", "Sharpness"};
 
 // What is selected in the outliner: a mesh, a hand-drawn strand, or nothing.
 struct Selection {
@@ -24,16 +24,9 @@ struct Selection {
   size_t index = 0;
 };
 
-struct ViewportDisplay {
-  DisplayBuffer buffer = DisplayBuffer::Denoised;
-  ToneCurve curve = ToneCurve::AcesFitted;
-  bool showStrands = true;
-  bool showRoots = true;
-};
-
 // A file dialog request: what it is for and the path typed so far.
 struct FileDialog {
-  enum class Purpose { None, OpenPreset, SavePresetAs, AddMesh, ExportExr, ExportPng } purpose = Purpose::None;
+  enum class Purpose { None, OpenPreset, SavePresetAs, AddMesh, ExportExr, ExportPng, ExportFilm } purpose = Purpose::None;
   std::string path;
   std::string directory;
   bool justOpened = false;
@@ -43,6 +36,13 @@ struct FileDialog {
 struct PendingAction {
   enum class Kind { None, Quit, Open, New } kind = Kind::None;
   std::string path;  // for Open
+};
+
+// A mesh file being read in the background (Add > Mesh File, drag and drop): the UI never waits
+// for it; it joins the scene, framed and lit (document/look_dev_defaults.h), when it is read.
+struct MeshImport {
+  std::string path;
+  std::future<TriangleMesh> mesh;
 };
 
 struct EditorContext {
@@ -64,9 +64,21 @@ struct EditorContext {
   bool quitRequested = false;       // closes without asking (after the prompt, or a script)
   bool scriptMode = false;
   bool scriptExportStarted = false;
+  // A drag the script performs through the viewport's own mouse handling (drag_orbit): a middle
+  // button orbit by (dx, dy) pixels a frame for `frames` frames, then held until release.
+  struct ScriptedDrag {
+    bool held = false;
+    float dx = 0, dy = 0;
+    int frames = 0;
+  } scriptedDrag;
   uint64_t submittedGeneration = 0;
-  std::string submittedText;        // the scene text last handed to the session
+  uint64_t submittedRevision = 0;   // the document revision last handed to the session
+  DragPacer drag;                   // camera and gizmo drags: proxy or path tracer
+  std::vector<MeshImport> imports;
   std::vector<double> frameTimesMs; // UI frame times, for the scripted report
+  std::vector<double> proxyFrameMs; // time to draw the drag proxy (CPU + GL until finished)
+  std::vector<double> proxyCpuMs;   // the process's CPU time in those draws (the UI and GL threads)
+  bool proxyShownLastFrame = false; // the viewport showed the proxy, not a traced pass
 
   void reportError(const std::string& message) { errors.push_back(message); }
 };

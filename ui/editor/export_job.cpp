@@ -1,13 +1,20 @@
 #include "editor/export_job.h"
 
-#include <chrono>
-
-#include "io/preset.h"
-#include "render/denoiser.h"
-#include "render/image_output.h"
-#include "render/renderer.h"
+#include "pipeline/final_render.h"
 
 namespace glow::ui {
+
+namespace {
+
+// What the user reads when an export ends; a denoiser failure is said, the file still written.
+ExportOutcome exported(const std::string& path, const FinalImage& image) {
+  std::string m = "exported " + path + " (" + std::to_string(image.film.width) + "x" + std::to_string(image.film.height) +
+                  ", " + std::to_string(image.samplesPerPixel) + " spp, " + std::to_string(image.renderSeconds) + " s)";
+  if (image.denoiseError.empty()) return {ExportOutcome::Kind::Written, m};
+  return {ExportOutcome::Kind::WrittenWithWarning, m + " without the denoised image: " + image.denoiseError};
+}
+
+}  // namespace
 
 ExportJob::~ExportJob() {
   cancel();
@@ -20,52 +27,25 @@ void ExportJob::join() {
 
 void ExportJob::cancel() { cancelGeneration_.fetch_add(1); }
 
-std::string ExportJob::takeResult() {
+std::optional<ExportOutcome> ExportJob::takeResult() {
   std::lock_guard lock(mutex_);
-  std::string r;
+  std::optional<ExportOutcome> r;
   std::swap(r, result_);
   return r;
 }
 
-bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request) {
-  if (running_.load() || !stages) return false;
+bool ExportJob::launch(std::function<ExportOutcome(const CancelToken&)> work) {
+  if (running_.load()) return false;
   join();
   running_ = true;
   progress_ = 0.0;
-  const uint64_t generation = cancelGeneration_.load();
-  thread_ = std::thread([this, stages, request, generation] {
-    std::string outcome;
+  const CancelToken cancel{&cancelGeneration_, cancelGeneration_.load()};
+  thread_ = std::thread([this, work = std::move(work), cancel] {
+    ExportOutcome outcome;
     try {
-      Scene scene = stages->scene;
-      scene.render.width = request.width;
-      scene.render.height = request.height;
-      const Renderer renderer(buildRenderScene(scene, stages->geometry, stages->glow), rendererOptions(scene.render));
-      Film film(request.width, request.height);
-      const CancelToken cancel{&cancelGeneration_, generation};
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int s = 0; s < request.samplesPerPixel; ++s) {
-        if (!renderer.renderPass(film, 1, cancel).completed) break;
-        progress_ = double(s + 1) / request.samplesPerPixel;
-      }
-      if (cancel.cancelled()) {
-        outcome = "export cancelled; nothing was written";
-      } else {
-        const FilmBuffers buffers = film.resolve();
-        DenoisedImage denoised;
-        if (request.denoise)
-          denoised = denoise(denoiserInput(buffers), scene.render.denoiser);
-        ExrOptions exr;
-        exr.exposureScale = exposureScale(scene.camera);
-        exr.presetJson = presetToText(scene);
-        exr.denoised = denoised.rgb;
-        writeExr(request.path, buffers, exr);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        outcome = "exported " + request.path + " (" + std::to_string(request.width) + "x" +
-                  std::to_string(request.height) + ", " + std::to_string(request.samplesPerPixel) + " spp, " +
-                  std::to_string(seconds) + " s)";
-      }
+      outcome = work(cancel);
     } catch (const std::exception& e) {
-      outcome = std::string("export failed: ") + e.what();
+      outcome = {ExportOutcome::Kind::Failed, std::string("export failed: ") + e.what()};
     }
     {
       std::lock_guard lock(mutex_);
@@ -74,6 +54,45 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
     running_ = false;
   });
   return true;
+}
+
+bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request) {
+  if (!stages) return false;
+  return launch([this, stages, request](const CancelToken& cancel) -> ExportOutcome {
+    Scene scene = stages->scene;
+    scene.render.width = request.width;
+    scene.render.height = request.height;
+    const RenderScene& view = *stages->render;
+    const auto sized = assembleRenderScene(scene.camera, request.width, request.height, view.surfaces, view.materials,
+                                           view.environment, view.glow);
+    FinalRenderSettings settings;
+    settings.samplesPerPixel = request.samplesPerPixel;
+    settings.denoise = request.denoise;
+    settings.denoiser = scene.render.denoiser;
+    const std::optional<FinalImage> image =
+        renderFinal(sized, rendererOptions(scene.render), settings, cancel,
+                    [this](const FinalRenderProgress& p) { progress_ = p.fraction; });
+    if (!image) return {ExportOutcome::Kind::Cancelled, "export cancelled; nothing was written"};
+    writeFinalExr(request.path, *image, scene);
+    return exported(request.path, *image);
+  });
+}
+
+bool ExportJob::startFilm(std::shared_ptr<const LiveFrame> frame, const std::string& path) {
+  if (!frame || frame->preview || !frame->film || !frame->stages) return false;
+  return launch([frame, path](const CancelToken&) -> ExportOutcome {
+    FinalImage image;
+    image.film = *frame->film;
+    if (frame->denoised) {
+      image.denoised = *frame->denoised;
+      image.denoisedWith = frame->stages->scene.render.denoiser;
+    }
+    image.samplesPerPixel = frame->samplesPerPixel;
+    image.renderSeconds = frame->elapsedSeconds;
+    image.rejectedSamples = frame->rejectedSamples;
+    writeFinalExr(path, image, frame->stages->scene);
+    return exported(path, image);
+  });
 }
 
 }  // namespace glow::ui

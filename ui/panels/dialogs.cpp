@@ -20,6 +20,7 @@ const char* dialogTitle(FileDialog::Purpose p) {
     case FileDialog::Purpose::AddMesh: return "Add mesh file";
     case FileDialog::Purpose::ExportExr: return "Export EXR to";
     case FileDialog::Purpose::ExportPng: return "Export viewport PNG to";
+    case FileDialog::Purpose::ExportFilm: return "Save the viewport's film as EXR to";
     default: return "File";
   }
 }
@@ -29,7 +30,8 @@ std::vector<std::string> extensionsFor(FileDialog::Purpose p) {
     case FileDialog::Purpose::OpenPreset:
     case FileDialog::Purpose::SavePresetAs: return {".json"};
     case FileDialog::Purpose::AddMesh: return {".obj", ".off", ".ply", ".stl", ".om"};
-    case FileDialog::Purpose::ExportExr: return {".exr"};
+    case FileDialog::Purpose::ExportExr:
+    case FileDialog::Purpose::ExportFilm: return {".exr"};
     case FileDialog::Purpose::ExportPng: return {".png"};
     default: return {};
   }
@@ -96,6 +98,10 @@ void finishFileDialog(EditorContext& ctx, const std::string& path) {
     case FileDialog::Purpose::AddMesh: addMeshFile(ctx, path); break;
     case FileDialog::Purpose::ExportExr: ctx.exportRequest.path = path; break;
     case FileDialog::Purpose::ExportPng: ctx.pngExportPath = path; break;  // not the EXR dialog's path
+    case FileDialog::Purpose::ExportFilm:
+      if (!ctx.exportJob.startFilm(ctx.session->latestFrame(), path))
+        ctx.reportError("No full-resolution pass to save yet (or an export is running).");
+      break;
     default: break;
   }
 }
@@ -106,13 +112,16 @@ void drawUnsavedPrompt(EditorContext& ctx) {
   if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
   if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::Text("%s has unsaved changes.", ctx.document.path().empty() ? "This scene" : ctx.document.path().c_str());
-  ImGui::Text("Save them before %s?", ctx.pending.kind == PendingAction::Kind::Quit ? "quitting" : "opening another preset");
+  ImGui::Text("Save them before %s?", ctx.pending.kind == PendingAction::Kind::Quit  ? "quitting"
+                                      : ctx.pending.kind == PendingAction::Kind::New ? "starting a new scene"
+                                                                                     : "opening another preset");
   auto proceed = [&] {
     const PendingAction action = ctx.pending;
     ctx.pending = {};
     ImGui::CloseCurrentPopup();
     if (action.kind == PendingAction::Kind::Quit) ctx.quitRequested = true;
     if (action.kind == PendingAction::Kind::Open) openPreset(ctx, action.path, /*askIfDirty=*/false);
+    if (action.kind == PendingAction::Kind::New) newDocument(ctx, /*askIfDirty=*/false);
   };
   if (ImGui::Button("Save", ImVec2(100, 0))) {
     if (ctx.document.path().empty()) {
@@ -183,9 +192,10 @@ void drawExportDialog(EditorContext& ctx) {
 }  // namespace
 
 void drawDialogs(EditorContext& ctx) {
-  const std::string result = ctx.exportJob.takeResult();
-  if (result.rfind("export failed", 0) == 0) ctx.reportError(result);
-  else if (!result.empty()) ctx.lastMessage = result;
+  if (const auto result = ctx.exportJob.takeResult()) {
+    if (result->problem()) ctx.reportError(result->message);
+    else ctx.lastMessage = result->message;
+  }
   drawFileDialog(ctx);
   drawUnsavedPrompt(ctx);
   drawExportDialog(ctx);

@@ -2,8 +2,8 @@
 
 #include <imgui.h>
 
+#include "discharge/discharge_override.h"
 #include "discharge/gas.h"
-#include "io/discharge_preset.h"
 #include "panels/field_widgets.h"
 
 namespace glow::ui {
@@ -49,34 +49,23 @@ bool drawDischargeSection(EditorContext&, Scene& working) {
   return changed;
 }
 
-bool drawDischargeOverride(EditorContext& ctx, const Scene& working, nlohmann::json& override) {
+bool drawDischargeOverride(EditorContext&, const Scene& working, DischargeOverride& override) {
   if (!ImGui::CollapsingHeader("Discharge override")) return false;
   bool overriding = !override.empty();
   bool changed = false;
   if (ImGui::Checkbox("Override the scene's discharge", &overriding)) {
     changed = true;
-    if (!overriding) override = nlohmann::json::object();
-    else override = nlohmann::json{{"gas", working.discharge.gas}};
+    override = {};
+    if (overriding) override.gas = working.discharge.gas;  // an override always names its gas
   }
   if (!overriding) return changed;
-  // Edit the resolved settings; store back only the keys that differ from the scene's.
-  DischargeSettings resolved;
-  try {
-    ObjectReader reader(override, "override", JsonSource{"editor"});
-    resolved = readDischarge(reader, working.discharge);
-  } catch (const GlowError& e) {
-    ctx.reportError(e.what());
-    override = nlohmann::json::object();
-    return true;
-  }
+  // Edit the resolved settings; keep only the keys that differ from the scene's (and the gas).
+  DischargeSettings resolved = applyOverride(working.discharge, override);
   ImGui::PushID("override");
   if (editDischarge(resolved)) {
     changed = true;
-    const Json mine = writeDischarge(resolved), scene = writeDischarge(working.discharge);
-    nlohmann::json diff = nlohmann::json::object();
-    for (auto it = mine.begin(); it != mine.end(); ++it)
-      if (scene.at(it.key()) != it.value() || it.key() == "gas") diff[it.key()] = it.value();
-    override = diff;
+    override = overrideBetween(resolved, working.discharge);
+    override.gas = resolved.gas;
   }
   ImGui::PopID();
   return changed;
@@ -115,7 +104,9 @@ void drawDiagnostics(EditorContext& ctx) {
     ImGui::Text("estimated error %.2e (vs converged solve, %.2f ms)", status.accuracy.relativeError, status.accuracy.referenceMs);
   else
     ImGui::TextDisabled("estimating error against a converged solve...");
-  ImGui::Text("strands %.2f ms, render build %.2f ms", status.timings.strandsMs, status.timings.renderMs);
+  const StageTimings& t = status.timings;
+  ImGui::Text("strands %.2f ms, glow light %.2f ms, BVH %.2f ms", t.strandsMs, t.glowLightMs, t.surfacesMs);
+  fieldTooltip("The latest run of each stage; an edit re-runs only the stages that read what it changed");
 }
 
 }  // namespace glow::ui

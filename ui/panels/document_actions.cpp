@@ -2,15 +2,18 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <chrono>
 #include <filesystem>
 
+#include "document/look_dev_defaults.h"
+#include "io/mesh_file.h"
 #include "io/preset.h"
 #include "panels/panels.h"
 
 namespace glow::ui {
 
 void commitWorkingScene(EditorContext& ctx, const Scene& working, bool changed) {
-  if (changed) ctx.document.beginEdit() = working;
+  if (changed) ctx.document.edit(working);
   // A drag or a text field is one undo step: it ends when no widget is active any more.
   if (ctx.document.editing() && !ImGui::IsAnyItemActive()) ctx.document.commitEdit();
 }
@@ -54,18 +57,51 @@ bool savePreset(EditorContext& ctx, const std::string& path) {
   }
 }
 
+void addMesh(EditorContext& ctx, SceneMesh mesh, const TriangleMesh& geometry) {
+  const AddedMesh added = withAddedMesh(ctx.document.scene(), std::move(mesh), geometry);
+  ctx.document.apply(added.scene);
+  ctx.selection = {Selection::Kind::Mesh, added.scene.meshes.size() - 1};
+  std::string message;
+  if (added.framed) message = "the camera framed the new mesh";
+  if (added.lit) message += std::string(added.framed ? "; " : "") + "the studio environment lights the scene";
+  if (!message.empty()) ctx.lastMessage = message + " (Undo reverts)";
+}
+
 void addMeshFile(EditorContext& ctx, const std::string& path) {
-  Scene scene = ctx.document.scene();
-  SceneMesh mesh;
-  mesh.name = std::filesystem::path(path).stem().string();
-  mesh.source = MeshFile{std::filesystem::absolute(path).string()};
-  mesh.strands.count = 200;
-  scene.meshes.push_back(mesh);
-  // The live session reads the file; if it cannot, its error comes back and the edit is undone.
-  ctx.document.apply(scene);
-  ctx.selection = {Selection::Kind::Mesh, scene.meshes.size() - 1};
+  // Read in the background: the window keeps drawing while a large mesh loads.
+  const std::string absolute = std::filesystem::absolute(path).string();
+  ctx.imports.push_back({absolute, std::async(std::launch::async, [absolute] { return loadMeshFile(absolute); })});
   ctx.recent.add("meshes", path);
   ctx.recent.save();
+}
+
+void finishMeshImports(EditorContext& ctx) {
+  for (auto it = ctx.imports.begin(); it != ctx.imports.end();) {
+    if (it->mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      ++it;
+      continue;
+    }
+    try {
+      const TriangleMesh geometry = it->mesh.get();
+      addMesh(ctx, newMesh(std::filesystem::path(it->path).stem().string(), MeshFile{it->path}, geometry), geometry);
+    } catch (const std::exception& e) {
+      ctx.reportError(std::string("Could not add the mesh:\n") + e.what());
+    }
+    it = ctx.imports.erase(it);
+  }
+}
+
+void newDocument(EditorContext& ctx, bool askIfDirty) {
+  if (askIfDirty && ctx.document.dirty() && !ctx.scriptMode) {
+    ctx.pending = {PendingAction::Kind::New, ""};
+    return;
+  }
+  try {
+    ctx.document.reset(newScene(std::string(GLOW_RESOURCE_DIR) + "/new_scene.json"), "", /*saved=*/false);
+    ctx.selection = {};
+  } catch (const std::exception& e) {
+    ctx.reportError(std::string("Could not make a new scene:\n") + e.what());
+  }
 }
 
 void requestQuit(EditorContext& ctx) {
@@ -86,6 +122,7 @@ void handleShortcuts(EditorContext& ctx) {
     else savePreset(ctx, ctx.document.path());
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) ctx.fileDialog = {FileDialog::Purpose::OpenPreset, "", "", true};
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_N, false)) newDocument(ctx);
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit(ctx);
 }
 

@@ -1,6 +1,7 @@
 // The main menu: File, Edit, Add, View.
 #include <imgui.h>
 
+#include "document/look_dev_defaults.h"
 #include "panels/panels.h"
 
 namespace glow::ui {
@@ -10,15 +11,9 @@ namespace {
 template <class Kind>
 void addProceduralItem(EditorContext& ctx) {
   if (!ImGui::MenuItem(Kind::kName)) return;
-  Scene scene = ctx.document.scene();
-  SceneMesh mesh;
-  mesh.name = Kind::kName;
-  mesh.source = ProceduralMesh{Kind{}};
-  mesh.strands.count = 200;
-  mesh.material = ConductorMaterial{};
-  scene.meshes.push_back(mesh);
-  ctx.document.apply(scene);
-  ctx.selection = {Selection::Kind::Mesh, scene.meshes.size() - 1};
+  const ProceduralMesh source{Kind{}};
+  const TriangleMesh geometry = buildProceduralMesh(source);  // milliseconds: a procedural mesh
+  addMesh(ctx, newMesh(Kind::kName, source, geometry), geometry);
 }
 
 template <size_t... I>
@@ -31,6 +26,7 @@ void addProceduralItems(EditorContext& ctx, std::index_sequence<I...>) {
 void drawMenuBar(EditorContext& ctx) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) newDocument(ctx);
     if (ImGui::MenuItem("Open...", "Ctrl+O")) ctx.fileDialog = {FileDialog::Purpose::OpenPreset, "", "", true};
     if (ImGui::BeginMenu("Open Recent", !ctx.recent.list("presets").empty())) {
       for (const std::string& p : ctx.recent.list("presets"))
@@ -46,6 +42,8 @@ void drawMenuBar(EditorContext& ctx) {
     ImGui::Separator();
     if (ImGui::MenuItem("Export EXR...", nullptr, false, !ctx.exportJob.running())) ctx.exportDialogOpen = true;
     if (ImGui::MenuItem("Export Viewport PNG...")) ctx.fileDialog = {FileDialog::Purpose::ExportPng, "viewport.png", "", true};
+    if (ImGui::MenuItem("Save Viewport Film as EXR...", nullptr, false, !ctx.exportJob.running()))
+      ctx.fileDialog = {FileDialog::Purpose::ExportFilm, "viewport.exr", "", true};
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(ctx);
     ImGui::EndMenu();

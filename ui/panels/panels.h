@@ -20,7 +20,13 @@ void drawDialogs(EditorContext& ctx);
 // Document actions shared by menus, shortcuts, drag-and-drop and scripts.
 void openPreset(EditorContext& ctx, const std::string& path, bool askIfDirty = true);
 bool savePreset(EditorContext& ctx, const std::string& path);   // false (and an error) on failure
+// Reads the file in the background; finishMeshImports (every frame) adds it when read.
 void addMeshFile(EditorContext& ctx, const std::string& path);
+void finishMeshImports(EditorContext& ctx);
+// Adds a mesh with the look-dev defaults (framed, lit: document/look_dev_defaults.h).
+void addMesh(EditorContext& ctx, SceneMesh mesh, const TriangleMesh& geometry);
+// File > New: the new-scene template, framed and lit.
+void newDocument(EditorContext& ctx, bool askIfDirty = true);
 void requestQuit(EditorContext& ctx);
 void handleShortcuts(EditorContext& ctx);
 

@@ -24,6 +24,10 @@ void drawStatusBar(EditorContext& ctx, const WindowLayout& layout) {
   if (const auto stages = ctx.session->latestStages())
     ImGui::TextDisabled("| %zu strands | %s%s", stages->strands->strands.size(),
                         ctx.document.path().empty() ? "untitled" : ctx.document.path().c_str(), ctx.document.dirty() ? " *" : "");
+  if (!ctx.lastMessage.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("| %s", ctx.lastMessage.c_str());
+  }
   if (!status.error.empty() && status.errorGeneration == status.submitted) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "| %s", status.error.c_str());

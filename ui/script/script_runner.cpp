@@ -9,15 +9,12 @@
 
 #include "io/atomic_file.h"
 #include "io/preset.h"
+#include "document/look_dev_defaults.h"
 #include "panels/panels.h"
 
 namespace glow::ui {
 
 namespace {
-
-const std::vector<std::string> kCommands = {"set", "display", "overlay", "select", "wait_passes", "wait_frames",
-                                            "wait_seconds", "screenshot", "save", "open", "undo", "redo",
-                                            "export", "log", "frame_times", "reset_frame_times", "max_samples", "quit"};
 
 constexpr double kWaitTimeoutSeconds = 600.0;
 
@@ -33,26 +30,7 @@ double percentile(std::vector<double> v, double q) {
 ScriptRunner ScriptRunner::load(const std::string& path) {
   ScriptRunner r;
   r.file_ = path;
-  std::istringstream in(readTextFile(path));
-  std::string text;
-  size_t line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    text = text.substr(0, text.find('#'));
-    std::istringstream words(text);
-    Command c{line, {}};
-    std::string w;
-    while (words >> w) c.words.push_back(w);
-    if (c.words.empty()) continue;
-    // `set` keeps the rest of the line as one JSON value.
-    if (c.words[0] == "set" && c.words.size() > 3) {
-      const size_t at = text.find(c.words[1]) + c.words[1].size();
-      c.words = {"set", c.words[1], text.substr(at)};
-    }
-    if (std::find(kCommands.begin(), kCommands.end(), c.words[0]) == kCommands.end())
-      throw GlowError(path + ":" + std::to_string(line) + ": unknown command \"" + c.words[0] + "\"");
-    r.commands_.push_back(c);
-  }
+  r.commands_ = parseScript(readTextFile(path), path);
   return r;
 }
 
@@ -91,8 +69,8 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
   const double now = glfwGetTime();
   if (!started_) {
     started_ = true;
-    waitUntil_ = now + (w[0] == "wait_seconds" ? std::stod(arg(1)) : kWaitTimeoutSeconds);
-    framesLeft_ = w[0] == "wait_frames" ? std::stoi(arg(1)) : 0;
+    waitUntil_ = now + (w[0] == "wait_seconds" ? scriptNumber(arg(1)) : kWaitTimeoutSeconds);
+    framesLeft_ = w[0] == "wait_frames" ? scriptCount(arg(1)) : 0;
   }
   const std::string& cmd = w[0];
   if (cmd == "set") {
@@ -119,7 +97,7 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     return true;
   }
   if (cmd == "select") {
-    ctx.selection = {arg(1) == "strand" ? Selection::Kind::Strand : Selection::Kind::Mesh, std::stoul(arg(2))};
+    ctx.selection = {arg(1) == "strand" ? Selection::Kind::Strand : Selection::Kind::Mesh, size_t(scriptCount(arg(2)))};
     return true;
   }
   if (cmd == "wait_passes") {
@@ -127,7 +105,7 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     const LiveStatus status = ctx.session->status();
     if (status.errorGeneration == ctx.submittedGeneration && !status.error.empty()) throw GlowError(status.error);
     if (frame && frame->generation == ctx.submittedGeneration && !frame->preview &&
-        (frame->samplesPerPixel >= std::stoi(arg(1)) || status.converged))
+        (frame->samplesPerPixel >= scriptCount(arg(1)) || status.converged))
       return true;
     if (now > waitUntil_) throw GlowError("timed out waiting for " + arg(1) + " passes");
     return false;
@@ -143,6 +121,36 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     openPreset(ctx, arg(1));
     return true;
   }
+  if (cmd == "new") {
+    newDocument(ctx, /*askIfDirty=*/false);
+    return true;
+  }
+  if (cmd == "add_mesh") {
+    const ProceduralMesh kind = proceduralMeshOfKind(arg(1));
+    const TriangleMesh geometry = buildProceduralMesh(kind);
+    addMesh(ctx, newMesh(arg(1), kind, geometry), geometry);
+    return true;
+  }
+  if (cmd == "drag_orbit") {
+    ctx.scriptedDrag = {true, float(scriptNumber(arg(1))), float(scriptNumber(arg(2))), scriptCount(arg(3))};
+    return true;
+  }
+  if (cmd == "release") {
+    ctx.scriptedDrag = {};
+    return true;
+  }
+  if (cmd == "export_film") {
+    if (!ctx.exportJob.running() && !ctx.scriptExportStarted) {
+      const auto frame = ctx.session->latestFrame();
+      if (!frame || frame->preview || frame->generation != ctx.submittedGeneration) return false;
+      ctx.scriptExportStarted = ctx.exportJob.startFilm(frame, arg(1));
+      return false;
+    }
+    if (ctx.exportJob.running()) return false;
+    ctx.scriptExportStarted = false;
+    if (!ctx.errors.empty()) throw GlowError(ctx.errors.back());
+    return true;
+  }
   if (cmd == "undo") {
     ctx.document.undo();
     return true;
@@ -155,10 +163,10 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     if (!ctx.exportJob.running() && !ctx.scriptExportStarted) {
       ExportRequest r;
       r.path = arg(1);
-      r.samplesPerPixel = std::stoi(arg(2));
-      const std::string size = arg(3);
-      r.width = std::stoi(size.substr(0, size.find('x')));
-      r.height = std::stoi(size.substr(size.find('x') + 1));
+      r.samplesPerPixel = std::max(1, scriptCount(arg(2)));
+      const ScriptSize size = scriptSize(arg(3));
+      r.width = size.width;
+      r.height = size.height;
       const auto frame = ctx.session->latestFrame();
       if (!frame || frame->generation != ctx.submittedGeneration) return false;  // stages of the newest edit
       ctx.scriptExportStarted = ctx.exportJob.start(ctx.session->latestStages(), r);
@@ -175,13 +183,23 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     const Json line{{"label", arg(1)},
                     {"generation", ctx.submittedGeneration},
                     {"spp", frame ? frame->samplesPerPixel : 0},
+                    {"frame_generation", frame ? frame->generation : 0},
+                    {"preview", frame ? frame->preview : false},
+                    {"restarts", status.restarts},
+                    {"revision", ctx.document.revision()},
+                    {"proxy", ctx.proxyShownLastFrame},
                     {"dirty", ctx.document.dirty()},
                     {"errors", ctx.errors},
                     {"pipeline_error", status.error},
                     {"counters",
                      {{"mesh_loads", status.counters.meshLoads},
+                      {"surface_builds", status.counters.surfaceBuilds},
+                      {"material_builds", status.counters.materialBuilds},
+                      {"view_builds", status.counters.viewBuilds},
+                      {"environment_builds", status.counters.environmentBuilds},
                       {"strand_builds", status.counters.strandBuilds},
                       {"glow_solves", status.counters.glowSolves},
+                      {"glow_light_builds", status.counters.glowLightBuilds},
                       {"render_builds", status.counters.renderBuilds}}}};
     std::cout << line.dump() << std::endl;
     return true;
@@ -191,17 +209,25 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                       {"median_ms", percentile(ctx.frameTimesMs, 0.5)},
                       {"p99_ms", percentile(ctx.frameTimesMs, 0.99)},
                       {"max_ms", percentile(ctx.frameTimesMs, 1.0)},
-                      {"all_ms", ctx.frameTimesMs}};
+                      {"all_ms", ctx.frameTimesMs},
+                      {"proxy_frames", ctx.proxyFrameMs.size()},
+                      {"proxy_median_ms", percentile(ctx.proxyFrameMs, 0.5)},
+                      {"proxy_p99_ms", percentile(ctx.proxyFrameMs, 0.99)},
+                      {"proxy_cpu_median_ms", percentile(ctx.proxyCpuMs, 0.5)},
+                      {"proxy_cpu_p99_ms", percentile(ctx.proxyCpuMs, 0.99)},
+                      {"proxy_all_ms", ctx.proxyFrameMs}};
     writeFileAtomically(arg(1), [&](std::ostream& out) { out << report.dump(2) << "\n"; });
     std::cout << "frame times " << report.dump() << std::endl;
     return true;
   }
   if (cmd == "max_samples") {
-    ctx.liveSettings.maxSamples = std::stoll(arg(1));
+    ctx.liveSettings.maxSamples = scriptCount(arg(1));
     return true;
   }
   if (cmd == "reset_frame_times") {
     ctx.frameTimesMs.clear();
+    ctx.proxyFrameMs.clear();
+    ctx.proxyCpuMs.clear();
     return true;
   }
   if (cmd == "quit") {

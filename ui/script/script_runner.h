@@ -10,10 +10,18 @@
 //   wait_frames N              N more UI frames
 //   wait_seconds S
 //   screenshot FILE.png        the whole window, as drawn
-//   save FILE.json | open FILE.json | undo | redo
+//   save FILE.json | open FILE.json | new | undo | redo
+//   add_mesh KIND              Add > Procedural Mesh (cube, chamfered_box, gear, star_prism, ...)
 //   export FILE.exr SPP WxH    background export; waits until it is written
-//   log LABEL                  one JSON line on stdout: generation, spp, stage counters, errors
-//   frame_times FILE.json      median and 99th percentile of the UI frame times so far
+//   export_film FILE.exr       File > Save Viewport Film as EXR; waits until it is written
+//   drag_orbit DX DY N         a middle-button orbit by (DX, DY) pixels a frame for N frames,
+//                              through the viewport's own mouse handling; the button stays held
+//   release                    lets go of the drag
+//   log LABEL                  one JSON line on stdout: generation, spp, restarts, stage counters,
+//                              whether the proxy is on screen, errors
+//   frame_times FILE.json      median and 99th percentile of the UI frame times so far, and of
+//                              the drag proxy's draw times
+//   reset_frame_times | max_samples N
 //   quit
 //
 // A failing command (bad pointer, invalid value, timeout) ends the script with exit code 1.
@@ -21,6 +29,7 @@
 #include <vector>
 
 #include "editor/editor_context.h"
+#include "script/script_parser.h"
 
 namespace glow::ui {
 
@@ -36,10 +45,7 @@ class ScriptRunner {
   int exitCode() const { return exitCode_; }
 
  private:
-  struct Command {
-    size_t line = 0;
-    std::vector<std::string> words;
-  };
+  using Command = ScriptCommand;
   // True when the command is done; false to be called again next frame.
   bool run(EditorContext& ctx, const Command& c, std::string& screenshotPath);
   void fail(const Command& c, const std::string& why);

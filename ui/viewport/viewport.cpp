@@ -6,7 +6,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <array>
 
 #include "render/camera.h"
 #include "render/film_projection.h"
@@ -16,64 +15,9 @@ namespace glow::ui {
 
 namespace {
 
-// sRGB encoding through a table: the UI thread converts a whole frame when one arrives.
-struct SrgbTable {
-  std::array<uint8_t, 4097> table{};
-  SrgbTable() {
-    for (size_t i = 0; i < table.size(); ++i) table[i] = static_cast<uint8_t>(std::lround(255.0 * srgbEncode(i / 4096.0)));
-  }
-  uint8_t operator()(double linear) const {
-    const double v = std::clamp(std::isfinite(linear) ? linear : 0.0, 0.0, 1.0);
-    return table[static_cast<size_t>(v * 4096.0 + 0.5)];
-  }
-};
-const SrgbTable kSrgb;
-
 uint8_t byte(double display) { return static_cast<uint8_t>(std::lround(255.0 * std::clamp(display, 0.0, 1.0))); }
 
 }  // namespace
-
-std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, ToneCurve curve, double exposure) {
-  const FilmBuffers& f = frame.film;
-  const size_t n = static_cast<size_t>(f.width) * f.height;
-  std::vector<uint8_t> rgba(n * 4, 255);
-  const std::vector<float>* rgb = &f.beauty;
-  if (buffer == DisplayBuffer::Denoised && frame.denoised.size() == n * 3) rgb = &frame.denoised;
-  double maxDepth = 0.0;
-  if (buffer == DisplayBuffer::Depth)
-    for (float d : f.depth)
-      if (std::isfinite(d)) maxDepth = std::max(maxDepth, double(d));
-  for (size_t i = 0; i < n; ++i) {
-    uint8_t* out = &rgba[i * 4];
-    switch (buffer) {
-      case DisplayBuffer::Beauty:
-      case DisplayBuffer::Denoised: {
-        const Rgb c((*rgb)[3 * i] * exposure, (*rgb)[3 * i + 1] * exposure, (*rgb)[3 * i + 2] * exposure);
-        if (curve == ToneCurve::Linear) {
-          for (int k = 0; k < 3; ++k) out[k] = kSrgb(c[k]);
-        } else {
-          const Rgb d = toneMap(c, curve);
-          for (int k = 0; k < 3; ++k) out[k] = byte(d[k]);
-        }
-        break;
-      }
-      case DisplayBuffer::Albedo:
-        for (int k = 0; k < 3; ++k) out[k] = kSrgb(f.albedo[3 * i + k]);
-        break;
-      case DisplayBuffer::Normal:
-        for (int k = 0; k < 3; ++k) out[k] = byte(0.5 * f.normal[3 * i + k] + 0.5);
-        break;
-      case DisplayBuffer::Depth: {
-        const double d = f.depth[i];
-        const uint8_t v = std::isfinite(d) && maxDepth > 0.0 ? byte(1.0 - d / maxDepth) : 0;
-        out[0] = out[1] = out[2] = v;
-        break;
-      }
-      case DisplayBuffer::Sharpness: break;  // drawn from the sharpness view instead
-    }
-  }
-  return rgba;
-}
 
 Viewport::Viewport() = default;
 Viewport::~Viewport() {
@@ -83,9 +27,13 @@ Viewport::~Viewport() {
 void Viewport::upload(EditorContext& ctx) {
   const auto frame = ctx.session->latestFrame();
   const auto sharpness = ctx.display.buffer == DisplayBuffer::Sharpness ? ctx.session->latestSharpnessView() : nullptr;
+  // The document's exposure, not the frame's: exposure is display-only, so it shows this frame.
   const double exposure = exposureScale(ctx.document.scene().camera);
-  if (frame.get() == shownFrame_ && sharpness.get() == shownSharpness_ && ctx.display.buffer == shownBuffer_ &&
-      ctx.display.curve == shownCurve_ && exposure == shownExposure_)
+  frame_ = frame;  // a frame published again under a newer generation shares its buffers
+  const void* film = frame ? frame->film.get() : nullptr;
+  const void* denoised = frame ? frame->denoised.get() : nullptr;
+  if (film == shownFilm_ && denoised == shownDenoised_ && sharpness.get() == shownSharpness_ &&
+      ctx.display.buffer == shownBuffer_ && ctx.display.curve == shownCurve_ && exposure == shownExposure_)
     return;
   int width = 0, height = 0;
   std::vector<uint8_t> rgba;
@@ -98,8 +46,8 @@ void Viewport::upload(EditorContext& ctx) {
       for (int k = 0; k < 3; ++k) rgba[4 * i + k] = byte(sharpness->rgb[3 * i + k]);
   } else {
     if (!frame) return;
-    width = frame->film.width;
-    height = frame->film.height;
+    width = frame->film->width;
+    height = frame->film->height;
     rgba = displayPixels(*frame, ctx.display.buffer, ctx.display.curve, exposure);
   }
   if (!texture_) {
@@ -115,8 +63,8 @@ void Viewport::upload(EditorContext& ctx) {
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   textureWidth_ = width;
   textureHeight_ = height;
-  frame_ = frame;
-  shownFrame_ = frame.get();
+  shownFilm_ = film;
+  shownDenoised_ = denoised;
   shownSharpness_ = sharpness.get();
   shownBuffer_ = ctx.display.buffer;
   shownCurve_ = ctx.display.curve;
@@ -124,9 +72,11 @@ void Viewport::upload(EditorContext& ctx) {
 }
 
 void Viewport::draw(EditorContext& ctx, const WindowLayout& layout) {
+  const double now = glfwGetTime();
   ctx.session->setSettings([&] {
     LiveSettings s = ctx.liveSettings;
     s.sharpnessView = ctx.display.buffer == DisplayBuffer::Sharpness;
+    s.paused = ctx.drag.holdRenderer(now);  // the proxy has the cores while the view moves
     return s;
   }());
   upload(ctx);
@@ -146,75 +96,103 @@ void Viewport::draw(EditorContext& ctx, const WindowLayout& layout) {
   if (size.x / size.y > aspect) imageSize.x = static_cast<float>(size.y * aspect);
   else imageSize.y = static_cast<float>(size.x / aspect);
   const ImVec2 imageMin(pos.x + 0.5f * (size.x - imageSize.x), pos.y + 0.5f * (size.y - imageSize.y));
+  const ImVec2 imageMax(imageMin.x + imageSize.x, imageMin.y + imageSize.y);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(pos, ImVec2(pos.x + size.x, pos.y + size.y), IM_COL32(18, 18, 20, 255));
-  if (texture_)
-    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), imageMin,
-                   ImVec2(imageMin.x + imageSize.x, imageMin.y + imageSize.y));
+
+  // While the view moves (and until the renderer has shown where it moved to), the rasterised
+  // proxy of the scene as it is now; otherwise the newest traced pass.
+  const auto stages = ctx.session->latestStages();
+  proxyShown_ = !proxyFailed_ && stages && ctx.display.buffer != DisplayBuffer::Sharpness &&
+                ctx.drag.showProxy(now, frame_ ? frame_->generation : 0);
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  try {
+    if (!proxyFailed_ && stages && !proxyShown_) proxy_.prepare(*stages);
+    if (proxyShown_) {
+      const unsigned texture = proxy_.draw(scene, *stages, int(imageSize.x * scale.x), int(imageSize.y * scale.y));
+      ctx.proxyFrameMs.push_back(proxy_.lastDrawMs());
+      ctx.proxyCpuMs.push_back(proxy_.lastCpuMs());
+      // OpenGL's rows start at the bottom.
+      draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)), imageMin, imageMax, ImVec2(0, 1),
+                     ImVec2(1, 0));
+    }
+  } catch (const std::exception& e) {
+    // Without a proxy the viewport still works: it shows the traced passes during drags too.
+    ctx.reportError(std::string("viewport proxy disabled: ") + e.what());
+    proxyFailed_ = true;
+    proxyShown_ = false;
+  }
+  ctx.proxyShownLastFrame = proxyShown_;
+  if (!proxyShown_ && texture_)
+    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), imageMin, imageMax);
   ImGui::SetCursorScreenPos(imageMin);
   ImGui::InvisibleButton("##image", imageSize, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
                                                    ImGuiButtonFlags_MouseButtonRight);
   drawOverlays(ctx, imageMin, imageSize);
-  handleInput(ctx, imageMin, imageSize);
+  handleInput(ctx, imageMin, imageSize, now);
   ImGui::End();
 }
 
 void Viewport::drawOverlays(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize) {
-  const auto stages = ctx.session->latestStages();
-  if (!stages) return;
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->PushClipRect(imageMin, ImVec2(imageMin.x + imageSize.x, imageMin.y + imageSize.y), true);
-  // The overlay follows the scene of the image on screen, so the two never slide apart.
-  const Scene& scene = stages->scene;
-  const Camera camera = makeCamera(scene.camera, int(scene.render.width), int(scene.render.height));
-  auto toScreen = [&](const Vec3& p) -> std::optional<ImVec2> {
-    const auto f = projectToFilm(camera, p);
-    if (!f) return std::nullopt;
-    return ImVec2(imageMin.x + float(f->film.x) * imageSize.x, imageMin.y + float(f->film.y) * imageSize.y);
-  };
-  const auto& strands = stages->strands->strands;
-  const size_t shown = std::min<size_t>(strands.size(), 4000);  // enough to read the shape
-  if (ctx.display.showStrands) {
-    for (size_t i = 0; i < shown; ++i) {
-      const bool selected = (strands[i].mesh >= 0 && ctx.selection.kind == Selection::Kind::Mesh &&
-                             size_t(strands[i].mesh) == ctx.selection.index) ||
-                            (strands[i].explicit_index >= 0 && ctx.selection.kind == Selection::Kind::Strand &&
-                             size_t(strands[i].explicit_index) == ctx.selection.index);
-      const ImU32 colour = selected ? IM_COL32(255, 190, 90, 200) : IM_COL32(120, 200, 255, 110);
-      std::optional<ImVec2> prev;
-      for (int k = 0; k <= 8; ++k) {
-        const auto p = toScreen(strands[i].curve.position(k / 8.0));
-        if (p && prev) draw->AddLine(*prev, *p, colour, 1.0f);
-        prev = p;
+  // The overlay follows the scene of the image on screen, so the two never slide apart; the
+  // proxy draws its own strands.
+  const auto stages = frame_ ? frame_->stages : nullptr;
+  if (stages && !proxyShown_) {
+    const Scene& scene = stages->scene;
+    const Camera camera = makeCamera(scene.camera, int(scene.render.width), int(scene.render.height));
+    auto toScreen = [&](const Vec3& p) -> std::optional<ImVec2> {
+      const auto f = projectToFilm(camera, p);
+      if (!f) return std::nullopt;
+      return ImVec2(imageMin.x + float(f->film.x) * imageSize.x, imageMin.y + float(f->film.y) * imageSize.y);
+    };
+    const auto& strands = stages->strands->strands;
+    const size_t shown = std::min<size_t>(strands.size(), 4000);  // enough to read the shape
+    if (ctx.display.showStrands) {
+      for (size_t i = 0; i < shown; ++i) {
+        const bool selected = (strands[i].mesh >= 0 && ctx.selection.kind == Selection::Kind::Mesh &&
+                               size_t(strands[i].mesh) == ctx.selection.index) ||
+                              (strands[i].explicit_index >= 0 && ctx.selection.kind == Selection::Kind::Strand &&
+                               size_t(strands[i].explicit_index) == ctx.selection.index);
+        const ImU32 colour = selected ? IM_COL32(255, 190, 90, 200) : IM_COL32(120, 200, 255, 110);
+        std::optional<ImVec2> prev;
+        for (int k = 0; k <= 8; ++k) {
+          const auto p = toScreen(strands[i].curve.position(k / 8.0));
+          if (p && prev) draw->AddLine(*prev, *p, colour, 1.0f);
+          prev = p;
+        }
       }
     }
+    if (ctx.display.showRoots && (ctx.display.buffer == DisplayBuffer::Sharpness || ctx.display.showStrands))
+      for (size_t i = 0; i < shown; ++i)
+        if (strands[i].mesh >= 0)
+          if (const auto p = toScreen(strands[i].curve.p[0])) draw->AddCircleFilled(*p, 1.8f, IM_COL32(255, 255, 255, 220));
   }
-  if (ctx.display.showRoots && (ctx.display.buffer == DisplayBuffer::Sharpness || ctx.display.showStrands))
-    for (size_t i = 0; i < shown; ++i)
-      if (strands[i].mesh >= 0)
-        if (const auto p = toScreen(strands[i].curve.p[0])) draw->AddCircleFilled(*p, 1.8f, IM_COL32(255, 255, 255, 220));
-  if (drag_.mode) {
-    const char* what = drag_.mode == 'G' ? "Move" : drag_.mode == 'R' ? "Rotate about Y" : "Scale";
+  if (transform_.mode) {
+    const char* what = transform_.mode == 'G' ? "Move" : transform_.mode == 'R' ? "Rotate about Y" : "Scale";
     draw->AddText(ImVec2(imageMin.x + 10, imageMin.y + 10), IM_COL32(255, 255, 255, 230), what);
   }
+  if (proxyShown_)
+    draw->AddText(ImVec2(imageMin.x + 10, imageMin.y + imageSize.y - 24), IM_COL32(255, 255, 255, 160),
+                  "proxy (path tracing resumes when the view stops)");
   draw->PopClipRect();
 }
 
-void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize) {
+void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize, double now) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool hovered = ImGui::IsItemHovered();
   Scene working = ctx.document.scene();
   bool changed = false;
-  const ImVec2 delta = io.MouseDelta;
   const double perPixel = 1.0 / std::max(1.0f, imageSize.y);
 
   // Modal transform of the selected mesh (Blender's G, R, S): the mouse moves, LMB or Enter
   // confirms, RMB or Esc restores.
   const bool meshSelected = ctx.selection.kind == Selection::Kind::Mesh && ctx.selection.index < working.meshes.size();
-  if (drag_.mode) {
+  if (transform_.mode) {
     SceneMesh& mesh = working.meshes[ctx.selection.index];
-    const SceneMesh& start = drag_.before.meshes[ctx.selection.index];
-    const ImVec2 d(io.MousePos.x - drag_.startMouse.x, io.MousePos.y - drag_.startMouse.y);
+    const SceneMesh& start = transform_.before.meshes[ctx.selection.index];
+    const ImVec2 d(io.MousePos.x - transform_.startMouse.x, io.MousePos.y - transform_.startMouse.y);
     const CameraSettings& cam = working.camera;
     const Vec3 forward = glm::normalize(cam.target - cam.position);
     const Vec3 right = glm::normalize(glm::cross(forward, cam.up));
@@ -222,46 +200,62 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
     const double distance = glm::length(start.transform.translate - cam.position);
     const double worldPerPixel = 2.0 * std::tan(glm::radians(cam.fov_deg) / 2) * distance * perPixel;
     mesh.transform = start.transform;
-    if (drag_.mode == 'G') mesh.transform.translate += worldPerPixel * (double(d.x) * right - double(d.y) * up);
-    if (drag_.mode == 'R') mesh.transform.rotate_deg.y += 0.5 * d.x;
-    if (drag_.mode == 'S') mesh.transform.scale *= std::exp(0.01 * d.x);
-    ctx.document.beginEdit() = working;
+    if (transform_.mode == 'G') mesh.transform.translate += worldPerPixel * (double(d.x) * right - double(d.y) * up);
+    if (transform_.mode == 'R') mesh.transform.rotate_deg.y += 0.5 * d.x;
+    if (transform_.mode == 'S') mesh.transform.scale *= std::exp(0.01 * d.x);
+    if (!(mesh.transform == ctx.document.scene().meshes[ctx.selection.index].transform)) {
+      ctx.document.edit(working);
+      ctx.drag.moved(now);
+    }
     if (ImGui::IsMouseClicked(0) || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
-      drag_.mode = 0;
+      transform_.mode = 0;
       ctx.document.commitEdit();
+      ctx.drag.released();
     } else if (ImGui::IsMouseClicked(1) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
-      drag_.mode = 0;
-      ctx.document.beginEdit() = drag_.before;
+      transform_.mode = 0;
+      ctx.document.edit(transform_.before);
       ctx.document.commitEdit();
+      ctx.drag.released();
     }
     return;
   }
   if (hovered && !io.WantTextInput && meshSelected && !io.KeyCtrl) {
     for (char key : {'G', 'R', 'S'})
-      if (ImGui::IsKeyPressed(key, false)) drag_ = {key, io.MousePos, working};
+      if (ImGui::IsKeyPressed(key, false)) transform_ = {key, io.MousePos, working};
   }
 
-  if (hovered) {
+  // The script's drag goes through the same handling as the mouse's (middle-button orbit).
+  EditorContext::ScriptedDrag& scripted = ctx.scriptedDrag;
+  const bool scriptedMove = scripted.frames > 0;
+  ImVec2 delta = io.MouseDelta;
+  if (scriptedMove) {
+    delta = ImVec2(scripted.dx, scripted.dy);
+    --scripted.frames;
+  }
+  bool cameraMoved = false;
+  if (hovered || scriptedMove) {
     // Orbit: middle drag (Blender) or Alt+left (Maya, Houdini); pan: Shift+middle or Alt+middle;
     // dolly: wheel or Alt+right.
-    const bool middle = ImGui::IsMouseDown(2), left = ImGui::IsMouseDown(0), rightButton = ImGui::IsMouseDown(1);
+    const bool middle = ImGui::IsMouseDown(2) || scriptedMove, left = ImGui::IsMouseDown(0), rightButton = ImGui::IsMouseDown(1);
     const bool moving = delta.x != 0.0f || delta.y != 0.0f;
     if (moving && ((middle && !io.KeyShift && !io.KeyAlt) || (left && io.KeyAlt))) {
       working.camera = orbitCamera(working.camera, -delta.x * 0.008, delta.y * 0.008);
-      changed = true;
+      cameraMoved = true;
     } else if (moving && middle && (io.KeyShift || io.KeyAlt)) {
       working.camera = panCamera(working.camera, -delta.x * perPixel, delta.y * perPixel);
-      changed = true;
+      cameraMoved = true;
     } else if (moving && rightButton && io.KeyAlt) {
       working.camera = dollyCamera(working.camera, std::exp(-0.01 * (delta.x + delta.y)));
-      changed = true;
+      cameraMoved = true;
     }
-    if (io.MouseWheel != 0.0f) {
+    buttonDrag_ = buttonDrag_ || cameraMoved;
+    if (hovered && io.MouseWheel != 0.0f) {
       working.camera = dollyCamera(working.camera, std::pow(0.9, io.MouseWheel));
-      changed = true;
+      cameraMoved = true;
     }
     // Click to select what is under the cursor.
-    if (ImGui::IsMouseReleased(0) && !io.KeyAlt && ImGui::GetMouseDragDelta(0).x == 0 && ImGui::GetMouseDragDelta(0).y == 0) {
+    if (hovered && ImGui::IsMouseReleased(0) && !io.KeyAlt && ImGui::GetMouseDragDelta(0).x == 0 &&
+        ImGui::GetMouseDragDelta(0).y == 0) {
       if (const auto stages = ctx.session->latestStages()) {
         const Vec2 film((io.MousePos.x - imageMin.x) / imageSize.x, (io.MousePos.y - imageMin.y) / imageSize.y);
         const Camera camera = makeCamera(stages->scene.camera, int(stages->scene.render.width), int(stages->scene.render.height));
@@ -270,6 +264,14 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
       }
     }
   }
+  if (cameraMoved) ctx.drag.moved(now);
+  // A button drag ends with its button; wheel steps end by pausing (DragPacer::kPauseSeconds).
+  const bool buttonHeld = ImGui::IsMouseDown(0) || ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2) || scripted.held;
+  if (buttonDrag_ && !buttonHeld) {
+    buttonDrag_ = false;
+    ctx.drag.released();
+  }
+  changed |= cameraMoved;
   if ((hovered || ImGui::IsWindowFocused()) && !io.WantTextInput) {
     // F frames the selection (numpad . in Blender), Home frames everything.
     const bool frameSelected = ImGui::IsKeyPressed(GLFW_KEY_F, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_DECIMAL, false);

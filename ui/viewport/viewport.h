@@ -1,7 +1,9 @@
 #pragma once
 // The viewport: the newest pass of the progressive render as a texture, the display buffers,
 // the strand overlay, and the mouse and keys of a 3D tool (orbit, pan, zoom, frame, pick, and
-// Blender's G / R / S to move, turn and scale the selected mesh).
+// Blender's G / R / S to move, turn and scale the selected mesh). While the camera or a mesh is
+// dragged it shows the rasterised proxy (viewport/proxy_view.h) and holds the path tracer,
+// which restarts from its pixel-size preview when the drag pauses (viewport/drag_pacer.h).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -10,11 +12,10 @@
 
 #include "editor/editor_context.h"
 #include "panels/panels.h"
+#include "viewport/display_image.h"
+#include "viewport/proxy_view.h"
 
 namespace glow::ui {
-
-// Display-referred RGBA8 of one buffer of a frame (or the sharpness view), for the texture.
-std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, ToneCurve curve, double exposure);
 
 class Viewport {
  public:
@@ -24,25 +25,30 @@ class Viewport {
 
  private:
   void upload(EditorContext& ctx);
-  void handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize);
+  void handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize, double now);
   void drawOverlays(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize);
 
   unsigned texture_ = 0;
   int textureWidth_ = 0, textureHeight_ = 0;
   // What the texture shows, to upload only when it changes.
-  const void* shownFrame_ = nullptr;
+  const void* shownFilm_ = nullptr;
+  const void* shownDenoised_ = nullptr;
   const void* shownSharpness_ = nullptr;
   DisplayBuffer shownBuffer_ = DisplayBuffer::Beauty;
   ToneCurve shownCurve_ = ToneCurve::Linear;
   double shownExposure_ = 0.0;
-  std::shared_ptr<const LiveFrame> frame_;  // keeps the shown frame alive
+  std::shared_ptr<const LiveFrame> frame_;  // the frame on screen (kept alive)
+  ProxyView proxy_;
+  bool proxyShown_ = false;
+  bool proxyFailed_ = false;  // the OpenGL proxy could not be built: drags show traced passes
+  bool buttonDrag_ = false;  // the camera is being moved with a mouse button held
 
   // Modal transform of the selected mesh (G, R, S), started at `startMouse`.
   struct TransformDrag {
     char mode = 0;  // 'G', 'R', 'S' or 0
     ImVec2 startMouse;
     Scene before;
-  } drag_;
+  } transform_;
 };
 
 }  // namespace glow::ui

@@ -1,0 +1,73 @@
+#include "pipeline/final_render.h"
+
+#include <chrono>
+
+#include "io/preset.h"
+#include "render/denoiser.h"
+#include "render/image_output.h"
+
+namespace glow {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+const char* denoiserName(DenoiserKind kind) { return kind == DenoiserKind::OpenImageDenoise ? "oidn" : "builtin"; }
+}  // namespace
+
+std::optional<FinalImage> renderFinal(std::shared_ptr<const RenderScene> scene, const RendererOptions& options,
+                                      const FinalRenderSettings& settings, const CancelToken& cancel,
+                                      const std::function<void(const FinalRenderProgress&)>& progress) {
+  const Renderer renderer(std::move(scene), options);
+  Film film(renderer.scene().width, renderer.scene().height);
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  FinalImage image;
+  while (image.samplesPerPixel < settings.samplesPerPixel && !(settings.seconds && elapsed() >= *settings.seconds)) {
+    const PassResult r = renderer.renderPass(film, 1, cancel);
+    if (!r.completed || cancel.cancelled()) return std::nullopt;
+    image.samples += r.samples;
+    ++image.samplesPerPixel;
+    if (progress) {
+      const double t = elapsed();
+      const double bySamples = static_cast<double>(image.samplesPerPixel) / settings.samplesPerPixel;
+      const double byTime = settings.seconds ? t / *settings.seconds : 0.0;
+      progress({std::min(1.0, std::max(bySamples, byTime)), image.samplesPerPixel, t, image.samples / std::max(t, 1e-9)});
+    }
+  }
+  image.renderSeconds = elapsed();
+  image.rejectedSamples = film.rejectedSamples();
+  image.film = film.resolve();
+  if (settings.denoise) denoiseFinal(image, settings.denoiser);
+  return image;
+}
+
+void denoiseFinal(FinalImage& image, DenoiserKind kind) {
+  try {
+    image.denoised = denoise(denoiserInput(image.film), kind).rgb;
+    image.denoisedWith = kind;
+    image.denoiseError.clear();
+  } catch (const GlowError& e) {
+    image.denoised.clear();
+    image.denoisedWith.reset();
+    image.denoiseError = e.what();
+  }
+}
+
+void writeFinalExr(const std::string& path, const FinalImage& image, const Scene& scene) {
+  ExrOptions exr;
+  exr.exposureScale = exposureScale(scene.camera);
+  exr.presetJson = presetToText(scene);
+  exr.attributes = {{"glow:spp", std::to_string(image.samplesPerPixel)},
+                    {"glow:render_seconds", std::to_string(image.renderSeconds)},
+                    {"glow:rejected_samples", std::to_string(image.rejectedSamples)},
+                    {"glow:denoiser", image.denoisedWith ? denoiserName(*image.denoisedWith) : "none"}};
+  if (!image.denoiseError.empty()) exr.attributes.push_back({"glow:denoise_error", image.denoiseError});
+  exr.denoised = image.denoised;
+  writeExr(path, image.film, exr);
+}
+
+void writeFinalPng(const std::string& path, const FinalImage& image, const Scene& scene, ToneCurve curve) {
+  writePng(path, image.film, {exposureScale(scene.camera), curve, image.denoised});
+}
+
+}  // namespace glow

@@ -1,0 +1,65 @@
+#pragma once
+// The one final render of Glow (DESIGN.md data flow: Renderer -> Film -> Denoiser -> EXR), shared
+// by `glow render`, the editor's Export EXR and the editor's Save Viewport Film: progressive
+// passes to a sample count or a time limit, the film resolved, the denoiser run, and one function
+// that writes the EXR through render/image_output.h with the same channels and metadata
+// everywhere. A denoiser that fails at run time never loses the render: the EXR is written
+// without denoised.R/G/B, and the failure is returned to say so.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/film.h"
+#include "render/render_scene.h"
+#include "render/renderer.h"
+#include "render/tonemap.h"
+#include "scene/scene.h"
+
+namespace glow {
+
+struct FinalRenderSettings {
+  int64_t samplesPerPixel = 64;
+  std::optional<double> seconds;  // stop once this much time has passed (whichever comes first)
+  bool denoise = false;
+  DenoiserKind denoiser = DenoiserKind::Builtin;
+};
+
+struct FinalRenderProgress {
+  double fraction = 0.0;  // whichever limit is nearer
+  int64_t samplesPerPixel = 0;
+  double seconds = 0.0;
+  double samplesPerSecond = 0.0;
+};
+
+// What a final render produced: the buffers and everything the EXR's metadata says about them.
+struct FinalImage {
+  FilmBuffers film;
+  std::vector<float> denoised;  // RGB; empty when not asked for, or when the denoiser failed
+  std::optional<DenoiserKind> denoisedWith;
+  std::string denoiseError;     // why the denoiser failed ("" when it did not)
+  int64_t samplesPerPixel = 0;
+  double renderSeconds = 0.0;
+  uint64_t samples = 0;          // camera samples traced
+  uint64_t rejectedSamples = 0;  // NaN or infinite samples counted as black
+};
+
+// Renders `scene` pass by pass (one sample per pixel each), calling progress after every pass.
+// Returns nullopt when cancelled: nothing is half-written.
+std::optional<FinalImage> renderFinal(std::shared_ptr<const RenderScene> scene, const RendererOptions& options,
+                                      const FinalRenderSettings& settings, const CancelToken& cancel = {},
+                                      const std::function<void(const FinalRenderProgress&)>& progress = {});
+
+// Runs `kind` on the image's film into image.denoised; a failure is recorded in denoiseError.
+void denoiseFinal(FinalImage& image, DenoiserKind kind);
+
+// The EXR of `image` rendered from `scene`: every film buffer, denoised.R/G/B when denoised, the
+// camera's exposure applied, and the metadata: the preset (glow:preset), glow:spp,
+// glow:render_seconds, glow:rejected_samples, glow:denoiser, and glow:denoise_error when the
+// denoiser failed. Atomic: a failed write leaves nothing under `path`.
+void writeFinalExr(const std::string& path, const FinalImage& image, const Scene& scene);
+// A tone-mapped look at the same image (the denoised one when there is one).
+void writeFinalPng(const std::string& path, const FinalImage& image, const Scene& scene, ToneCurve curve);
+
+}  // namespace glow

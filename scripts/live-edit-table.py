@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""The table of docs/editor.md from scripts/live-edit-bench.sh's results.jsonl: per edit kind
+the median over every rep of both rounds, before and after, and their ratio."""
+import json
+import statistics
+import sys
+
+lines = [json.loads(l) for l in open(sys.argv[1]) if l.strip().startswith("{")]
+reps = {}
+extra = {}
+for l in lines:
+    if "edit" in l:
+        reps.setdefault((l["label"], l["edit"]), []).append(l)
+    elif "proxy_median_ms" in l:
+        extra["proxy"] = l
+    elif "preset_to_text_ms" in l:
+        extra.setdefault("serialise", {}).setdefault(l["label"], []).append(l["preset_to_text_ms"])
+    elif "load_before" in l or "load_after" in l:
+        extra.update(l)
+
+kinds = ["exposure", "camera_orbit_step", "material", "strand_count", "alpha0", "mesh_transform"]
+print("| edit | before: first frame / first full pass | after: first frame / first full pass | restarts before / after | full pass before / after |")
+print("|---|---|---|---|---|")
+for k in kinds:
+    b, a = reps.get(("before", k), []), reps.get(("after", k), [])
+    if not b or not a:
+        continue
+    med = lambda rows, key: statistics.median(r[key] for r in rows)
+    bf, bp, af, ap = med(b, "first_frame_ms"), med(b, "first_full_pass_ms"), med(a, "first_frame_ms"), med(a, "first_full_pass_ms")
+    restarts = max(r.get("restarts", 0) for r in a)
+    note = ""
+    if k == "exposure":
+        note = " (display %.1f ms)" % statistics.median(r["display_ms"] for r in a)
+    print("| %s | %.0f / %.0f ms | %.0f / %.0f ms%s | 1 / %d | %.1fx |" % (k.replace("_", " "), bf, bp, af, ap, note, restarts, bp / ap))
+print()
+if "serialise" in extra:
+    s = extra["serialise"]
+    print("edit detection per UI frame: before 3 x presetToText = %.2f ms; after a revision compare (0 ms)" % (3 * statistics.median(s.get("before", [0]))))
+if "proxy" in extra:
+    p = extra["proxy"]
+    print("drag proxy: wall median %.2f ms, p99 %.2f ms; CPU (UI + OpenGL threads) median %.2f ms, p99 %.2f ms; over %d frames (UI frame median %.2f ms, p99 %.2f ms)" % (p["proxy_median_ms"], p["proxy_p99_ms"], p["proxy_cpu_median_ms"], p["proxy_cpu_p99_ms"], p["proxy_frames"], p["ui_frame_median_ms"], p["ui_frame_p99_ms"]))
+for k in ("load_before", "load_after"):
+    if k in extra:
+        print("%s: %s" % (k, extra[k].strip()))

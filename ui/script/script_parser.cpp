@@ -1,0 +1,142 @@
+#include "script/script_parser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace glow::ui {
+
+namespace {
+
+// What each argument of a command must be.
+enum class Arg { Text, Count, Number, Size, OnOff, Kind, Json };
+
+struct Signature {
+  const char* name;
+  std::vector<Arg> args;
+};
+
+const std::vector<Signature>& signatures() {
+  static const std::vector<Signature> s = {
+      {"set", {Arg::Text, Arg::Json}},
+      {"display", {Arg::Text}},
+      {"overlay", {Arg::OnOff}},
+      {"select", {Arg::Kind, Arg::Count}},
+      {"wait_passes", {Arg::Count}},
+      {"wait_frames", {Arg::Count}},
+      {"wait_seconds", {Arg::Number}},
+      {"screenshot", {Arg::Text}},
+      {"save", {Arg::Text}},
+      {"open", {Arg::Text}},
+      {"new", {}},
+      {"add_mesh", {Arg::Text}},
+      {"undo", {}},
+      {"redo", {}},
+      {"export", {Arg::Text, Arg::Count, Arg::Size}},
+      {"export_film", {Arg::Text}},
+      {"drag_orbit", {Arg::Number, Arg::Number, Arg::Count}},
+      {"release", {}},
+      {"log", {Arg::Text}},
+      {"frame_times", {Arg::Text}},
+      {"reset_frame_times", {}},
+      {"max_samples", {Arg::Count}},
+      {"quit", {}},
+  };
+  return s;
+}
+
+bool isCount(const std::string& w) {
+  return !w.empty() && w.size() < 10 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool isNumber(const std::string& w) {
+  std::istringstream in(w);
+  double x = 0.0;
+  char extra = 0;
+  return (in >> x) && !(in >> extra) && std::isfinite(x);
+}
+
+bool isSize(const std::string& w) {
+  const size_t x = w.find('x');
+  if (x == std::string::npos || !isCount(w.substr(0, x)) || !isCount(w.substr(x + 1))) return false;
+  const int width = std::stoi(w.substr(0, x)), height = std::stoi(w.substr(x + 1));
+  return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
+}
+
+const char* expected(Arg a) {
+  switch (a) {
+    case Arg::Count: return "a whole number >= 0";
+    case Arg::Number: return "a number";
+    case Arg::Size: return "WxH with W and H in [1, 16384]";
+    case Arg::OnOff: return "on or off";
+    case Arg::Kind: return "mesh or strand";
+    default: return "a value";
+  }
+}
+
+bool matches(Arg a, const std::string& w) {
+  switch (a) {
+    case Arg::Count: return isCount(w);
+    case Arg::Number: return isNumber(w);
+    case Arg::Size: return isSize(w);
+    case Arg::OnOff: return w == "on" || w == "off";
+    case Arg::Kind: return w == "mesh" || w == "strand";
+    default: return true;
+  }
+}
+
+}  // namespace
+
+std::vector<ScriptCommand> parseScript(const std::string& text, const std::string& file) {
+  std::vector<ScriptCommand> commands;
+  std::istringstream in(text);
+  std::string raw;
+  size_t line = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    const std::string where = file + ":" + std::to_string(line) + ": ";
+    const std::string content = raw.substr(0, raw.find('#'));
+    std::istringstream words(content);
+    ScriptCommand c{line, {}};
+    std::string w;
+    while (words >> w) c.words.push_back(w);
+    if (c.words.empty()) continue;
+    const auto& all = signatures();
+    const auto sig = std::find_if(all.begin(), all.end(), [&](const Signature& s) { return c.name() == s.name; });
+    if (sig == all.end()) throw GlowError(where + "unknown command \"" + c.name() + "\"");
+    // `set` keeps the rest of the line as one JSON value (it may hold spaces).
+    if (c.name() == "set" && c.words.size() > 3) {
+      const size_t at = content.find(c.words[1]) + c.words[1].size();
+      c.words = {"set", c.words[1], content.substr(at)};
+    }
+    if (c.words.size() - 1 != sig->args.size())
+      throw GlowError(where + "\"" + c.name() + "\" takes " + std::to_string(sig->args.size()) + " argument" +
+                      (sig->args.size() == 1 ? "" : "s") + ", got " + std::to_string(c.words.size() - 1));
+    for (size_t i = 0; i < sig->args.size(); ++i)
+      if (!matches(sig->args[i], c.words[i + 1]))
+        throw GlowError(where + "\"" + c.name() + "\" argument " + std::to_string(i + 1) + ": expected " +
+                        expected(sig->args[i]) + ", got \"" + c.words[i + 1] + "\"");
+    commands.push_back(std::move(c));
+  }
+  return commands;
+}
+
+int scriptCount(const std::string& word) {
+  if (!isCount(word)) throw GlowError("expected a whole number >= 0, got \"" + word + "\"");
+  return std::stoi(word);
+}
+
+double scriptNumber(const std::string& word) {
+  if (!isNumber(word)) throw GlowError("expected a number, got \"" + word + "\"");
+  return std::stod(word);
+}
+
+ScriptSize scriptSize(const std::string& word) {
+  if (!isSize(word)) throw GlowError("expected WxH, got \"" + word + "\"");
+  const size_t x = word.find('x');
+  return {std::stoi(word.substr(0, x)), std::stoi(word.substr(x + 1))};
+}
+
+}  // namespace glow::ui
