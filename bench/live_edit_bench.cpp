@@ -7,7 +7,11 @@
 //
 //   live_edit_bench [--reps N] [--label NAME]
 //
-// Prints one JSON line per measurement and a summary line per edit kind (medians).
+// Prints one JSON line per measurement and a summary line per edit kind (medians). Besides the
+// wall time it records the process's CPU time from the edit to the first full pass: on a shared
+// machine the render threads (which run at the lowest priority, so the UI never waits) get what
+// the other jobs leave, and the CPU time says how much work the edit really cost; on two idle
+// cores the wall time would be at least half of it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +20,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <time.h>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +39,12 @@ using namespace glow;
 using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -61,6 +73,7 @@ const std::vector<EditKind>& editKinds() {
 struct Measurement {
   double previewMs = -1.0;  // first frame of the edited scene (any resolution)
   double fullMs = -1.0;     // first full-resolution frame of the edited scene
+  double fullCpuMs = -1.0;  // the process's CPU time until then
   double displayMs = -1.0;  // display-only edits: the UI's re-display of the frame on screen
   uint64_t restarts = 0;    // accumulations the edit started (-1: not reported by this build)
   bool reported = false;
@@ -73,6 +86,7 @@ Measurement measure(LiveSession& session, const Scene& edited) {
   const uint64_t restartsBefore = session.status().restarts;
 #endif
   const auto t0 = Clock::now();
+  const double cpu0 = processCpuMs();
   const uint64_t g = session.submit(edited);
   for (;;) {
     const auto f = session.latestFrame();
@@ -80,6 +94,7 @@ Measurement measure(LiveSession& session, const Scene& edited) {
       if (m.previewMs < 0.0) m.previewMs = msSince(t0);
       if (!f->preview) {
         m.fullMs = msSince(t0);
+        m.fullCpuMs = processCpuMs() - cpu0;
         break;
       }
     }
@@ -146,17 +161,18 @@ int main(int argc, char** argv) {
 
   nlohmann::json summary = nlohmann::json::array();
   for (const EditKind& kind : editKinds()) {
-    std::vector<double> preview, full, display;
+    std::vector<double> preview, full, fullCpu, display;
     std::vector<uint64_t> restarts;
     for (int rep = 0; rep < reps; ++rep) {
       kind.apply(scene, rep);
       const Measurement m = measure(session, scene);
       preview.push_back(m.previewMs);
       full.push_back(m.fullMs);
+      fullCpu.push_back(m.fullCpuMs);
       if (m.displayMs >= 0.0) display.push_back(m.displayMs);
       restarts.push_back(m.restarts);
       nlohmann::json line{{"label", label}, {"edit", kind.name}, {"rep", rep}, {"first_frame_ms", m.previewMs},
-                          {"first_full_pass_ms", m.fullMs}};
+                          {"first_full_pass_ms", m.fullMs}, {"first_full_pass_cpu_ms", m.fullCpuMs}};
       if (m.reported) line["restarts"] = m.restarts;
       if (m.displayMs >= 0.0) line["display_ms"] = m.displayMs;
       std::printf("%s\n", line.dump().c_str());
@@ -168,7 +184,8 @@ int main(int argc, char** argv) {
                      {"summary", kind.name},
                      {"reps", reps},
                      {"median_first_frame_ms", median(preview)},
-                     {"median_first_full_pass_ms", median(full)}};
+                     {"median_first_full_pass_ms", median(full)},
+                     {"median_first_full_pass_cpu_ms", median(fullCpu)}};
 #ifndef GLOW_LIVE_BASELINE
     s["restarts_per_edit"] = *std::max_element(restarts.begin(), restarts.end());
     s["median_display_ms"] = median(display);

@@ -19,7 +19,7 @@ for l in lines:
         extra.update(l)
 
 kinds = ["exposure", "camera_orbit_step", "material", "strand_count", "alpha0", "mesh_transform"]
-print("| edit | before: first frame / first full pass | after: first frame / first full pass | restarts before / after | full pass before / after |")
+print("| edit | before: first frame / first full pass (CPU) | after: first frame / first full pass (CPU) | restarts before / after | first full pass before / after |")
 print("|---|---|---|---|---|")
 for k in kinds:
     b, a = reps.get(("before", k), []), reps.get(("after", k), [])
@@ -27,11 +27,12 @@ for k in kinds:
         continue
     med = lambda rows, key: statistics.median(r[key] for r in rows)
     bf, bp, af, ap = med(b, "first_frame_ms"), med(b, "first_full_pass_ms"), med(a, "first_frame_ms"), med(a, "first_full_pass_ms")
+    bc, ac = med(b, "first_full_pass_cpu_ms"), med(a, "first_full_pass_cpu_ms")
     restarts = max(r.get("restarts", 0) for r in a)
     note = ""
     if k == "exposure":
         note = " (display %.1f ms)" % statistics.median(r["display_ms"] for r in a)
-    print("| %s | %.0f / %.0f ms | %.0f / %.0f ms%s | 1 / %d | %.1fx |" % (k.replace("_", " "), bf, bp, af, ap, note, restarts, bp / ap))
+    print("| %s | %.0f / %.0f ms (%.0f ms) | %.0f / %.0f ms (%.0f ms)%s | 1 / %d | %.1fx |" % (k.replace("_", " "), bf, bp, bc, af, ap, ac, note, restarts, bp / max(ap, 1e-3)))
 print()
 if "serialise" in extra:
     s = extra["serialise"]

@@ -44,5 +44,16 @@ TEST(DragPacer, ReleasingResumesAtOnce) {
   EXPECT_FALSE(p.showProxy(2.02, 4));
 }
 
+TEST(DragPacer, ADragThatChangedNothingLeavesNoProxyBehind) {
+  // G, then Esc: the scene is back as it was, nothing new is submitted, the traced frame of the
+  // generation already on screen is the right one.
+  DragPacer p;
+  p.moved(3.0);
+  p.nextFrame();
+  p.released();
+  p.submitted(6);  // the generation the renderer already has
+  EXPECT_FALSE(p.showProxy(3.01, 6));
+}
+
 }  // namespace
 }  // namespace glow::ui

@@ -86,9 +86,12 @@ std::string windowTitle(const EditorContext& ctx) {
 // being dragged: the proxy shows that); undoes an edit the worker could not build (an unusable
 // value the preset reader cannot catch), so the scene stays as it was, and says why.
 void syncSession(EditorContext& ctx, uint64_t& handledError) {
-  if (ctx.document.revision() != ctx.submittedRevision && !ctx.drag.holdRenderer(glfwGetTime())) {
-    ctx.submittedRevision = ctx.document.revision();
-    ctx.submittedGeneration = ctx.session->submit(ctx.document.scene());
+  if (!ctx.drag.holdRenderer(glfwGetTime())) {
+    if (ctx.document.revision() != ctx.submittedRevision) {
+      ctx.submittedRevision = ctx.document.revision();
+      ctx.submittedGeneration = ctx.session->submit(ctx.document.scene());
+    }
+    // A drag that ended where it began (Esc) submits nothing: the generation on screen is its.
     ctx.drag.submitted(ctx.submittedGeneration);
   }
   const LiveStatus status = ctx.session->status();

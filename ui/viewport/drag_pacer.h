@@ -22,7 +22,8 @@ class DragPacer {
   void moved(double now);
   // The mouse button was released, or the gizmo confirmed or cancelled.
   void released();
-  // The scene of `generation` was handed to the renderer.
+  // The renderer has been handed the document as it is, as `generation` (called every frame the
+  // renderer is not held, whether or not the frame submitted anything).
   void submitted(uint64_t generation);
 
   bool dragging() const { return dragging_; }
