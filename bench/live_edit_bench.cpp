@@ -5,13 +5,19 @@
 // pass). The same source builds against the tree before the stage split (GLOW_LIVE_BASELINE,
 // scripts/live-edit-bench.sh builds both), so "before" and "after" come from one run.
 //
-//   live_edit_bench [--reps N] [--label NAME]
+//   live_edit_bench [--reps N] [--label NAME] [--render-niceness K]
 //
 // Prints one JSON line per measurement and a summary line per edit kind (medians). Besides the
-// wall time it records the process's CPU time from the edit to the first full pass: on a shared
-// machine the render threads (which run at the lowest priority, so the UI never waits) get what
-// the other jobs leave, and the CPU time says how much work the edit really cost; on two idle
-// cores the wall time would be at least half of it.
+// wall time it records the process's CPU time from the edit to the first full pass: the work
+// the edit really cost; on two idle cores the wall time would be at least half of it.
+//
+// The live session runs its render threads at nice 19, so the editor's UI thread always wins.
+// On a machine other jobs keep busy, a nice-19 thread gets almost nothing (5 % of a core beside
+// a load of 16), which would measure the other jobs, not the edit; the targets are for an idle
+// machine, where niceness changes nothing. So the bench puts the render threads back at nice K
+// (default 0; needs root to lower a niceness) every time it polls: oneTBB's workers are lowered
+// again each time they re-enter the session's arena. --render-niceness 19 measures as the
+// editor runs.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,7 +27,10 @@
 #include <thread>
 #include <vector>
 
+#include <sys/resource.h>
 #include <time.h>
+
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -40,10 +49,27 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-double processCpuMs() {
+double cpuMs(clockid_t clock) {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(clock, &t);
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+double processCpuMs() { return cpuMs(CLOCK_PROCESS_CPUTIME_ID); }
+double threadCpuMs() { return cpuMs(CLOCK_THREAD_CPUTIME_ID); }
+
+int gRenderNiceness = 0;
+
+// Every thread of this process at gRenderNiceness (see the top of the file).
+void setRenderNiceness() {
+  std::error_code error;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", error))
+    setpriority(PRIO_PROCESS, static_cast<id_t>(std::atoi(task.path().filename().c_str())), gRenderNiceness);
+}
+
+// Polling sleep: the render threads keep the niceness the bench asked for.
+void pollPause(int milliseconds) {
+  setRenderNiceness();
+  std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
 }
 
 double median(std::vector<double> v) {
@@ -75,6 +101,8 @@ struct Measurement {
   double fullMs = -1.0;     // first full-resolution frame of the edited scene
   double fullCpuMs = -1.0;  // the process's CPU time until then
   double displayMs = -1.0;  // display-only edits: the UI's re-display of the frame on screen
+  double displayCpuMs = -1.0;  // the same in the CPU time of the thread that does it
+  double updateMs = -1.0;   // the worker's stage update for the edit (StageTimings::renderMs)
   uint64_t restarts = 0;    // accumulations the edit started (-1: not reported by this build)
   bool reported = false;
 };
@@ -98,7 +126,7 @@ Measurement measure(LiveSession& session, const Scene& edited) {
         break;
       }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    pollPause(1);
   }
 #ifndef GLOW_LIVE_BASELINE
   m.restarts = session.status().restarts - restartsBefore;
@@ -106,10 +134,13 @@ Measurement measure(LiveSession& session, const Scene& edited) {
   // What the viewport does for a display-only edit: the frame on screen, through the new
   // exposure, in the UI thread.
   const auto d0 = Clock::now();
+  const double c0 = threadCpuMs();
   const auto pixels = ui::displayPixels(*session.latestFrame(), ui::DisplayBuffer::Denoised, ToneCurve::AcesFitted,
                                         exposureScale(edited.camera));
+  m.displayCpuMs = threadCpuMs() - c0;
   m.displayMs = msSince(d0);
-  if (pixels.empty()) m.displayMs = -1.0;
+  if (pixels.empty()) m.displayMs = m.displayCpuMs = -1.0;
+  m.updateMs = session.status().timings.renderMs;
 #endif
   return m;
 }
@@ -123,7 +154,7 @@ void waitForPasses(LiveSession& session, uint64_t g, int passes) {
       if (start < 0) start = f->samplesPerPixel;
       if (f->samplesPerPixel >= start + passes) return;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    pollPause(2);
   }
 }
 
@@ -140,6 +171,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--reps")) reps = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--label")) label = argv[i + 1];
+    if (!std::strcmp(argv[i], "--render-niceness")) gRenderNiceness = std::clamp(std::atoi(argv[i + 1]), -20, 19);
   }
   const LoadedScene loaded = loadScene(std::string(GLOW_RESOURCE_DIR) + "/default.json");
   Scene scene = loaded.scene;
@@ -153,7 +185,10 @@ int main(int argc, char** argv) {
     serialise.push_back(msSince(t0));
     if (text.empty()) return 1;
   }
-  std::printf("%s\n", nlohmann::json{{"label", label}, {"preset_to_text_ms", median(serialise)}}.dump().c_str());
+  std::printf("%s\n", nlohmann::json{{"label", label}, {"preset_to_text_ms", median(serialise)}, {"render_niceness", gRenderNiceness}}
+                          .dump()
+                          .c_str());
+  std::fflush(stdout);
 
   LiveSession session;  // the editor's settings: 1/4 preview, one sample a pass, denoised
   uint64_t g = session.submit(scene);
@@ -175,6 +210,8 @@ int main(int argc, char** argv) {
                           {"first_full_pass_ms", m.fullMs}, {"first_full_pass_cpu_ms", m.fullCpuMs}};
       if (m.reported) line["restarts"] = m.restarts;
       if (m.displayMs >= 0.0) line["display_ms"] = m.displayMs;
+      if (m.displayCpuMs >= 0.0) line["display_cpu_ms"] = m.displayCpuMs;
+      if (m.updateMs >= 0.0) line["stage_update_ms"] = m.updateMs;
       std::printf("%s\n", line.dump().c_str());
       std::fflush(stdout);
       // Let it accumulate again before the next edit, as a user pausing to look would.

@@ -19,15 +19,17 @@ ROUNDS=${2:-2}
 out=build/live-edit-bench
 mkdir -p "$out"
 
-if [ ! -x "$out/baseline/build/bench/live_edit_bench" ]; then
+if [ ! -d "$out/baseline/build" ]; then
   rm -rf "$out/baseline/src"
   mkdir -p "$out/baseline/src"
   git archive "$BASELINE" | tar -x -C "$out/baseline/src"
-  cp bench/live_edit_bench.cpp "$out/baseline/src/bench/"
   cmake -S "$out/baseline/src" -B "$out/baseline/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGLOW_BUILD_EDITOR=OFF \
     -DGLOW_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-DGLOW_LIVE_BASELINE > /dev/null
-  cmake --build "$out/baseline/build" -j2 --target live_edit_bench
 fi
+# The baseline measures with this tree's bench source (only that file is rebuilt when it changed).
+cmp -s bench/live_edit_bench.cpp "$out/baseline/src/bench/live_edit_bench.cpp" ||
+  cp bench/live_edit_bench.cpp "$out/baseline/src/bench/"
+cmake --build "$out/baseline/build" -j2 --target live_edit_bench
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build/release -j2 --target live_edit_bench glow-editor
 
@@ -40,9 +42,12 @@ for round in $(seq "$ROUNDS"); do
 done
 
 # The drag proxy in the real window: orbit for 90 frames, a screenshot while dragging, release,
-# a screenshot of the first traced passes after it.
+# a screenshot of the first traced passes after it. The proxy draws at the viewport's size
+# whatever the film's; a 480x270 film keeps the traced passes around it short on a busy machine.
 cat > "$out/drag.script" << SCRIPT
 overlay off
+set /render/width 480
+set /render/height 270
 wait_passes 2
 reset_frame_times
 drag_orbit 6 0 90

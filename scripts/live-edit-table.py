@@ -15,12 +15,14 @@ for l in lines:
         extra["proxy"] = l
     elif "preset_to_text_ms" in l:
         extra.setdefault("serialise", {}).setdefault(l["label"], []).append(l["preset_to_text_ms"])
+        if "render_niceness" in l:
+            extra["niceness"] = l["render_niceness"]
     elif "load_before" in l or "load_after" in l:
         extra.update(l)
 
 kinds = ["exposure", "camera_orbit_step", "material", "strand_count", "alpha0", "mesh_transform"]
-print("| edit | before: first frame / first full pass (CPU) | after: first frame / first full pass (CPU) | restarts before / after | first full pass before / after |")
-print("|---|---|---|---|---|")
+print("| edit | before: first frame / first full pass (CPU) | after: first frame / first full pass (CPU) | after: stage update | restarts before / after | first full pass before / after |")
+print("|---|---|---|---|---|---|")
 for k in kinds:
     b, a = reps.get(("before", k), []), reps.get(("after", k), [])
     if not b or not a:
@@ -31,8 +33,18 @@ for k in kinds:
     restarts = max(r.get("restarts", 0) for r in a)
     note = ""
     if k == "exposure":
-        note = " (display %.1f ms)" % statistics.median(r["display_ms"] for r in a)
-    print("| %s | %.0f / %.0f ms (%.0f ms) | %.0f / %.0f ms (%.0f ms)%s | 1 / %d | %.1fx |" % (k.replace("_", " "), bf, bp, bc, af, ap, ac, note, restarts, bp / max(ap, 1e-3)))
+        note = "; shown by the UI in %.1f ms (%.1f ms CPU)" % (statistics.median(r["display_ms"] for r in a),
+                                                             statistics.median(r.get("display_cpu_ms", -1) for r in a))
+    update = "%.1f ms" % med(a, "stage_update_ms") if all("stage_update_ms" in r for r in a) else "-"
+    print("| %s | %.0f / %.0f ms (%.0f ms) | %.0f / %.0f ms (%.0f ms)%s | %s | 1* / %d | %.1fx |" % (k.replace("_", " "), bf, bp, bc, af, ap, ac, note, update, restarts, bp / max(ap, 1e-3)))
+print()
+print("\\* before the split the live session restarted the accumulation on every submitted scene "
+      "(engine/pipeline/live_session.cpp at c9601de has no restart counter; the code restarts unconditionally).")
+print()
+runs = {lab: len(v) for lab, v in extra.get("serialise", {}).items()}
+per_kind = {lab: len(reps.get((lab, kinds[0]), [])) for lab in ("before", "after")}
+print("medians over %d edits per kind and build (%d runs of each build, alternating); render threads at nice %s."
+      % (per_kind["after"], runs.get("after", 0), extra.get("niceness", 19)))
 print()
 if "serialise" in extra:
     s = extra["serialise"]

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 
 namespace glow {
@@ -29,14 +28,22 @@ int rankOf(const std::string& folder) {
   return it == ranks.end() ? 99 : it->second;
 }
 
+// The quoted includes of a file: `#include "x/y.h"`, spaces allowed around the '#'. (No
+// std::regex: GCC 12 warns inside <regex> under the sanitizer build's -O2.)
 std::vector<std::string> includesOf(const fs::path& file) {
-  static const std::regex include(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::vector<std::string> out;
   std::ifstream in(file);
   std::string line;
-  std::smatch m;
-  while (std::getline(in, line))
-    if (std::regex_search(line, m, include)) out.push_back(m[1]);
+  while (std::getline(in, line)) {
+    size_t at = line.find_first_not_of(" \t");
+    if (at == std::string::npos || line[at] != '#') continue;
+    at = line.find_first_not_of(" \t", at + 1);
+    if (at == std::string::npos || line.compare(at, 7, "include") != 0) continue;
+    const size_t open = line.find_first_not_of(" \t", at + 7);
+    if (open == std::string::npos || line[open] != '"') continue;
+    const size_t close = line.find('"', open + 1);
+    if (close != std::string::npos) out.push_back(line.substr(open + 1, close - open - 1));
+  }
   return out;
 }
 

@@ -5,6 +5,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -151,6 +153,7 @@ TEST(EditorGui, ExposureRestartsNothingAndADragShowsTheProxy) {
                            "log before\n"
                            "set /camera/exposure_ev 1.5\n"
                            "set /meshes/1/name \"renamed gear\"\n"
+                           "display beauty\n"
                            "wait_frames 5\n"
                            "log exposure\n"
                            "screenshot " << dir.file("exposure.png") << "\n"
@@ -171,8 +174,8 @@ TEST(EditorGui, ExposureRestartsNothingAndADragShowsTheProxy) {
   const auto logs = logLines(run.output);
   ASSERT_EQ(logs.size(), 4u) << run.output;
   const auto &before = logs[0], &exposure = logs[1], &dragging = logs[2], &after = logs[3];
-  EXPECT_EQ(exposure["restarts"], before["restarts"]) << "an exposure change or a rename restarted the render";
-  EXPECT_EQ(exposure["counters"], before["counters"]) << "an exposure change or a rename rebuilt a stage";
+  EXPECT_EQ(exposure["restarts"], before["restarts"]) << "an exposure, buffer or name change restarted the render";
+  EXPECT_EQ(exposure["counters"], before["counters"]) << "an exposure, buffer or name change rebuilt a stage";
   EXPECT_EQ(exposure["frame_generation"], exposure["generation"]) << "the image on screen is the edited scene's";
   EXPECT_TRUE(dragging["proxy"].get<bool>()) << "no proxy while dragging";
   EXPECT_EQ(dragging["restarts"], before["restarts"]) << "the path tracer restarted during the drag";
@@ -188,6 +191,104 @@ TEST(EditorGui, ExposureRestartsNothingAndADragShowsTheProxy) {
   std::cout << "[ editor   ] drag proxy draw: median " << frames["proxy_median_ms"] << " ms, p99 " << frames["proxy_p99_ms"]
             << " ms over " << frames["proxy_frames"] << " frames\n";
   EXPECT_GT(frames["proxy_frames"].get<int>(), 10);
+}
+
+// Blender's G on the gear: while the mouse moves, the proxy shows the gear (and its strands) where
+// it is going and nothing is rebuilt; when the motion pauses, the edit goes to the renderer,
+// which rebuilds the surfaces and the strands once and re-solves them, and no other stage.
+TEST(EditorGui, AMeshMovedWithTheGizmoRebuildsItsStagesOnceWhenTheDragPauses) {
+  ASSERT_EQ(test::runCommand("command -v xvfb-run").exit_code, 0) << "xvfb-run is required (package xvfb)";
+  test::TempDir dir;
+  const std::string script = dir.file("gizmo.script");
+  std::ofstream(script) << "overlay off\n"
+                           "set /render/width 480\n"
+                           "set /render/height 270\n"
+                           "max_samples 64\n"
+                           "wait_passes 2\n"
+                           "screenshot " << dir.file("before.png") << "\n"
+                           "log before\n"
+                           "select mesh 1\n"
+                           "drag_mesh G 5 -2 30\n"
+                           "wait_frames 10\n"
+                           "log dragging\n"
+                           "screenshot " << dir.file("proxy.png") << "\n"
+                           "wait_frames 25\n"
+                           "release\n"
+                           "wait_passes 1\n"
+                           "log after\n"
+                           "screenshot " << dir.file("after.png") << "\n"
+                           "quit\n";
+  const auto run = runEditor("--script " + script);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto logs = logLines(run.output);
+  ASSERT_EQ(logs.size(), 3u) << run.output;
+  const auto &before = logs[0], &dragging = logs[1], &after = logs[2];
+  EXPECT_TRUE(dragging["proxy"].get<bool>()) << "no proxy while the gizmo moves";
+  EXPECT_EQ(dragging["counters"], before["counters"]) << "a stage was rebuilt while the mesh moved";
+  EXPECT_EQ(dragging["restarts"], before["restarts"]) << "the path tracer restarted while the mesh moved";
+  EXPECT_TRUE(dragging["dirty"].get<bool>());
+
+  const auto count = [](const nlohmann::json& log, const char* stage) { return log["counters"][stage].get<int>(); };
+  EXPECT_FALSE(after["proxy"].get<bool>());
+  EXPECT_EQ(after["restarts"].get<int>(), before["restarts"].get<int>() + 1);
+  EXPECT_EQ(count(after, "surface_builds"), count(before, "surface_builds") + 1);
+  EXPECT_EQ(count(after, "strand_builds"), count(before, "strand_builds") + 1);
+  EXPECT_EQ(count(after, "glow_solves"), count(before, "glow_solves") + 1);
+  for (const char* untouched : {"mesh_loads", "material_builds", "view_builds", "environment_builds"})
+    EXPECT_EQ(count(after, untouched), count(before, untouched)) << untouched << " rebuilt by a move";
+
+  const Screenshot b = readPng(dir.file("before.png")), p = readPng(dir.file("proxy.png")), a = readPng(dir.file("after.png"));
+  EXPECT_GT(glowPixels(p), 200u) << "the proxy shows no strands in the gas colour";
+  EXPECT_GT(meanAbsoluteDifference(b, a), 0.5) << "the traced image after the move is the old one";
+}
+
+// File > New and Add > Procedural Mesh in the window: the new scene is lit by the studio (not
+// black on black), and an added mesh shows in the image.
+TEST(EditorGui, ANewSceneIsLitAndAnAddedMeshShows) {
+  ASSERT_EQ(test::runCommand("command -v xvfb-run").exit_code, 0) << "xvfb-run is required (package xvfb)";
+  test::TempDir dir;
+  const std::string script = dir.file("new.script");
+  std::ofstream(script) << "overlay off\n"
+                           "new\n"
+                           "set /render/width 480\n"
+                           "set /render/height 270\n"
+                           "max_samples 4\n"
+                           "wait_passes 4\n"
+                           "screenshot " << dir.file("new.png") << "\n"
+                           "log new\n"
+                           "add_mesh star_prism\n"
+                           "wait_passes 4\n"
+                           "screenshot " << dir.file("added.png") << "\n"
+                           "log added\n"
+                           "quit\n";
+  const auto run = runEditor("--script " + script);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto logs = logLines(run.output);
+  ASSERT_EQ(logs.size(), 2u) << run.output;
+  EXPECT_TRUE(logs[0]["studio"].get<bool>());
+  EXPECT_TRUE(logs[0]["dirty"].get<bool>()) << "a new scene was never saved";
+  EXPECT_EQ(logs[1]["meshes"].get<int>(), logs[0]["meshes"].get<int>() + 1);
+  EXPECT_TRUE(logs[1]["errors"].empty()) << logs[1]["errors"];
+
+  const Screenshot n = readPng(dir.file("new.png")), a = readPng(dir.file("added.png"));
+  // The viewport's image: a 480x270 film letterboxed in the 980x~750 viewport.
+  const Region image{260, 190, 1200, 700};
+  double sum = 0.0, sumSquares = 0.0;
+  size_t pixels = 0;
+  for (int y = image.y0; y < image.y1; ++y)
+    for (int x = image.x0; x < image.x1; ++x) {
+      const uint8_t* q = n.at(x, y);
+      const double level = (q[0] + q[1] + q[2]) / 3.0;
+      sum += level;
+      sumSquares += level * level;
+      ++pixels;
+    }
+  const double mean = sum / pixels, spread = std::sqrt(std::max(0.0, sumSquares / pixels - mean * mean));
+  std::cout << "[ editor   ] new scene: mean level " << mean << ", spread " << spread << "; added mesh mean |diff| "
+            << meanAbsoluteDifference(n, a, image) << " levels\n";
+  EXPECT_GT(mean, 40.0) << "the new scene is dark";
+  EXPECT_GT(spread, 10.0) << "the new scene is one flat colour (nothing lit stands out)";
+  EXPECT_GT(meanAbsoluteDifference(n, a, image), 0.5) << "the added mesh does not show";
 }
 
 TEST(EditorGui, BadPresetOnTheCommandLineIsAClearError) {

@@ -64,12 +64,14 @@ struct EditorContext {
   bool quitRequested = false;       // closes without asking (after the prompt, or a script)
   bool scriptMode = false;
   bool scriptExportStarted = false;
-  // A drag the script performs through the viewport's own mouse handling (drag_orbit): a middle
-  // button orbit by (dx, dy) pixels a frame for `frames` frames, then held until release.
+  // A drag the script performs through the viewport's own mouse handling: a middle-button orbit
+  // (drag_orbit) or the selected mesh's G / R / S gizmo (drag_mesh), by (dx, dy) pixels a frame
+  // for `frames` frames, then held until release (which confirms a gizmo).
   struct ScriptedDrag {
     bool held = false;
     float dx = 0, dy = 0;
     int frames = 0;
+    char gizmo = 0;  // 'G', 'R', 'S'; 0 for an orbit
   } scriptedDrag;
   uint64_t submittedGeneration = 0;
   uint64_t submittedRevision = 0;   // the document revision last handed to the session

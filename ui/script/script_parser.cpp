@@ -11,7 +11,7 @@ namespace glow::ui {
 namespace {
 
 // What each argument of a command must be.
-enum class Arg { Text, Count, Number, Size, OnOff, Kind, Json };
+enum class Arg { Text, Count, Number, Size, OnOff, Kind, Gizmo, Json };
 
 struct Signature {
   const char* name;
@@ -37,6 +37,7 @@ const std::vector<Signature>& signatures() {
       {"export", {Arg::Text, Arg::Count, Arg::Size}},
       {"export_film", {Arg::Text}},
       {"drag_orbit", {Arg::Number, Arg::Number, Arg::Count}},
+      {"drag_mesh", {Arg::Gizmo, Arg::Number, Arg::Number, Arg::Count}},
       {"release", {}},
       {"log", {Arg::Text}},
       {"frame_times", {Arg::Text}},
@@ -72,6 +73,7 @@ const char* expected(Arg a) {
     case Arg::Size: return "WxH with W and H in [1, 16384]";
     case Arg::OnOff: return "on or off";
     case Arg::Kind: return "mesh or strand";
+    case Arg::Gizmo: return "G, R or S";
     default: return "a value";
   }
 }
@@ -83,6 +85,7 @@ bool matches(Arg a, const std::string& w) {
     case Arg::Size: return isSize(w);
     case Arg::OnOff: return w == "on" || w == "off";
     case Arg::Kind: return w == "mesh" || w == "strand";
+    case Arg::Gizmo: return w == "G" || w == "R" || w == "S";
     default: return true;
   }
 }

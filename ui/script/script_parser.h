@@ -16,7 +16,7 @@ struct ScriptCommand {
 };
 
 // Throws GlowError "FILE:LINE: ..." for an unknown command, a wrong number of arguments, or an
-// argument that is not what the command takes (a count, a number, WxH, on|off, mesh|strand).
+// argument that is not what the command takes (a count, a number, WxH, on|off, mesh|strand, G|R|S).
 std::vector<ScriptCommand> parseScript(const std::string& text, const std::string& file);
 
 // Argument readers for the runner; the parser has already checked them.

@@ -135,6 +135,12 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     ctx.scriptedDrag = {true, float(scriptNumber(arg(1))), float(scriptNumber(arg(2))), scriptCount(arg(3))};
     return true;
   }
+  if (cmd == "drag_mesh") {
+    if (ctx.selection.kind != Selection::Kind::Mesh || ctx.selection.index >= ctx.document.scene().meshes.size())
+      throw GlowError("drag_mesh needs a selected mesh (select mesh N)");
+    ctx.scriptedDrag = {true, float(scriptNumber(arg(2))), float(scriptNumber(arg(3))), scriptCount(arg(4)), arg(1)[0]};
+    return true;
+  }
   if (cmd == "release") {
     ctx.scriptedDrag = {};
     return true;
@@ -189,6 +195,9 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                     {"revision", ctx.document.revision()},
                     {"proxy", ctx.proxyShownLastFrame},
                     {"dirty", ctx.document.dirty()},
+                    {"meshes", ctx.document.scene().meshes.size()},
+                    {"studio", ctx.document.scene().environment.studio},
+                    {"message", ctx.lastMessage},
                     {"errors", ctx.errors},
                     {"pipeline_error", status.error},
                     {"counters",

@@ -16,9 +16,12 @@
 //   export_film FILE.exr       File > Save Viewport Film as EXR; waits until it is written
 //   drag_orbit DX DY N         a middle-button orbit by (DX, DY) pixels a frame for N frames,
 //                              through the viewport's own mouse handling; the button stays held
-//   release                    lets go of the drag
+//   drag_mesh G|R|S DX DY N    the selected mesh's move / turn / scale gizmo, the mouse moving
+//                              (DX, DY) pixels a frame for N frames; held until release
+//   release                    lets go of the drag (confirms a gizmo)
 //   log LABEL                  one JSON line on stdout: generation, spp, restarts, stage counters,
-//                              whether the proxy is on screen, errors
+//                              whether the proxy is on screen, errors, the mesh count, whether
+//                              the studio lights the scene, the status bar's last message
 //   frame_times FILE.json      median and 99th percentile of the UI frame times so far, and of
 //                              the drag proxy's draw times
 //   reset_frame_times | max_samples N

@@ -8,7 +8,8 @@ namespace glow::ui {
 
 namespace {
 
-// sRGB encoding through a table: the UI thread converts a whole frame when one arrives.
+// sRGB encoding through a table: the UI thread converts a whole frame when one arrives, and a
+// std::pow per channel would be most of the cost (render/tonemap.h srgbEncode, within one level).
 struct SrgbTable {
   std::array<uint8_t, 4097> table{};
   SrgbTable() {
@@ -40,13 +41,10 @@ std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer,
     switch (buffer) {
       case DisplayBuffer::Beauty:
       case DisplayBuffer::Denoised: {
-        const Rgb c((*rgb)[3 * i] * exposure, (*rgb)[3 * i + 1] * exposure, (*rgb)[3 * i + 2] * exposure);
-        if (curve == ToneCurve::Linear) {
-          for (int k = 0; k < 3; ++k) out[k] = kSrgb(c[k]);
-        } else {
-          const Rgb d = toneMap(c, curve);
-          for (int k = 0; k < 3; ++k) out[k] = byte(d[k]);
-        }
+        // toneMap (render/tonemap.h) with the sRGB step through the table.
+        Rgb c = glm::max(Rgb((*rgb)[3 * i], (*rgb)[3 * i + 1], (*rgb)[3 * i + 2]) * exposure, Rgb(0.0));
+        if (curve == ToneCurve::AcesFitted) c = acesFitted(c);
+        for (int k = 0; k < 3; ++k) out[k] = kSrgb(c[k]);
         break;
       }
       case DisplayBuffer::Albedo:

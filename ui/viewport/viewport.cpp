@@ -189,10 +189,20 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
   // Modal transform of the selected mesh (Blender's G, R, S): the mouse moves, LMB or Enter
   // confirms, RMB or Esc restores.
   const bool meshSelected = ctx.selection.kind == Selection::Kind::Mesh && ctx.selection.index < working.meshes.size();
+  // The script's gizmo (drag_mesh) starts like its key and moves the mouse by a fixed step a
+  // frame; its release confirms, like a left click.
+  EditorContext::ScriptedDrag& scripted = ctx.scriptedDrag;
+  if (!transform_.mode && scripted.gizmo && meshSelected) transform_ = {scripted.gizmo, io.MousePos, working, true};
   if (transform_.mode) {
     SceneMesh& mesh = working.meshes[ctx.selection.index];
     const SceneMesh& start = transform_.before.meshes[ctx.selection.index];
-    const ImVec2 d(io.MousePos.x - transform_.startMouse.x, io.MousePos.y - transform_.startMouse.y);
+    if (transform_.scripted && scripted.frames > 0) {
+      transform_.scriptedOffset.x += scripted.dx;
+      transform_.scriptedOffset.y += scripted.dy;
+      --scripted.frames;
+    }
+    const ImVec2 d(io.MousePos.x - transform_.startMouse.x + transform_.scriptedOffset.x,
+                   io.MousePos.y - transform_.startMouse.y + transform_.scriptedOffset.y);
     const CameraSettings& cam = working.camera;
     const Vec3 forward = glm::normalize(cam.target - cam.position);
     const Vec3 right = glm::normalize(glm::cross(forward, cam.up));
@@ -207,7 +217,8 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
       ctx.document.edit(working);
       ctx.drag.moved(now);
     }
-    if (ImGui::IsMouseClicked(0) || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
+    const bool scriptReleased = transform_.scripted && !scripted.held;
+    if (ImGui::IsMouseClicked(0) || ImGui::IsKeyPressed(GLFW_KEY_ENTER) || scriptReleased) {
       transform_.mode = 0;
       ctx.document.commitEdit();
       ctx.drag.released();
@@ -224,9 +235,8 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
       if (ImGui::IsKeyPressed(key, false)) transform_ = {key, io.MousePos, working};
   }
 
-  // The script's drag goes through the same handling as the mouse's (middle-button orbit).
-  EditorContext::ScriptedDrag& scripted = ctx.scriptedDrag;
-  const bool scriptedMove = scripted.frames > 0;
+  // The script's orbit goes through the same handling as the mouse's (middle-button orbit).
+  const bool scriptedMove = scripted.frames > 0 && !scripted.gizmo;
   ImVec2 delta = io.MouseDelta;
   if (scriptedMove) {
     delta = ImVec2(scripted.dx, scripted.dy);

@@ -48,6 +48,8 @@ class Viewport {
     char mode = 0;  // 'G', 'R', 'S' or 0
     ImVec2 startMouse;
     Scene before;
+    bool scripted = false;           // started by the script's drag_mesh
+    ImVec2 scriptedOffset{0, 0};     // the script's mouse motion so far
   } transform_;
 };
 
