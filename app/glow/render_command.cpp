@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "number_options.h"
 #include "core/error.h"
 #include "io/preset.h"
 #include "render/denoiser.h"
@@ -152,11 +153,11 @@ void addRenderCommand(CLI::App& app) {
       "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
   cmd->add_option("preset", o->preset, "Preset file (.json)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
-      ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
+      ->transform(countIn(1, double(int64_t(1) << 20)));
   cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
-      ->check(CLI::PositiveNumber);
+      ->check(numberIn(0.0, 1e9, true));
   cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->transform(countIn(1, 1024));
   cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
   cmd->add_option("-o,--out", o->out, "Output EXR")->required();
   cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "number_options.h"
 #include "discharge/glow_field.h"
 #include "io/atomic_file.h"
 #include "io/preset.h"
@@ -38,7 +39,7 @@ void applyOverrides(const SolveOptions& o, SolverSettings& s) {
 constexpr const char* kHeader =
     "strand,mesh,node,s,gamma,w,alpha,power,cumulative_power,active_radius,"
     "integrator,mode,policy,steps,substeps,rejected_steps,clamped_steps,max_step_rate,max_taken_rate,"
-    "clamped,saturated,unstable,step_limit";
+    "clamped,saturated,unstable,step_limit,estimated_error,inaccurate,negligible_from";
 
 // One row per strand and node. The state comes through GlowField::profile, so point-wise mode
 // really integrates from the root for every row, as the renderer's lookups would.
@@ -57,7 +58,9 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
           << toString(solver.integrator) << "," << toString(solver.mode) << "," << toString(solver.policy) << ","
           << d.steps << "," << d.substeps << "," << d.rejectedSteps << "," << d.clampedSteps << "," << d.maxStepRate
           << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << ","
-          << d.stepLimit << "\n";
+          << d.stepLimit << "," << d.errorEstimate << "," << d.inaccurate << ",";
+      if (d.negligibleFrom >= 0.0) out << d.negligibleFrom;
+      out << "\n";
     }
   }
 }
@@ -76,14 +79,14 @@ void run(const SolveOptions& o) {
   for (size_t i = 0; i < field.strandCount(); ++i) {
     const StrandDiagnostics& d = field.strand(i).diagnostics;
     all.merge(d);
-    flagged += d.clamped || d.unstable || d.stepLimit;
+    flagged += d.clamped || d.unstable || d.stepLimit || d.inaccurate;
     skipped += field.strand(i).degenerate();
   }
   for (const auto& msg : set.messages) std::cerr << "glow solve: note: " << msg << "\n";
   if (skipped > 0) std::cerr << "glow solve: note: " << skipped << " zero-length strands skipped\n";
   std::cout << "solved " << field.strandCount() - skipped << " strands, " << all.substeps << " steps taken; total power "
             << field.totalPower() << "; max h|k| " << all.maxStepRate << "; flags: " << describeFlags(all) << " ("
-            << flagged << " strands clamped, unstable or out of budget)\n"
+            << flagged << " strands clamped, unstable, out of budget or inaccurate)\n"
             << "wrote " << o.out << "\n";
 }
 
@@ -102,8 +105,8 @@ void addSolveCommand(CLI::App& app) {
                   "euler (order 1), midpoint (2), rk4 (4), rk45 (adaptive Dormand-Prince 5(4)), exponential "
                   "(exact for constant k, unconditionally stable)")
       ->check(CLI::IsMember({"euler", "midpoint", "rk4", "rk45", "exponential"}));
-  cmd->add_option("--steps", o->steps, "Table intervals per strand")->check(CLI::Range(int64_t(1), int64_t(1'000'000)));
-  cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(CLI::Range(1e-12, 1e-1));
+  cmd->add_option("--steps", o->steps, "Table intervals per strand")->transform(countIn(1, 1e6));
+  cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(numberIn(1e-12, 1e-1));
   cmd->add_option("--mode", o->mode,
                   "cached: solve once into a table and interpolate; pointwise: integrate from the root at every "
                   "lookup (the paper's; every CSV row is such a lookup)")

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "number_options.h"
 #include "io/preset.h"
 #include "io/strand_export.h"
 #include "strands/root_distribution.h"
@@ -87,11 +88,11 @@ void addStrandsCommand(CLI::App& app) {
       "preset's strand settings on every mesh that has strands.");
   cmd->add_option("input", o->input, "Mesh (.obj .off .ply .stl .om) or preset (.json)")->required();
   cmd->add_option("--count", o->count, "Strands per mesh (default 200 for a mesh, else the preset's)")
-      ->check(CLI::Range(int64_t(0), int64_t(10'000'000)));
+      ->transform(countIn(0, 1e7));
   cmd->add_option("--threshold", o->threshold, "Sharpness threshold lambda: keep S >= lambda * mean(S)")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--length", o->length, "Strand length L in world units")->check(CLI::Range(1e-9, 1e6));
-  cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(CLI::Range(0.0, 10.0));
+      ->check(numberIn(0.0, 1000.0));
+  cmd->add_option("--length", o->length, "Strand length L in world units")->check(numberIn(1e-9, 1e6));
+  cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(numberIn(0.0, 10.0));
   cmd->add_option("--seed", o->seed, "Random seed");
   cmd->add_option("--out", o->out, "Output strands.json")->required();
   cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");

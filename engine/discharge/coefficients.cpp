@@ -32,6 +32,14 @@ double IonDensityProfile::slope(double u) const {
   return (knots[i + 1].factor - knots[i].factor) / (knots[i + 1].u - knots[i].u);
 }
 
+double IonDensityProfile::minFactor(double u0, double u1) const {
+  // Piecewise linear: the minimum is at an end or at a knot inside.
+  double m = std::min(factor(u0), factor(u1));
+  for (const IonDensityKnot& k : knots)
+    if (k.u > u0 && k.u < u1) m = std::min(m, k.factor);
+  return m;
+}
+
 double StrandCoefficients::ionizationVariation(double s, double alpha) const {
   if (kappa == 0.0 || alpha0 == 0.0) return 0.0;
   // d alpha / ds = -alpha kappa d(1/g)/ds, d(1/g)/ds = 2 (1 + s/l) / l.

@@ -15,6 +15,7 @@ struct IonDensityProfile {
   std::vector<IonDensityKnot> knots;  // u strictly increasing; empty means 1 everywhere
   double factor(double u) const;
   double slope(double u) const;  // d factor / du, zero outside the knots
+  double minFactor(double u0, double u1) const;  // min of factor over [u0, u1]
 };
 
 struct StrandCoefficients {

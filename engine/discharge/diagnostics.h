@@ -14,10 +14,17 @@ struct StrandDiagnostics {
   int64_t substeps = 0;       // steps actually taken: >= steps when sub-stepped or adaptive
   int64_t rejectedSteps = 0;  // Dormand-Prince steps rejected by the error control
   int64_t clampedSteps = 0;   // steps after which a value had to be clamped
-  bool clamped = false;    // a NaN, Inf, negative Gamma or decreasing w^2 / Q was clamped
-  bool saturated = false;  // Gamma reached Gamma0 exp(K_max)
-  bool unstable = false;   // a step with Gamma > 0 ran outside the integrator's stability bound
-  bool stepLimit = false;  // the sub-step budget ran out; the rest was stepped raw
+  // A bound of the relative error of the strand's emitted power Q and of its current wherever it
+  // is visible, from the steps' local error estimates (docs/solver.md, "Error control").
+  double errorEstimate = 0.0;
+  // Where the current became provably invisible for good and the rest was integrated without
+  // error control (strand_solver.h); -1 when it never did.
+  double negligibleFrom = -1.0;
+  bool clamped = false;     // a NaN, Inf, negative Gamma or decreasing w^2 / Q was clamped
+  bool saturated = false;   // Gamma reached Gamma0 exp(K_max)
+  bool unstable = false;    // a step with Gamma > 0 ran outside the integrator's stability bound
+  bool stepLimit = false;   // the sub-step budget ran out; the rest used the exponential integrator
+  bool inaccurate = false;  // errorEstimate exceeds the policy's tolerance
 
   void merge(const StrandDiagnostics& o) {
     maxStepRate = std::max(maxStepRate, o.maxStepRate);
@@ -26,10 +33,13 @@ struct StrandDiagnostics {
     substeps += o.substeps;
     rejectedSteps += o.rejectedSteps;
     clampedSteps += o.clampedSteps;
+    errorEstimate = std::max(errorEstimate, o.errorEstimate);
+    if (o.negligibleFrom >= 0.0) negligibleFrom = std::max(negligibleFrom, o.negligibleFrom);
     clamped |= o.clamped;
     saturated |= o.saturated;
     unstable |= o.unstable;
     stepLimit |= o.stepLimit;
+    inaccurate |= o.inaccurate;
   }
 };
 
@@ -43,6 +53,7 @@ inline std::string describeFlags(const StrandDiagnostics& d) {
   add(d.saturated, "saturated");
   add(d.unstable, "unstable");
   add(d.stepLimit, "step-limit");
+  add(d.inaccurate, "inaccurate");
   return out.empty() ? "ok" : out;
 }
 

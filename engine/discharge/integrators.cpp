@@ -1,7 +1,7 @@
 #include "discharge/integrators.h"
 
 #include <algorithm>
-#include <array>
+#include <cmath>
 
 #include "discharge/phi_functions.h"
 
@@ -9,21 +9,64 @@ namespace glow {
 
 namespace {
 
-// substepBound for the explicit methods: the theta with |R(-theta) e^theta - 1| = 5e-4 theta,
-// solved numerically (the leading-term estimate ((p+1)! 5e-4)^(1/p) is 1e-3, 0.055, 0.49).
 const std::array<IntegratorTraits, 5> kTraits{{
-    /* ForwardEuler    */ {1, 1, 2.0, 1.0, 0.9993e-3, true},
-    /* Midpoint        */ {2, 2, 2.0, kInfinity, 0.05367, true},
-    /* RK4             */ {4, 4, 2.785, kInfinity, 0.4503, true},
-    /* DormandPrince45 */ {5, 7, 3.3, kInfinity, kInfinity, true},  // adaptive: error control
-    /* Exponential     */ {2, 2, kInfinity, kInfinity, 0.5, false},
+    /* ForwardEuler    */ {1, 1, 2.0, 1.0},
+    /* Midpoint        */ {2, 2, 2.0, kInfinity},
+    /* RK4             */ {4, 4, 2.785, kInfinity},
+    /* DormandPrince45 */ {5, 7, 3.3, kInfinity},
+    /* Exponential     */ {4, 3, kInfinity, kInfinity},  // k and alpha at g1, 1/2, g2 (the ends shared)
 }};
 
-// 2-point Gauss-Legendre on [0, 1]: nodes 1/2 -+ sqrt(3)/6, weights 1/2. Exact for cubics, so
-// for the quadratic parts of k (beta P / v) and of 4 D / v; alpha's integral is accurate to
-// (h d ln alpha/ds)^4 / 4320, and the default policy keeps that product below 0.5.
-constexpr std::array<double, 2> kGaussNodes{0.5 - 0.28867513459481287, 0.5 + 0.28867513459481287};
+double logOf(double amplification) { return amplification > 0.0 ? std::log(amplification) : -kInfinity; }
 
+// The power emitted over a step per unit starting current, by exponential quadrature on `rule`:
+// c_x h integral_0^1 e^{lambda theta} g(theta), g = alpha e^{K(theta) - lambda theta}. The reference
+// slope lambda is the chord z = K(1) (then the deviation vanishes at both ends, and constant k is
+// exact), unless K bulges so far above the chord that e^{deviation} would overflow (a huge step
+// through a stiff decay whose rate changes): then the tangent at the end whose deviation stays
+// lowest, so that g stays bounded and e^{lambda theta} carries the decay. Returns the value with
+// its scale e^{max(lambda, 0)}.
+void stepPower(const StepRule& rule, const StepCoefficients& c, double z, const double* k, const double* deviation,
+               StepResult& r) {
+  static constexpr double kBulge = 50.0;
+  const int last = rule.size - 1;
+  double lambda = z;
+  auto highest = [&](double slope) {  // max_j of K(theta_j) - slope theta_j
+    double m = 0.0;
+    for (int i = 0; i < rule.size; ++i) m = std::max(m, deviation[i] + (z - slope) * kStepNodeTheta[rule.node[i]]);
+    return m;
+  };
+  if (highest(z) > kBulge) {
+    for (double tangent : {c.h * k[rule.node[0]], c.h * k[rule.node[last]]})
+      if (highest(tangent) < highest(lambda)) lambda = tangent;
+  }
+  double weights[kStepNodes];
+  rule.exponentialWeights(lambda, weights);
+  double sum = 0.0;
+  for (int i = 0; i < rule.size; ++i) {
+    const double theta = kStepNodeTheta[rule.node[i]];
+    sum += weights[i] * c.alpha[rule.node[i]] * std::exp(deviation[i] + (z - lambda) * theta);
+  }
+  r.powerScale = std::max(lambda, 0.0);
+  r.power = c.intensityScale * c.h * sum;
+}
+
+// The exponent's deviations K(theta_j) - z theta_j at the rule's nodes, K = integral_0^theta k, and
+// the step's growth z = K(1), power and w^2 gain.
+StepResult ruleStep(const StepRule& rule, const StepCoefficients& c, const double* k, double* deviation) {
+  double rates[kStepNodes], widthRates[kStepNodes], unused[kStepNodes];
+  for (int i = 0; i < rule.size; ++i) {
+    rates[i] = k[rule.node[i]];
+    widthRates[i] = c.widthRate[rule.node[i]];
+  }
+  StepResult r;
+  r.logGrowth = c.h * rule.integrateWithDeviations(rates, deviation);
+  for (int i = 0; i < rule.size; ++i) deviation[i] *= c.h;
+  r.amplification = std::exp(r.logGrowth);
+  r.widthGain = c.h * rule.integrateWithDeviations(widthRates, unused);
+  stepPower(rule, c, r.logGrowth, k, deviation, r);
+  return r;
+}
 
 }  // namespace
 
@@ -31,27 +74,81 @@ const IntegratorTraits& traitsOf(Integrator integrator) {
   return kTraits[static_cast<size_t>(integrator)];
 }
 
-StrandState forwardEulerStep(const StrandOde& ode, double s, const StrandState& y, double h) {
-  return y + h * ode.derivative(s, y, ode.saturated(y.gamma));
+StepResult explicitStep(Integrator integrator, const StepCoefficients& c, bool saturated) {
+  auto k = [&](int node) { return saturated ? std::min(c.k[node], 0.0) : c.k[node]; };
+  const double h = c.h, cx = c.intensityScale;
+  StepResult r;
+  switch (integrator) {
+    case Integrator::ForwardEuler:
+      r.amplification = 1.0 + h * k(0);
+      r.power = cx * h * c.alpha[0];
+      r.widthGain = h * c.widthRate[0];
+      break;
+    case Integrator::Midpoint: {
+      const double half = 1.0 + 0.5 * h * k(0);  // the current at the midpoint stage
+      r.amplification = 1.0 + h * k(2) * half;
+      r.power = cx * h * c.alpha[2] * half;
+      r.widthGain = h * c.widthRate[2];
+      break;
+    }
+    case Integrator::RK4: {
+      // Stage currents of the classic tableau, with k at s, s + h/2, s + h/2, s + h.
+      const double g1 = 1.0, d1 = k(0) * g1;
+      const double g2 = 1.0 + 0.5 * h * d1, d2 = k(2) * g2;
+      const double g3 = 1.0 + 0.5 * h * d2, d3 = k(2) * g3;
+      const double g4 = 1.0 + h * d3, d4 = k(4) * g4;
+      r.amplification = 1.0 + (h / 6.0) * (d1 + 2.0 * d2 + 2.0 * d3 + d4);
+      r.power = cx * (h / 6.0) * (c.alpha[0] * g1 + 2.0 * c.alpha[2] * (g2 + g3) + c.alpha[4] * g4);
+      r.widthGain = (h / 6.0) * (c.widthRate[0] + 4.0 * c.widthRate[2] + c.widthRate[4]);
+      break;
+    }
+    case Integrator::DormandPrince45:
+    case Integrator::Exponential:
+      break;  // not explicit fixed-step methods on these nodes
+  }
+  r.logGrowth = logOf(r.amplification);
+  return r;
 }
 
-StrandState midpointStep(const StrandOde& ode, double s, const StrandState& y, double h) {
-  const bool sat = ode.saturated(y.gamma);
-  const StrandState k1 = ode.derivative(s, y, sat);
-  return y + h * ode.derivative(s + 0.5 * h, y + (0.5 * h) * k1, sat);
+double relativePowerDifference(const StepResult& a, const StepResult& reference) {
+  if (!(reference.power > 0.0)) return a.power == reference.power ? 0.0 : kInfinity;
+  const double ratio = std::exp(a.powerScale - reference.powerScale) * a.power / reference.power;
+  return std::isfinite(ratio) ? std::abs(ratio - 1.0) : kInfinity;
 }
 
-StrandState rk4Step(const StrandOde& ode, double s, const StrandState& y, double h) {
-  const bool sat = ode.saturated(y.gamma);
-  const StrandState k1 = ode.derivative(s, y, sat);
-  const StrandState k2 = ode.derivative(s + 0.5 * h, y + (0.5 * h) * k1, sat);
-  const StrandState k3 = ode.derivative(s + 0.5 * h, y + (0.5 * h) * k2, sat);
-  const StrandState k4 = ode.derivative(s + h, y + h * k3, sat);
-  return y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+double relativeWidthDifference(const StepResult& a, const StepResult& reference) {
+  if (!(reference.widthGain > 0.0)) return a.widthGain == reference.widthGain ? 0.0 : kInfinity;
+  const double difference = std::abs(a.widthGain - reference.widthGain) / reference.widthGain;
+  return difference <= kInfinity ? difference : kInfinity;
 }
 
-EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState& y, double h) {
-  const bool sat = ode.saturated(y.gamma);
+ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, double headroom) {
+  double k[kStepNodes];
+  for (int i = 0; i < kStepNodes; ++i) k[i] = saturated ? std::min(c.k[i], 0.0) : c.k[i];
+  double fineDeviation[kStepNodes], coarseDeviation[kStepNodes];
+  ExponentialStep out;
+  out.result = ruleStep(StepRule::fine(), c, k, fineDeviation);
+  const StepResult coarse = ruleStep(StepRule::coarse(), c, k, coarseDeviation);
+  out.error.logGamma = std::abs(out.result.logGrowth - coarse.logGrowth);
+  out.error.power = relativePowerDifference(coarse, out.result);
+  out.error.widthGain = relativeWidthDifference(coarse, out.result);
+  if (saturated || !(headroom < kInfinity)) return out;
+  // The first node at or above the ceiling, then bisection on the fine rule's exponent
+  // polynomial between it and the node before (K is continuous; 60 halvings reach rounding).
+  for (int j = 1; j < kStepNodes; ++j) {
+    if (out.result.logGrowth * kStepNodeTheta[j] + fineDeviation[j] < headroom) continue;
+    double lo = kStepNodeTheta[j - 1], hi = kStepNodeTheta[j];
+    for (int it = 0; it < 60 && hi - lo > 1e-16; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (c.h * StepRule::fine().integrateTo(k, mid) < headroom ? lo : hi) = mid;
+    }
+    out.saturationTheta = hi;
+    break;
+  }
+  return out;
+}
+
+EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState& y, double h, bool sat) {
   auto f = [&](double x, const StrandState& state) { return ode.derivative(x, state, sat); };
   const StrandState k1 = f(s, y);
   const StrandState k2 = f(s + h / 5.0, y + (h / 5.0) * k1);
@@ -74,62 +171,6 @@ EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState
            (125.0 / 192.0 - 393.0 / 640.0) * k4 + (-2187.0 / 6784.0 + 92097.0 / 339200.0) * k5 +
            (11.0 / 84.0 - 187.0 / 2100.0) * k6 + (-1.0 / 40.0) * k7);
   return {solution, error};
-}
-
-StrandState exponentialStep(const StrandOde& ode, double s, const StrandState& y, double h) {
-  const StrandCoefficients& c = *ode.coefficients;
-  double growth = 0.0, alphaMean = 0.0, widthGain = 0.0;  // means over the step
-  for (double node : kGaussNodes) {
-    const double sj = s + node * h;
-    const double alpha = c.ionization(sj);
-    growth += 0.5 * (alpha - c.lossRate(sj));
-    alphaMean += 0.5 * alpha;
-    widthGain += 0.5 * c.widthRate(sj);
-  }
-  const double exponent = growth * h;  // integral of k over the step
-  StrandState next{0.0, y.widthSq + widthGain * h, y.power};
-  if (y.gamma <= 0.0) return next;
-  // The power integral of alpha Gamma over the step, in closed form. Growing (kbar >= 0, so
-  // loss <= alpha): alpha Gamma = dGamma/ds + loss Gamma, which makes it the rise of Gamma
-  // (exact) plus lossbar Gamma_n h phi1(K), small and smooth. Decaying: alpha ~ alpha(s) e^{a t}
-  // with a the chord slope of ln alpha, so a stiff decay weights alpha where the electrons are:
-  // alpha(s) Gamma_n h phi1(K + a h).
-  const double lossMean = alphaMean - growth;
-  double emitted = 0.0;
-  if (exponent < 0.0) {
-    next.gamma = y.gamma * std::exp(exponent);
-    emitted = c.ionization(s) * y.gamma * h * phi1(exponent + c.ionizationLogSlope(s, s + h) * h);
-  } else {
-    const double em1 = exponentialMinusOne(exponent);  // rise = Gamma_n (e^K - 1) keeps its digits
-    const double headroom = ode.gammaSat - y.gamma;
-    if (y.gamma * em1 <= headroom) {
-      next.gamma = y.gamma + y.gamma * em1;
-      emitted = y.gamma * em1 + lossMean * y.gamma * h * (exponent > 1e-12 ? em1 / exponent : 1.0);
-    } else {
-      // Reaches Gamma_sat at t = ln(Gamma_sat / Gamma_n) / kbar, then holds there (the ceiling of
-      // strand_ode.h) while alpha, log-linear, keeps emitting.
-      const double kSat = std::log(ode.gammaSat / y.gamma);
-      const double tSat = kSat / growth;
-      const double logSlope = c.ionizationLogSlope(s, s + h);
-      next.gamma = ode.gammaSat;
-      emitted = headroom + lossMean * y.gamma * tSat * phi1(kSat) +
-                c.ionization(s) * ode.gammaSat * std::exp(logSlope * tSat) * (h - tSat) * phi1(logSlope * (h - tSat));
-    }
-  }
-  next.power += c.intensityScale * std::max(0.0, emitted);
-  return next;
-}
-
-StrandState integratorStep(Integrator integrator, const StrandOde& ode, double s,
-                           const StrandState& y, double h) {
-  switch (integrator) {
-    case Integrator::ForwardEuler: return forwardEulerStep(ode, s, y, h);
-    case Integrator::Midpoint: return midpointStep(ode, s, y, h);
-    case Integrator::RK4: return rk4Step(ode, s, y, h);
-    case Integrator::DormandPrince45: return dormandPrinceStep(ode, s, y, h).solution;
-    case Integrator::Exponential: return exponentialStep(ode, s, y, h);
-  }
-  return y;
 }
 
 }  // namespace glow

@@ -24,9 +24,13 @@ enum class EvaluationMode {
 };
 
 enum class StabilityPolicy {
-  Default,  // explicit integrators are sub-stepped back inside their bound (MODEL.md 3b)
+  Default,  // error-controlled sub-steps inside each table interval (MODEL.md 3b, docs/solver.md)
   Raw,      // exactly the steps that were asked for; results are clamped and flagged (3c)
 };
+
+// What the default policy promises: Q and the visible current within 1% of a converged solve,
+// or the strand is flagged `inaccurate` (docs/solver.md, "Error control").
+inline constexpr double kPolicyTolerance = 1e-2;
 
 struct SolverSettings {
   Integrator integrator = Integrator::Exponential;

@@ -1,8 +1,17 @@
 #pragma once
 // Marches one strand's equations (MODEL.md sections 2-3) from the root s = 0 along its arc length
 // with the chosen integrator and stability policy. Cached mode solves the whole table once;
-// point-wise mode (the paper's) integrates from the root to each query. Both run the same march,
-// so they agree at the nodes to round-off.
+// point-wise mode (the paper's) integrates from the root to each query. Both run the same march.
+//
+// The march keeps ln Gamma, never Gamma itself, so the current cannot underflow: a strand that
+// dips far below visibility and regrows comes back (integrators.h). Under the default policy every
+// step is error-controlled (docs/solver.md, "Error control"): the local errors of ln Gamma, of the
+// emitted power and of w^2 are estimated against the exponential integrator's embedded rules,
+// their budget is set so that Q and the visible current stay within kPolicyTolerance, and a strand
+// whose estimate ends above it is flagged `inaccurate`. Where the current has fallen so far below
+// its peak that no regrowth allowed by the coefficients (growth_bound.h) can make it visible
+// again, nor add more than a tenth of the tolerance to Q, the rest is a negligible tail: it is
+// integrated with exponential steps and no error control.
 #include "discharge/coefficients.h"
 #include "discharge/diagnostics.h"
 #include "discharge/solver_settings.h"
@@ -31,14 +40,12 @@ class StrandSolver {
   }
   const SolverSettings& settings() const { return settings_; }
 
-  // Gamma below extinction * Gamma0 is set to zero: e^-69 of the root is never visible, and
-  // flushing keeps stiff decays (huge eta) from crawling through denormals or the adaptive
-  // integrator's tolerance floor.
-  static constexpr double kExtinction = 1e-30;
+  // A current below this fraction of the strand's peak so far is invisible.
+  static constexpr double kVisible = 1e-7;
   // Largest w^2 or Q the solver hands out; larger (or infinite) values are clamped and flagged.
   static constexpr double kStateLimit = 1e280;
-  // Budget of sub-steps (or adaptive steps) per strand; past it the rest is stepped raw and
-  // flagged `stepLimit`.
+  // Budget of steps tried (accepted and rejected) per strand; past it the rest is integrated with
+  // the exponential integrator and flagged `stepLimit`.
   static constexpr int64_t kMaxSubsteps = 2'000'000;
 
  private:

@@ -24,12 +24,8 @@ double clampedHermite(double t, double y0, double y1, double m0, double m1) {
 
 StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes)
     : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)) {
-  lnGamma_.reserve(nodes_.size());
   power_.reserve(nodes_.size());
-  for (const StrandNode& n : nodes_) {
-    lnGamma_.push_back(n.gamma > 0.0 ? std::log(n.gamma) : -kInfinity);
-    power_.push_back(n.power);
-  }
+  for (const StrandNode& n : nodes_) power_.push_back(n.power);
 }
 
 int64_t StrandTable::interval(double s, double* t, double* h) const {
@@ -46,8 +42,8 @@ StrandState StrandTable::at(double s) const {
   const StrandNode& a = nodes_[i];
   const StrandNode& b = nodes_[i + 1];
   StrandState y;
-  if (a.gamma > 0.0 && b.gamma > 0.0) {
-    const double lnGamma = hermite(t, lnGamma_[i], lnGamma_[i + 1], h * a.rate, h * b.rate);
+  if (a.lnGamma > -kInfinity && b.lnGamma > -kInfinity) {
+    const double lnGamma = hermite(t, a.lnGamma, b.lnGamma, h * a.rate, h * b.rate);
     y.gamma = std::min(std::exp(lnGamma), gammaSat_);
   } else {
     y.gamma = (1.0 - t) * a.gamma + t * b.gamma;

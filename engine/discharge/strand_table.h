@@ -9,7 +9,8 @@
 namespace glow {
 
 struct StrandNode {
-  double gamma = 0.0;         // Gamma(s_n)
+  double lnGamma = 0.0;       // ln Gamma(s_n), -inf where the current is zero
+  double gamma = 0.0;         // Gamma(s_n) (exp(lnGamma); zero where that underflows)
   double widthSq = 0.0;       // w^2(s_n)
   double power = 0.0;         // Q(s_n), cumulative emitted power
   double rate = 0.0;          // k_sat(s_n): d ln Gamma / ds
@@ -37,7 +38,7 @@ class StrandTable {
   const std::vector<StrandNode>& nodes() const { return nodes_; }
 
   // Dense output. Gamma: cubic Hermite of ln Gamma with slopes k_sat (exact for constant k, and
-  // positive), linear where a node is extinct. w^2 and Q: cubic Hermite with their derivatives,
+  // positive), linear where a node's current is zero. w^2 and Q: cubic Hermite with their derivatives,
   // clamped to the bracketing node values (both are non-decreasing in s).
   StrandState at(double s) const;
   // Only w^2(s) of at(s): what the line sampler and light sampling need, without Gamma's logs.
@@ -63,7 +64,6 @@ class StrandTable {
   NodeGrid grid_;
   double gammaSat_ = 0.0;
   std::vector<StrandNode> nodes_;
-  std::vector<double> lnGamma_;  // ln Gamma at the nodes (-inf where extinct), for at()
   std::vector<double> power_;    // Q at the nodes, contiguous for samplePower's binary search
 };
 

@@ -1,20 +1,27 @@
 #include "io/json_reader.h"
 
+#include <charconv>
 #include <sstream>
+#include <vector>
 
 namespace glow {
 
 namespace {
 
+}  // namespace
+
 std::string formatNumber(double x) {
   if (x == kInfinity) return "inf";
   if (x == -kInfinity) return "-inf";
-  std::ostringstream os;
-  // Whole numbers print in full (ranges of counts), the rest in the shortest %g form.
-  if (x == std::floor(x) && std::abs(x) < 1e15) os << static_cast<long long>(x);
-  else os << x;
-  return os.str();
+  // Whole numbers print in full (ranges of counts), the rest in the shortest form that reads back
+  // as the same double, so a value just outside a range never prints as the bound itself.
+  if (x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return ec == std::errc() ? std::string(buffer, end) : std::to_string(x);
 }
+
+namespace {
 
 std::string describeValue(const Json& v) {
   std::string text = v.dump();
@@ -51,6 +58,63 @@ Vec3 readVec3(const Json& v, const std::string& where, Range range, const JsonSo
   return out;
 }
 
+namespace {
+
+// "file:line:column" of a byte offset, counting as editors do.
+std::string positionOf(const std::string& text, size_t offset, const JsonSource& src) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return src.file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+// Finds where a parse failed when the DOM parser cannot say (a number beyond the double range):
+// a SAX pass that keeps the JSON path of the value being read and the parser's byte position.
+struct FailureLocator : nlohmann::json_sax<Json> {
+  struct Level {
+    bool array = false;
+    size_t index = 0;
+    std::string key;
+  };
+  std::vector<Level> levels;
+  std::string path = "$";
+  size_t position = 0;
+
+  std::string current() const {
+    std::string p = "$";
+    for (const Level& l : levels) p += l.array ? "[" + std::to_string(l.index) + "]" : "." + l.key;
+    return p;
+  }
+  void value() {
+    if (!levels.empty() && levels.back().array) ++levels.back().index;
+  }
+  bool null() override { value(); return true; }
+  bool boolean(bool) override { value(); return true; }
+  bool number_integer(number_integer_t) override { value(); return true; }
+  bool number_unsigned(number_unsigned_t) override { value(); return true; }
+  bool number_float(number_float_t, const string_t&) override { value(); return true; }
+  bool string(string_t&) override { value(); return true; }
+  bool binary(binary_t&) override { value(); return true; }
+  bool start_object(std::size_t) override { levels.push_back({false, 0, ""}); return true; }
+  bool key(string_t& k) override { levels.back().key = k; return true; }
+  bool end_object() override { levels.pop_back(); value(); return true; }
+  bool start_array(std::size_t) override { levels.push_back({true, 0, ""}); return true; }
+  bool end_array() override { levels.pop_back(); value(); return true; }
+  bool parse_error(std::size_t at, const std::string&, const nlohmann::detail::exception&) override {
+    position = at;
+    path = current();
+    return false;
+  }
+};
+
+}  // namespace
+
 Json parseJsonText(const std::string& text, const JsonSource& src) {
   try {
     return Json::parse(text);
@@ -67,9 +131,13 @@ Json parseJsonText(const std::string& text, const JsonSource& src) {
     throw GlowError(src.file + ":" + std::to_string(line) + ":" + std::to_string(column) +
                     ": invalid JSON: " + what);
   } catch (const Json::out_of_range& e) {
-    // nlohmann reports a literal beyond double range (1e999) without a position.
-    throw GlowError(src.file + ": invalid JSON: every number must be finite (" +
-                    std::string(e.what()).substr(std::string(e.what()).find(']') + 2) + ")");
+    // nlohmann's DOM parser reports a literal beyond the double range (1e400) with neither key
+    // nor position; a SAX pass over the same text finds both.
+    FailureLocator locator;
+    Json::sax_parse(text, &locator);
+    const std::string what = e.what();
+    throw GlowError(positionOf(text, locator.position > 0 ? locator.position - 1 : 0, src) + ": " + locator.path +
+                    ": every number must be finite (" + what.substr(what.find(']') + 2) + ")");
   }
 }
 

@@ -114,6 +114,31 @@ TEST(SolveCommand, ErrorsAreReported) {
   const auto help = test::runCommand(test::cli() + " solve --help");
   EXPECT_NE(help.output.find("--integrator"), std::string::npos);
   EXPECT_NE(help.output.find("pointwise"), std::string::npos);
+  // Ranges print as preset errors do, in the shortest form that reads back as the same number.
+  EXPECT_NE(help.output.find("[1e-12, 0.1]"), std::string::npos) << help.output;
+  const auto tolerance = test::runCommand(test::cli() + " solve " + preset + " --tolerance 0.1000001 --out x.csv");
+  EXPECT_EQ(tolerance.exit_code, 2);
+  EXPECT_NE(tolerance.output.find("value 0.1000001 is outside the allowed range [1e-12, 0.1]"), std::string::npos)
+      << tolerance.output;
+}
+
+TEST(SolveCommand, NumbersAreReadAsNumbers) {
+  // "1e3" is a thousand steps; "2.5" steps is not a count. The CSV's estimate and flag columns.
+  GLOW_REQUIRE_SOLVE_COMMAND();
+  test::TempDir dir;
+  const std::string preset = writePreset(dir, R"({"gas": "neon"})");
+  const auto r = test::runCommand(test::cli() + " solve " + preset + " --steps 1e3 --out " + dir.file("p.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv csv = readCsv(dir.file("p.csv"));
+  EXPECT_EQ(csv.rows.front().at("steps"), "1000");
+  EXPECT_EQ(csv.rows.size(), 2u * 1001u);
+  for (const char* column : {"estimated_error", "inaccurate", "negligible_from"})
+    EXPECT_NE(std::find(csv.header.begin(), csv.header.end(), column), csv.header.end()) << column;
+  EXPECT_LE(std::stod(csv.rows.front().at("estimated_error")), 0.01);
+  const auto fraction = test::runCommand(test::cli() + " solve " + preset + " --steps 2.5 --out " + dir.file("q.csv"));
+  EXPECT_EQ(fraction.exit_code, 2);
+  EXPECT_NE(fraction.output.find("expected a whole number in [1, 1000000], got \"2.5\""), std::string::npos)
+      << fraction.output;
 }
 
 }  // namespace

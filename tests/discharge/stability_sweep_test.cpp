@@ -101,13 +101,17 @@ void checkCase(Swept p, double value, double length, int64_t steps, Tally& tally
       ASSERT_TRUE(sane(sol.table.at(0.37 * length))) << label;
       if (policy == StabilityPolicy::Raw && sol.diagnostics.unstable) ++tally.unstableRaw;
       // Point-wise mode: at a node about a third along (it must equal the table there) and
-      // between nodes.
-      const int64_t third = steps / 3;
-      const StrandState atNode = solver.integrateTo(sol.table.nodePosition(third));
-      ASSERT_TRUE(sane(atNode)) << label;
-      EXPECT_EQ(atNode.gamma, sol.table.nodes()[third].gamma) << label;
-      ASSERT_TRUE(sane(solver.integrateTo((steps > 1000 ? 0.0013 : 0.37) * length))) << label;
-      tally.lookups += 2;
+      // between nodes. Not for error-controlled Euler, whose honest step counts on these stiff
+      // strands (1e5 and more) would triple the sweep's time; ClosedForm.PointWiseAgreesWithCached
+      // checks it at the nodes.
+      if (integrator != Integrator::ForwardEuler || policy != StabilityPolicy::Default) {
+        const int64_t third = steps / 3;
+        const StrandState atNode = solver.integrateTo(sol.table.nodePosition(third));
+        ASSERT_TRUE(sane(atNode)) << label;
+        EXPECT_EQ(atNode.gamma, sol.table.nodes()[third].gamma) << label;
+        ASSERT_TRUE(sane(solver.integrateTo((steps > 1000 ? 0.0013 : 0.37) * length))) << label;
+        tally.lookups += 2;
+      }
       if (policy != StabilityPolicy::Default) continue;
       EXPECT_FALSE(sol.diagnostics.unstable) << label;
       for (int64_t n = 0; n <= steps; n += std::max<int64_t>(1, steps / 16)) {
@@ -172,7 +176,9 @@ TEST(StabilitySweep, RawExplicitBeyondTheBoundIsReportedUnstable) {
     const StrandSolution fixed = StrandSolver(c, settings).solve();
     EXPECT_FALSE(fixed.diagnostics.unstable) << toString(integrator);
     EXPECT_GT(fixed.diagnostics.substeps, 1) << toString(integrator);
-    EXPECT_LE(fixed.diagnostics.maxTakenRate, traitsOf(integrator).substepBound * 1.0001);
+    // The default policy's cap: half the smaller of the stability and positivity bounds.
+    const IntegratorTraits& traits = traitsOf(integrator);
+    EXPECT_LE(fixed.diagnostics.maxTakenRate, 0.5 * std::min(traits.stabilityBound, traits.positivityBound) * 1.0001);
     EXPECT_NEAR(fixed.table.nodes().back().gamma / exact, 1.0, 0.01) << toString(integrator);
   }
   // Forward Euler at h|k| = 3 goes negative (1 - 3 = -2): clamped to zero and flagged.
