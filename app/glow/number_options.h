@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/field_range.h"
+#include "core/field_range.h"
 
 namespace glow::cli {
 

@@ -119,6 +119,26 @@ TEST(ClosedForm, ExponentialIsExactForConstantRate) {
   }
 }
 
+TEST(ClosedForm, ExponentialPowerIsOfTheOrderOfItsCurrent) {
+  // The emitted power Q converges at least at the current's fourth order (it was second: the old
+  // quadrature held the losses constant over a step). Raw steps on the closed-form strand, where
+  // Gamma itself is exact (k is a quadratic in s, which the 5-node rule integrates exactly).
+  const StrandCoefficients c = closedFormStrand();
+  const double exact = exactPower(c, c.length);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const std::vector<int64_t> steps{2, 4, 8, 16};
+  for (int64_t n : steps) {
+    const StrandSolution sol = solveWith(c, Integrator::Exponential, n);
+    EXPECT_NEAR(sol.table.nodes().back().gamma / exactGamma(c, c.length), 1.0, 1e-13);
+    const double x = std::log(1.0 / static_cast<double>(n)), y = std::log(relativeError(sol.table.totalPower(), exact));
+    sx += x; sy += y; sxx += x * x; sxy += x * y;
+  }
+  const double m = static_cast<double>(steps.size());
+  const double order = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+  std::printf("[ order ] exponential Q measured %.3f (at least 4)\n", order);
+  EXPECT_GE(order, 3.7);
+}
+
 TEST(ClosedForm, PointWiseAgreesWithCachedAtTheNodes) {
   const StrandCoefficients c = closedFormStrand();
   for (Integrator integrator : {Integrator::ForwardEuler, Integrator::Midpoint, Integrator::RK4,
