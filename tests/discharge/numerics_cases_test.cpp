@@ -114,7 +114,9 @@ void expectWithinPromiseOrFlagged(const Solved& got, double gamma, double width,
   // The estimate is what the flag rests on: it must bound the errors it is meant to bound (above
   // 1e-5, where the references' own errors, up to about 1e-7, do not decide it).
   const double err = std::max(errQ, errG);
-  if (err > 1e-5) EXPECT_GE(got.diagnostics.errorEstimate, 0.5 * err) << where << ": the estimate is not conservative";
+  if (err > 1e-5) {
+    EXPECT_GE(got.diagnostics.errorEstimate, 0.5 * err) << where << ": the estimate is not conservative";
+  }
 }
 
 double peakOf(const StrandTable& t) {

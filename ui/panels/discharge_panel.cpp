@@ -91,15 +91,18 @@ void drawDiagnostics(EditorContext& ctx) {
     return;
   }
   const GlowField& glow = *stages->glow;
-  size_t substepped = 0, saturated = 0, unstable = 0, clamped = 0;
-  double maxRate = 0.0;
+  size_t substepped = 0, saturated = 0, unstable = 0, clamped = 0, inaccurate = 0, outOfSteps = 0;
+  double maxRate = 0.0, maxEstimate = 0.0;
   for (size_t i = 0; i < glow.strandCount(); ++i) {
     const StrandDiagnostics& d = glow.strand(i).diagnostics;
     substepped += d.substeps > d.steps;
     saturated += d.saturated;
     unstable += d.unstable;
     clamped += d.clamped;
+    inaccurate += d.inaccurate;
+    outOfSteps += d.stepLimit;
     maxRate = std::max(maxRate, d.maxStepRate);
+    maxEstimate = std::max(maxEstimate, d.errorEstimate);
   }
   ImGui::Text("%zu strands solved in %.2f ms", glow.strandCount(), status.timings.glowMs);
   ImGui::Text("max h|k| %.3g", maxRate);
@@ -111,6 +114,9 @@ void drawDiagnostics(EditorContext& ctx) {
   line("saturated (K_max)", saturated, ImVec4(0.9f, 0.6f, 0.3f, 1));
   line("unstable (raw)", unstable, ImVec4(1.0f, 0.35f, 0.3f, 1));
   line("clamped", clamped, ImVec4(1.0f, 0.35f, 0.3f, 1));
+  line("inaccurate (estimate above 1%)", inaccurate, ImVec4(1.0f, 0.35f, 0.3f, 1));
+  line("out of steps (rest exponential)", outOfSteps, ImVec4(1.0f, 0.35f, 0.3f, 1));
+  ImGui::Text("largest error bound %.2e (the solver's own estimate)", maxEstimate);
   if (status.accuracy.valid)
     ImGui::Text("estimated error %.2e (vs converged solve, %.2f ms)", status.accuracy.relativeError, status.accuracy.referenceMs);
   else
