@@ -45,7 +45,8 @@ void stepPower(const StepRule& rule, const StepCoefficients& c, double z, const 
   double sum = 0.0;
   for (int i = 0; i < rule.size; ++i) {
     const double theta = kStepNodeTheta[rule.node[i]];
-    sum += weights[i] * c.alpha[rule.node[i]] * std::exp(deviation[i] + (z - lambda) * theta);
+    const double exponent = deviation[i] + (z - lambda) * theta;  // 0 at both ends of a chord
+    sum += weights[i] * c.alpha[rule.node[i]] * (exponent == 0.0 ? 1.0 : std::exp(exponent));
   }
   r.powerScale = std::max(lambda, 0.0);
   r.power = c.intensityScale * c.h * sum;
@@ -120,6 +121,12 @@ double relativeWidthDifference(const StepResult& a, const StepResult& reference)
   if (!(reference.widthGain > 0.0)) return a.widthGain == reference.widthGain ? 0.0 : kInfinity;
   const double difference = std::abs(a.widthGain - reference.widthGain) / reference.widthGain;
   return difference <= kInfinity ? difference : kInfinity;
+}
+
+StepResult exponentialReference(const StepCoefficients& c, bool saturated) {
+  double k[kStepNodes], deviation[kStepNodes];
+  for (int i = 0; i < kStepNodes; ++i) k[i] = saturated ? std::min(c.k[i], 0.0) : c.k[i];
+  return ruleStep(StepRule::fine(), c, k, deviation);
 }
 
 ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, double headroom) {

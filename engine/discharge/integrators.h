@@ -77,6 +77,9 @@ struct ExponentialStep {
   double saturationTheta = 2.0;
 };
 ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, double headroom);
+// The fine rule's result alone (no estimate, no saturation landing): the reference that an
+// explicit method's step is measured against.
+StepResult exponentialReference(const StepCoefficients& c, bool saturated);
 
 // The relative differences of two steps' power increments (given as (scale, value) pairs) and of
 // their w^2 gains; infinite where the reference's is zero and the other's is not, or negative.

@@ -43,6 +43,14 @@ StepRule makeRule(std::initializer_list<int> nodes) {
       rule.cumulative[j][i] = static_cast<double>(sum);
     }
   for (int i = 0; i < n; ++i) rule.weight[i] = rule.cumulative[n - 1][i];
+  for (int i = 0; i < n; ++i) {
+    long double factorial = 1.0L;
+    for (int j = 0; j < kWeightSeriesTerms; ++j, factorial *= j) {
+      long double sum = 0.0L;
+      for (int m = 0; m < n; ++m) sum += rule.lagrange[i][m] / static_cast<long double>(m + j + 1);
+      rule.weightSeries[i][j] = static_cast<double>(sum / factorial);
+    }
+  }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
       rule.deviation[j][i] = static_cast<double>(static_cast<long double>(rule.cumulative[j][i]) -
@@ -50,24 +58,20 @@ StepRule makeRule(std::initializer_list<int> nodes) {
   return rule;
 }
 
-// M_m(z) = integral_0^1 e^{z theta} theta^m dtheta for m < count and z <= 0. Near zero the power
-// series sum_j z^j / (j! (m + j + 1)) (|z| < 2: 26 terms reach 1e-18); beyond, the recurrence
+// M_m(z) = integral_0^1 e^{z theta} theta^m dtheta for m < count and z <= -2, by the recurrence
 // M_m = (e^z - m M_{m-1}) / z from M_0 = phi1(z), stable there (each step scales errors by m/|z|).
+// Nearer zero the weights come from their power series (StepRule::weightSeries) instead.
 void moments(double z, int count, double* out) {
-  if (z > -2.0) {
-    for (int m = 0; m < count; ++m) {
-      double term = 1.0, sum = 0.0;
-      for (int j = 0; j < 26; ++j) {
-        sum += term / (m + j + 1);
-        term *= z / (j + 1);
-      }
-      out[m] = sum;
-    }
-    return;
-  }
   const double ez = std::exp(z);
   out[0] = phi1(z);
   for (int m = 1; m < count; ++m) out[m] = (ez - m * out[m - 1]) / z;
+}
+
+// Terms of the series that reach 1e-17 at |z|: |z|^N / N! below it.
+int seriesTermsFor(double magnitude) {
+  if (magnitude < 0.25) return 12;
+  if (magnitude < 1.0) return 18;
+  return kWeightSeriesTerms;
 }
 
 }  // namespace
@@ -115,8 +119,19 @@ void StepRule::exponentialWeights(double z, double* w) const {
   // For z > 0, integral_0^1 e^{z theta} l_i(theta) = e^z integral_0^1 e^{-z u} l_i(1 - u) du, and
   // l_i(1 - u) = l_{n-1-i}(u) on symmetric nodes: the weights at -z, mirrored.
   const bool mirrored = z > 0.0;
+  const double x = mirrored ? -z : z;
+  if (x > -2.0) {
+    const int terms = seriesTermsFor(-x);
+    for (int i = 0; i < size; ++i) {
+      const auto& series = weightSeries[mirrored ? size - 1 - i : i];
+      double sum = series[terms - 1];
+      for (int j = terms - 2; j >= 0; --j) sum = sum * x + series[j];
+      w[i] = sum;
+    }
+    return;
+  }
   double m[kStepNodes];
-  moments(mirrored ? -z : z, size, m);
+  moments(x, size, m);
   for (int i = 0; i < size; ++i) {
     const int basis = mirrored ? size - 1 - i : i;
     double sum = 0.0;

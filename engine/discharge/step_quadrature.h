@@ -21,6 +21,8 @@
 namespace glow {
 
 inline constexpr int kStepNodes = 5;
+// Terms of the exponential weights' power series in z (|z| <= 2: 2^26/26! < 1e-19).
+inline constexpr int kWeightSeriesTerms = 26;
 // theta of each node; index 2 is the midpoint, 0 and 4 the step's ends.
 inline constexpr std::array<double, kStepNodes> kStepNodeTheta{
     0.0, 0.5 - 0.28867513459481287, 0.5, 0.5 + 0.28867513459481287, 1.0};
@@ -39,6 +41,10 @@ struct StepRule {
   // theta_j integral_0^1 f without the cancellation of two large terms when f is large and nearly
   // constant (a stiff decay: K(theta) - z theta stays exact where z is 1e35).
   std::array<std::array<double, kStepNodes>, kStepNodes> deviation{};
+  // weightSeries[i][j]: coefficient of z^j in integral_0^1 e^{z theta} l_i(theta) dtheta, that is
+  // sum_m lagrange[i][m] / (j! (m + j + 1)) (summed once, in long double, so that a step evaluates
+  // its weights near z = 0 by Horner's rule without a division).
+  std::array<std::array<double, kWeightSeriesTerms>, kStepNodes> weightSeries{};
 
   static const StepRule& fine();
   static const StepRule& coarse();

@@ -236,15 +236,14 @@ struct StrandSolver::March {
   // A fixed-step method's step on `sc` with its error estimate (against the exponential
   // integrator's fine rule for the explicit methods, the embedded coarse rule for itself).
   ExponentialStep methodStep(const StepCoefficients& sc) const {
-    const double headroom = lnGammaSat - y.lnGamma;
-    ExponentialStep reference = exponentialStep(sc, saturated(), headroom);
-    if (!isExplicit()) return reference;
+    if (!isExplicit()) return exponentialStep(sc, saturated(), lnGammaSat - y.lnGamma);
+    const StepResult reference = exponentialReference(sc, saturated());
     ExponentialStep out;
     out.result = explicitStep(settings.integrator, sc, saturated());
-    const double logDifference = out.result.logGrowth - reference.result.logGrowth;
+    const double logDifference = out.result.logGrowth - reference.logGrowth;
     out.error.logGamma = std::isfinite(logDifference) ? std::abs(logDifference) : kInfinity;
-    out.error.power = relativePowerDifference(out.result, reference.result);
-    out.error.widthGain = relativeWidthDifference(out.result, reference.result);
+    out.error.power = relativePowerDifference(out.result, reference);
+    out.error.widthGain = relativeWidthDifference(out.result, reference);
     return out;
   }
 
