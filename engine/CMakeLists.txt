@@ -6,7 +6,7 @@ target_compile_definitions(glow_engine PUBLIC
   GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_link_libraries(glow_engine PUBLIC
-  glm::glm TBB::tbb embree OpenImageIO::OpenImageIO OpenMeshCore nlohmann_json::nlohmann_json
+  glm::glm TBB::tbb embree OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   Threads::Threads)
 
 # Optional Intel Open Image Denoise (render/oidn_denoiser.h): off by default, and a warning, not

@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
-# Configures and builds one configuration: release (default) or asan (ASan + UBSan).
-#   scripts/build.sh [release|asan] [extra cmake args...]
+# Configures and builds one configuration: release (default), asan (ASan + UBSan), fuzz (the
+# libFuzzer targets, clang, ASan + UBSan) or tsan (ThreadSanitizer, the threaded parts' tests).
+#   scripts/build.sh [release|asan|fuzz|tsan] [extra cmake args...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 config=${1:-release}; shift || true
 case "$config" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
   asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_SANITIZE=ON -DGLOW_BUILD_BENCH=OFF) ;;
-  *) echo "usage: scripts/build.sh [release|asan]" >&2; exit 2 ;;
+  fuzz) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_BUILD_FUZZERS=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++) ;;
+  tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_TSAN=ON -DGLOW_BUILD_BENCH=OFF -DGLOW_BUILD_EDITOR=OFF) ;;
+  *) echo "usage: scripts/build.sh [release|asan|fuzz|tsan]" >&2; exit 2 ;;
 esac
+targets=()
+# TSan: only the threaded parts' tests (tests/CMakeLists.txt, docs/testing.md).
+[[ "$config" == tsan ]] && targets=(--target glow_thread_tests)
 cmake -S . -B "build/$config" -G Ninja "${flags[@]}" "$@" > /dev/null
-cmake --build "build/$config" -j "$(nproc)"
+cmake --build "build/$config" -j "$(nproc)" "${targets[@]}"

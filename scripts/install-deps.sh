@@ -8,6 +8,9 @@ packages=(
   libopenmesh-dev libimgui-dev libglfw3-dev libglm-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core
+  # The fuzzers (tests/fuzz): clang 14, whose libFuzzer runtime is in libclang-rt-14-dev;
+  # util-linux for the failure-injection tests' private mounts (unshare).
+  clang libclang-rt-14-dev llvm util-linux
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,17 +1,32 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# ThreadSanitizer (scripts/build.sh tsan): only the threaded parts' tests, the live session, the
+# renderer and the editor's export (docs/testing.md "ThreadSanitizer"): the engine and four files,
+# so the build fits CI's time.
+if(GLOW_TSAN)
+  add_executable(glow_thread_tests threads/threaded_parts_test.cpp pipeline/stage_cache_test.cpp
+                 render/renderer_test.cpp ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp)
+  target_include_directories(glow_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui)
+  target_compile_definitions(glow_thread_tests PRIVATE GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+  target_link_libraries(glow_thread_tests PRIVATE glow_engine GTest::gtest_main)
+  gtest_discover_tests(glow_thread_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+  return()
+endif()
 file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # The GUI test drives the real editor window; it exists when the editor is built.
 if(NOT GLOW_BUILD_EDITOR)
   list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/gui/")
 endif()
-add_executable(glow_tests ${GLOW_TEST_SOURCES})
-target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The editor's background export is one of the threaded parts (tests/threads); it needs no GL.
+add_executable(glow_tests ${GLOW_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp)
+target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/ui)
 target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
-target_link_libraries(glow_tests PRIVATE glow_engine GTest::gtest_main)
+# OpenMesh: the independent reader the project's own mesh readers are checked against.
+target_link_libraries(glow_tests PRIVATE glow_engine OpenMeshCore GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")

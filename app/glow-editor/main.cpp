@@ -1,19 +1,30 @@
 // glow-editor [PRESET] [--script FILE]: the look-development editor (the product's main job).
 #include <CLI/CLI.hpp>
 
+#include "common/guard.h"
+#include "common/cli_values.h"
 #include "editor/editor_app.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"glow-editor: interactive look development of glow discharge"};
-  glow::ui::EditorOptions options;
-  app.add_option("preset", options.preset, "Preset to open (default: the default scene)");
-  app.add_option("--script", options.script, "Run a script of editor commands (see docs/editor.md), then quit");
-  app.add_option("--size", [&](const CLI::results_t& r) {
-    const std::string s = r.at(0);
-    options.width = std::stoi(s.substr(0, s.find('x')));
-    options.height = std::stoi(s.substr(s.find('x') + 1));
-    return true;
-  }, "Window size WxH (default 1600x900)");
-  CLI11_PARSE(app, argc, argv);
-  return glow::ui::runEditor(options);
+  return glow::app::runGuarded("glow-editor", [&] {
+    CLI::App app{"glow-editor: interactive look development of glow discharge"};
+    glow::ui::EditorOptions options;
+    std::string size;
+    app.add_option("preset", options.preset, "Preset to open (default: the default scene)");
+    app.add_option("--script", options.script, "Run a script of editor commands (see docs/editor.md), then quit");
+    app.add_option("--size", size, "Window size WxH (default 1600x900)")->check(glow::app::sizeValidator(64, 16384));
+    app.add_flag("--no-recovery", options.ignoreRecovery,
+                 "Do not offer to restore the recovery file of a session that ended without saving");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e) == 0 ? 0 : 2;  // a malformed command line, as for glow (docs/cli.md)
+    }
+    if (!size.empty()) {
+      const glow::app::Size2 s = *glow::app::parseSize(size, 64, 16384);
+      options.width = s.width;
+      options.height = s.height;
+    }
+    return glow::ui::runEditor(options);
+  });
 }

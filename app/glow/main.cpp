@@ -1,25 +1,29 @@
 // glow: the headless command line. Thin: parse, call the engine, report.
-#include <iostream>
+#include <csignal>
 
 #include "commands.h"
-#include "core/error.h"
+#include "common/guard.h"
+#include "core/interrupt.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"glow: look development of glow discharge (headless)"};
-  app.require_subcommand(1);
-  glow::cli::addStrandsCommand(app);
-  glow::cli::addPresetReferenceCommand(app);
-  glow::cli::addSolveCommand(app);
-  glow::cli::addRenderCommand(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // CLI11 prints the message (naming the option); a malformed command line exits with 2, as
-    // docs/cli.md says, whatever CLI11's own code for the kind of error.
-    return app.exit(e) == 0 ? 0 : 2;
-  } catch (const glow::GlowError& e) {
-    std::cerr << "glow: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  // SIGINT/SIGTERM only set a flag; the write paths clean up and the process then ends by the
+  // signal. A file-size limit (ulimit -f) makes a write fail with EFBIG instead of killing us.
+  glow::installInterruptHandlers();
+  std::signal(SIGXFSZ, SIG_IGN);
+  return glow::app::runGuarded("glow", [&] {
+    CLI::App app{"glow: look development of glow discharge (headless)"};
+    app.require_subcommand(1);
+    glow::cli::addStrandsCommand(app);
+    glow::cli::addPresetReferenceCommand(app);
+    glow::cli::addSolveCommand(app);
+    glow::cli::addRenderCommand(app);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      // CLI11 prints the message (naming the option); a malformed command line exits with 2, as
+      // docs/cli.md says, whatever CLI11's own code for the kind of error.
+      return app.exit(e) == 0 ? 0 : 2;
+    }
+    return 0;
+  });
 }

@@ -3,15 +3,20 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "commands.h"
+#include "common/cli_values.h"
 #include "core/error.h"
+#include "core/interrupt.h"
+#include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "render/denoiser.h"
 #include "render/oidn_denoiser.h"
@@ -37,14 +42,30 @@ struct RenderOptions {
 
 using Clock = std::chrono::steady_clock;
 
-void applyResolution(const std::string& text, RenderSettings& r) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw GlowError("--resolution: expected WxH with W and H in [1, 16384], got \"" + text + "\"");
-  r.width = w;
-  r.height = h;
+// The output rules (issue 14): the format from the extension, and both outputs checked before
+// any rendering, so a bad name or an unwritable folder is said at once, not after hours.
+enum class ImageFormat { Exr, Png };
+
+ImageFormat formatOf(const std::string& path, const char* option) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".exr") return ImageFormat::Exr;
+  if (ext == ".png") return ImageFormat::Png;
+  failPath(path, std::string(option) +
+                     ": the format comes from the extension: .exr (every buffer, the preset in its metadata) or "
+                     ".png (the tone-mapped image)");
+}
+
+void checkOutputs(const RenderOptions& o) {
+  resolveOutputPath(o.out);
+  if (!o.png.empty()) resolveOutputPath(o.png);
+  formatOf(o.out, "-o");
+  if (!o.png.empty() && formatOf(o.png, "--png") != ImageFormat::Png)
+    failPath(o.png, "--png: the file must end in .png");
+  if (!o.png.empty() && resolveOutputPath(o.png) == resolveOutputPath(o.out))
+    failPath(o.png, "-o and --png name the same file");
+  checkOutputWritable(o.out);
+  if (!o.png.empty()) checkOutputWritable(o.png);
 }
 
 // Progress on stderr: a redrawn bar on a terminal, a plain line per 10% otherwise (logs, farms).
@@ -75,12 +96,17 @@ class Progress {
 };
 
 void run(const RenderOptions& o) {
+  checkOutputs(o);
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
   LoadedScene loaded = loadScene(o.preset);
   Scene& scene = loaded.scene;
-  if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
+  if (!o.resolution.empty()) {
+    const app::Size2 size = *app::parseSize(o.resolution, 1, 16384);  // checked by the parser
+    scene.render.width = size.width;
+    scene.render.height = size.height;
+  }
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
@@ -88,20 +114,34 @@ void run(const RenderOptions& o) {
   // --time alone renders until the time is up (up to the preset's maximum sample count).
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
+  // The film first: its size is the setting most likely to exceed the memory budget.
+  Film film = forScene(o.preset, [&] { return Film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height)); });
 
   std::vector<std::string> messages;
-  auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
+  const Renderer renderer = forScene(o.preset, [&] {
+    auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
+    return Renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
+  });
   for (const std::string& m : messages) std::cerr << "glow render: note: " << m << "\n";
-  const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
-  Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
+  throwIfInterrupted();
 
   Progress progress(isatty(STDERR_FILENO));
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  // Checked before every tile: --time ends the render within a tile, not after a whole pass.
+  CancelToken stop;
+  stop.interrupt = &interruptFlag();
+  if (o.seconds) stop.deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*o.seconds));
   int64_t done = 0;
   uint64_t samples = 0;
-  while (done < targetSpp && !(o.seconds && elapsed() >= *o.seconds)) {
-    samples += renderer.renderPass(film, 1).samples;
+  bool partialPass = false;
+  while (done < targetSpp && !stop.cancelled()) {
+    const PassResult pass = renderer.renderPass(film, 1, stop);
+    samples += pass.samples;
+    if (!pass.completed) {
+      partialPass = true;
+      break;
+    }
     ++done;
     const double t = elapsed();
     // Whichever limit is nearer decides how far along the render is.
@@ -109,7 +149,16 @@ void run(const RenderOptions& o) {
     progress.update(std::max(bySamples, byTime), done, t, samples / t);
   }
   progress.finish();
+  throwIfInterrupted();
   const double seconds = elapsed();
+  if (partialPass) {
+    const uint64_t pixels = static_cast<uint64_t>(film.width()) * static_cast<uint64_t>(film.height());
+    const uint64_t ahead = samples - static_cast<uint64_t>(done) * pixels;
+    std::fprintf(stderr, "glow render: note: --time ran out during pass %lld: %.1f%% of the pixels have %lld samples, "
+                 "the rest %lld (the samplecount channel says which)\n",
+                 static_cast<long long>(done + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
+                 static_cast<long long>(done + 1), static_cast<long long>(done));
+  }
 
   const FilmBuffers buffers = film.resolve();
   DenoisedImage denoised;
@@ -122,16 +171,20 @@ void run(const RenderOptions& o) {
     }
   }
   const double exposure = exposureScale(scene.camera);
-  ExrOptions exr;
-  exr.exposureScale = exposure;
-  exr.presetJson = presetToText(scene);
-  exr.attributes = {{"glow:spp", std::to_string(done)},
-                    {"glow:render_seconds", std::to_string(seconds)},
-                    {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
-  exr.denoised = denoised.rgb;
-  writeExr(o.out, buffers, exr);
-  if (!o.png.empty())
-    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb});
+  const PngOptions png{exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb};
+  if (formatOf(o.out, "-o") == ImageFormat::Exr) {
+    ExrOptions exr;
+    exr.exposureScale = exposure;
+    exr.presetJson = presetToText(scene);
+    exr.attributes = {{"glow:spp", std::to_string(done)},
+                      {"glow:render_seconds", std::to_string(seconds)},
+                      {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
+    exr.denoised = denoised.rgb;
+    writeExr(o.out, buffers, exr);
+  } else {
+    writePng(o.out, buffers, png);
+  }
+  if (!o.png.empty()) writePng(o.png, buffers, png);
   if (film.rejectedSamples() > 0)
     std::cerr << "glow render: note: " << film.rejectedSamples() << " samples were NaN or infinite and counted as black\n";
   std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
@@ -150,15 +203,18 @@ void addRenderCommand(CLI::App& app) {
       "render",
       "Path-trace a preset (MODEL.md section 4) to a multi-channel EXR: beauty, albedo, normal, depth, "
       "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
-  cmd->add_option("preset", o->preset, "Preset file (.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("preset", o->preset, "Preset file (.json)")->required();
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
       ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
   cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
+  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)")
+      ->check(app::sizeValidator(1, 16384));
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
-  cmd->add_option("-o,--out", o->out, "Output EXR")->required();
+  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)")->check(app::seedValidator());
+  cmd->add_option("-o,--out", o->out,
+                  "Output image: .exr (every buffer, the preset in its metadata) or .png (tone-mapped)")
+      ->required();
   cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
   cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
   cmd->add_flag("--denoise", o->denoise,

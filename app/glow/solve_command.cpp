@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "core/interrupt.h"
 #include "discharge/glow_field.h"
 #include "io/atomic_file.h"
 #include "io/preset.h"
@@ -45,6 +46,7 @@ constexpr const char* kHeader =
 void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& set) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10) << kHeader << "\n";
   for (size_t i = 0; i < field.strandCount(); ++i) {
+    throwIfInterrupted();
     const GlowStrand& g = field.strand(i);
     if (g.degenerate()) continue;
     const SolverSettings& solver = g.solver.settings();
@@ -63,11 +65,15 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
 }
 
 void run(const SolveOptions& o) {
+  checkOutputWritable(o.out);
   const LoadedScene loaded = loadScene(o.preset);
-  const StrandSet set = generateSceneStrands(loaded.scene, loaded.geometry);
-  std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
-  for (GlowStrandInput& input : inputs) applyOverrides(o, input.settings.solver);
-  const GlowField field(inputs);
+  const StrandSet set = forScene(o.preset, [&] { return generateSceneStrands(loaded.scene, loaded.geometry); });
+  const GlowField field = forScene(o.preset, [&] {
+    std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
+    for (GlowStrandInput& input : inputs) applyOverrides(o, input.settings.solver);
+    return GlowField(inputs);
+  });
+  throwIfInterrupted();
 
   writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
 

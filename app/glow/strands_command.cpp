@@ -4,6 +4,11 @@
 #include <memory>
 
 #include "commands.h"
+#include "common/cli_values.h"
+#include "core/interrupt.h"
+#include "io/atomic_file.h"
+#include "io/file_access.h"
+#include "io/mesh_file.h"
 #include "io/preset.h"
 #include "io/strand_export.h"
 #include "strands/root_distribution.h"
@@ -27,10 +32,11 @@ LoadedScene sceneFromInput(const std::string& input) {
   LoadedScene loaded;
   SceneMesh mesh;
   mesh.name = std::filesystem::path(input).stem().string();
-  mesh.source = MeshFile{std::filesystem::absolute(input).string()};
+  mesh.source = MeshFile{absolutePath(input)};
   mesh.strands.count = 200;
   loaded.scene.meshes.push_back(mesh);
-  loaded.geometry = loadSceneGeometry(loaded.scene);
+  // Errors name the file the user gave, without a preset's JSON path.
+  loaded.geometry.meshes.push_back(std::make_shared<TriangleMesh>(loadMeshFile(input)));
   return loaded;
 }
 
@@ -43,6 +49,8 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
 }
 
 void run(const StrandsOptions& o) {
+  checkOutputWritable(o.out);
+  if (!o.heatmap.empty()) checkOutputWritable(o.heatmap);
   LoadedScene loaded = sceneFromInput(o.input);
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
@@ -54,16 +62,19 @@ void run(const StrandsOptions& o) {
   std::vector<SurfaceSharpness> sharpness;
   std::vector<std::vector<uint32_t>> roots(scene.meshes.size());
   worlds.reserve(scene.meshes.size());
-  for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    worlds.push_back(transformed(*loaded.geometry.meshes[m], scene.meshes[m].transform.matrix()));
-    for (const auto& w : loaded.geometry.meshes[m]->warnings) set.messages.push_back(w);
-    sharpness.push_back(computeSharpness(worlds.back()));
-    auto strands = generateMeshStrands(worlds.back(), sharpness.back(), scene.meshes[m].strands,
-                                       static_cast<int32_t>(m), set.messages);
-    for (const Strand& s : strands) roots[m].push_back(s.root);
-    set.strands.insert(set.strands.end(), strands.begin(), strands.end());
-  }
-  for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
+  forScene(o.input, [&] {
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+      throwIfInterrupted();
+      worlds.push_back(transformed(*loaded.geometry.meshes[m], scene.meshes[m].transform.matrix()));
+      for (const auto& w : loaded.geometry.meshes[m]->warnings) set.messages.push_back(w);
+      sharpness.push_back(computeSharpness(worlds.back()));
+      auto strands = generateMeshStrands(worlds.back(), sharpness.back(), scene.meshes[m].strands,
+                                         static_cast<int32_t>(m), set.messages);
+      for (const Strand& s : strands) roots[m].push_back(s.root);
+      set.strands.insert(set.strands.end(), strands.begin(), strands.end());
+    }
+    for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
+  });
 
   writeStrandsJson(o.out, set);
   for (const auto& msg : set.messages) std::cerr << "glow strands: note: " << msg << "\n";
@@ -92,7 +103,7 @@ void addStrandsCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--length", o->length, "Strand length L in world units")->check(CLI::Range(1e-9, 1e6));
   cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--seed", o->seed, "Random seed");
+  cmd->add_option("--seed", o->seed, "Random seed")->check(app::seedValidator());
   cmd->add_option("--out", o->out, "Output strands.json")->required();
   cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
   cmd->callback([o] { run(*o); });

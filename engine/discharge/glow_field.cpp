@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/memory_budget.h"
 #include "discharge/coefficients.h"
 
 namespace glow {
@@ -61,7 +62,23 @@ double StrandSample::emissionAt(double r) const {
   return powerDensity * std::exp(-r * r / widthSq) / (kPi * widthSq);
 }
 
+uint64_t GlowField::memoryFor(uint64_t strands, uint64_t tableNodes) {
+  // Per strand: its geometry and solver, its box in the BVH (two, while it is built) and CDF
+  // entry, and its input; per node: the node, ln Gamma and Q (strand_table.h).
+  constexpr uint64_t kPerStrand =
+      sizeof(GlowStrand) + 3 * sizeof(Bounds3) + sizeof(double) + sizeof(GlowStrandInput) + 2 * sizeof(DischargeSettings);
+  constexpr uint64_t kPerNode = sizeof(StrandNode) + 2 * sizeof(double);
+  return addBytes(bytesFor(strands, kPerStrand), bytesFor(tableNodes, kPerNode));
+}
+
+void GlowField::requireMemoryFor(uint64_t strands, uint64_t tableNodes, int64_t maxSteps) {
+  requireMemory(memoryFor(strands, tableNodes),
+                "solving " + std::to_string(strands) + " strands with up to " + std::to_string(maxSteps + 1) +
+                    " table nodes each (discharge.solver.steps = " + std::to_string(maxSteps) + ")");
+}
+
 GlowField::GlowField(std::span<const GlowStrandInput> strands, const GasLibrary& gases) {
+  requireMemoryFor(strands, [](const GlowStrandInput& s) -> const DischargeSettings& { return s.settings; });
   strands_.resize(strands.size());
   std::vector<DischargeSettings> settings(strands.size());
   for (size_t i = 0; i < strands.size(); ++i) {
@@ -76,6 +93,7 @@ void GlowField::resolve(std::span<const DischargeSettings> settings, const GasLi
     throw GlowError("GlowField::resolve: " + std::to_string(settings.size()) +
                     " settings for " + std::to_string(strands_.size()) + " strands");
   for (const DischargeSettings& s : settings) gases.find(s.gas);  // fail before touching anything
+  requireMemoryFor(settings, [](const DischargeSettings& s) -> const DischargeSettings& { return s; });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, strands_.size(), 16),
                     [&](const tbb::blocked_range<size_t>& range) {
                       for (size_t i = range.begin(); i != range.end(); ++i)

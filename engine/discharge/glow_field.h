@@ -79,6 +79,24 @@ class GlowField {
   // physics slider tick costs. Parallel over strands (TBB), deterministic.
   void resolve(std::span<const DischargeSettings> settings, const GasLibrary& gases = GasLibrary::builtin());
 
+  // The memory a field of `strands` strands with `tableNodes` table nodes in all (each strand's
+  // solver.steps + 1) takes, its inputs included: checked against the budget before anything is
+  // allocated (issue 19). Throws GlowError naming the strand count and discharge.solver.steps.
+  static uint64_t memoryFor(uint64_t strands, uint64_t tableNodes);
+  static void requireMemoryFor(uint64_t strands, uint64_t tableNodes, int64_t maxSteps);
+  // The same for one strand per item, `settingsOf(item)` giving its DischargeSettings.
+  template <class Items, class SettingsOf>
+  static void requireMemoryFor(const Items& items, SettingsOf settingsOf) {
+    uint64_t nodes = 0;
+    int64_t maxSteps = 0;
+    for (const auto& item : items) {
+      const int64_t steps = settingsOf(item).solver.steps;
+      nodes += static_cast<uint64_t>(steps < 1 ? 1 : steps) + 1;  // steps <= 10^6 (its range)
+      maxSteps = steps > maxSteps ? steps : maxSteps;
+    }
+    requireMemoryFor(items.size(), nodes, maxSteps);
+  }
+
   size_t strandCount() const { return strands_.size(); }
   const GlowStrand& strand(size_t i) const { return strands_[i]; }
   const Bounds3& bounds() const { return bounds_; }

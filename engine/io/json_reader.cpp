@@ -16,13 +16,54 @@ std::string formatNumber(double x) {
   return os.str();
 }
 
+// A value as an error message shows it: at most 60 bytes, and nested arrays and objects only two
+// levels deep ("[[...]]"). Bounded work and stack, however deep or long the value (issue 16: a
+// preset of 10^5 nested arrays overflowed the stack of a recursive dump()).
+constexpr size_t kDescribeBytes = 60;
+constexpr int kDescribeDepth = 2;
+
+void describeInto(const Json& v, int depth, std::string& out) {
+  if (out.size() > kDescribeBytes) return;
+  if (v.is_array() || v.is_object()) {
+    const bool array = v.is_array();
+    out += array ? '[' : '{';
+    if (!v.empty() && depth >= kDescribeDepth) out += "...";
+    else {
+      bool first = true;
+      for (auto it = v.begin(); it != v.end() && out.size() <= kDescribeBytes; ++it) {
+        if (!first) out += ',';
+        first = false;
+        if (!array) out += toJsonText(Json(it.key())) + ':';
+        describeInto(*it, depth + 1, out);
+      }
+    }
+    out += array ? ']' : '}';
+    return;
+  }
+  if (v.is_string()) {
+    const std::string& s = v.get_ref<const std::string&>();
+    out += toJsonText(Json(s.substr(0, kDescribeBytes + 1)));
+    return;
+  }
+  out += v.dump();  // a number, a boolean or null
+}
+
 std::string describeValue(const Json& v) {
-  std::string text = v.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  std::string text;
+  describeInto(v, 0, text);
+  if (text.size() > kDescribeBytes) {
+    size_t cut = kDescribeBytes - 3;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
+    text = text.substr(0, cut) + "...";
+  }
   return text;
 }
 
 }  // namespace
+
+std::string toJsonText(const Json& value, int indent) {
+  return value.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
 
 std::string Range::describe() const {
   return "[" + formatNumber(lo) + ", " + formatNumber(hi) + "]";

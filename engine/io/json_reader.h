@@ -73,6 +73,11 @@ Vec3 readVec3(const Json& v, const std::string& where, Range range, const JsonSo
 // Parses text, turning a syntax error's byte offset into "file:line:column".
 Json parseJsonText(const std::string& text, const JsonSource& src);
 
+// JSON text for output. Every JSON output goes through here: a string that is not valid UTF-8
+// (a file name is bytes) has its bad bytes replaced by U+FFFD instead of making dump() throw.
+// Paths meant to be read back are checked before they get here (savePreset).
+std::string toJsonText(const Json& value, int indent = -1);
+
 inline Json toJson(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 inline Json toJson(const Vec2& v) { return Json::array({v.x, v.y}); }
 

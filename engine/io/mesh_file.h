@@ -1,14 +1,16 @@
 #pragma once
-// Reading meshes from disk. OBJ and OFF are parsed here, so that a malformed file is reported
-// with its line and non-manifold fans are kept as written (OpenMesh's half-edge structure would
-// drop them); PLY, STL and OM go through OpenMesh. Polygons are fanned into triangles.
+// Reading meshes from disk: a regular file of at most kMaxMeshBytes (io/file_access.h), parsed by
+// the project's own reader of its format (io/mesh_readers/), so a malformed file is reported
+// with its line or byte and non-manifold fans are kept as written. Polygons are fanned into
+// triangles.
 #include <string>
 
 #include "scene/triangle_mesh.h"
 
 namespace glow {
 
-// Throws GlowError "file:line: what" on a missing, unreadable or malformed file.
+// Throws GlowError "file:line: what" (or "file: byte N: what") on a missing, unreadable or
+// malformed file, or one that would not fit the memory budget.
 TriangleMesh loadMeshFile(const std::string& path);
 
 // Writes an ASCII PLY with per-vertex colours (0..1 linear values mapped to 8 bits) and one

@@ -2,8 +2,10 @@
 
 #include <filesystem>
 
+#include "core/utf8.h"
 #include "io/atomic_file.h"
 #include "io/discharge_preset.h"
+#include "io/file_access.h"
 #include "io/field_visitors.h"
 #include "io/mesh_file.h"
 
@@ -181,7 +183,7 @@ Scene parsePreset(const std::string& text, const std::string& file, const std::s
 }
 
 Scene readPresetFile(const std::string& path) {
-  const std::string text = readTextFile(path);
+  const std::string text = readRegularFile(path, kMaxPresetBytes, "preset");
   const fs::path parent = fs::path(path).parent_path();
   return parsePreset(text, path, parent.empty() ? "." : parent.string());
 }
@@ -226,7 +228,7 @@ Json presetToJson(const Scene& scene) {
   return root;
 }
 
-std::string presetToText(const Scene& scene) { return presetToJson(scene).dump(2) + "\n"; }
+std::string presetToText(const Scene& scene) { return toJsonText(presetToJson(scene), 2) + "\n"; }
 
 std::string resolvePresetPath(const Scene& scene, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -235,11 +237,28 @@ std::string resolvePresetPath(const Scene& scene, const std::string& path) {
 
 namespace {
 
+// `path` made absolute and with its links resolved as far as they exist (a path that cannot be
+// resolved, a loop, is a GlowError naming it).
+fs::path resolved(const fs::path& path) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  const fs::path out = ec ? fs::path() : fs::weakly_canonical(absolute, ec);
+  if (ec) failPath(path.string(), ec.message());
+  return out;
+}
+
 // A path written relative to `fromDir`, rewritten relative to `toDir` (absolute stays absolute).
 std::string rebasePath(const std::string& path, const std::string& fromDir, const std::string& toDir) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
-  const fs::path target = fs::weakly_canonical(fs::absolute(fs::path(fromDir) / path));
-  return fs::relative(target, fs::weakly_canonical(fs::absolute(toDir))).string();
+  return resolved(fs::path(fromDir) / path).lexically_relative(resolved(toDir)).string();
+}
+
+// A preset is UTF-8 text: a file name that is not (Linux names are bytes) cannot be written into
+// one and read back as the same name.
+void requireUtf8Path(const std::string& path, const std::string& where) {
+  if (!isValidUtf8(path))
+    throw GlowError(where + ": the path " + displayPath(path) +
+                    " is not valid UTF-8, so a preset cannot store it; rename the file");
 }
 
 }  // namespace
@@ -248,11 +267,15 @@ Scene savePreset(const Scene& scene, const std::string& path) {
   Scene saved = scene;
   const fs::path parent = fs::path(path).parent_path();
   saved.base_dir = parent.empty() ? "." : parent.string();
-  if (fs::weakly_canonical(fs::absolute(saved.base_dir)) != fs::weakly_canonical(fs::absolute(scene.base_dir))) {
+  if (resolved(saved.base_dir) != resolved(scene.base_dir)) {
     for (SceneMesh& m : saved.meshes)
       if (auto* file = std::get_if<MeshFile>(&m.source)) file->path = rebasePath(file->path, scene.base_dir, saved.base_dir);
     saved.environment.image = rebasePath(saved.environment.image, scene.base_dir, saved.base_dir);
   }
+  for (size_t i = 0; i < saved.meshes.size(); ++i)
+    if (const auto* file = std::get_if<MeshFile>(&saved.meshes[i].source))
+      requireUtf8Path(file->path, "$.meshes[" + std::to_string(i) + "].source.file");
+  requireUtf8Path(saved.environment.image, "$.environment.image");
   const std::string text = presetToText(saved);
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
   return saved;

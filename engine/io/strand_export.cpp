@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/colormap.h"
+#include "core/interrupt.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "io/mesh_file.h"
@@ -10,18 +11,23 @@
 namespace glow {
 
 void writeStrandsJson(const std::string& path, const StrandSet& set) {
-  Json strands = Json::array();
-  for (const Strand& s : set.strands) {
-    Json j = Json::object();
-    j["mesh"] = s.mesh;
-    if (s.mesh >= 0) j["root"] = s.root;
-    Json points = Json::array();
-    for (const Vec3& p : s.curve.p) points.push_back(toJson(p));
-    j["points"] = points;
-    strands.push_back(j);
-  }
-  const Json root{{"strands", strands}, {"messages", set.messages}};
-  writeFileAtomically(path, [&](std::ostream& out) { out << root.dump() << "\n"; });
+  // Streamed one strand at a time (10^7 strands as one JSON value would take gigabytes), in the
+  // order a JSON object's sorted keys give: "messages", then "strands".
+  writeFileAtomically(path, [&](std::ostream& out) {
+    out << "{\"messages\":" << toJsonText(Json(set.messages)) << ",\"strands\":[";
+    for (size_t i = 0; i < set.strands.size(); ++i) {
+      const Strand& s = set.strands[i];
+      Json j = Json::object();
+      j["mesh"] = s.mesh;
+      if (s.mesh >= 0) j["root"] = s.root;
+      Json points = Json::array();
+      for (const Vec3& p : s.curve.p) points.push_back(toJson(p));
+      j["points"] = points;
+      out << (i ? "," : "") << toJsonText(j);
+      if ((i & 0xFFFF) == 0) throwIfInterrupted();
+    }
+    out << "]}\n";
+  });
 }
 
 void writeSharpnessHeatmap(const std::string& path, const std::vector<SharpnessHeatmapPart>& parts,

@@ -44,6 +44,21 @@ class BackgroundPriority : public tbb::task_scheduler_observer {
   void on_scheduler_entry(bool) override { lowerThisThreadsPriority(); }
 };
 
+// The exception in flight as a message for the status line.
+std::string describeCurrentException() {
+  try {
+    throw;
+  } catch (const GlowError& e) {
+    return e.what();
+  } catch (const std::bad_alloc&) {
+    return "out of memory (GLOW_MEMORY_LIMIT allows more than this machine can give)";
+  } catch (const std::exception& e) {
+    return std::string("internal error: ") + e.what();
+  } catch (...) {
+    return "internal error: an unknown exception";
+  }
+}
+
 }  // namespace
 
 #if defined(__has_feature)
@@ -140,6 +155,22 @@ void LiveSession::publish(std::shared_ptr<const LiveFrame> frame) {
 }
 
 void LiveSession::run() {
+  // Whatever escapes one step of the loop (a render pass, the denoiser, the sharpness view) is
+  // reported like a failed edit and the loop goes on: the worker thread never dies (issue 19).
+  for (;;) {
+    try {
+      runLoop();
+      return;
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      status_.error = describeCurrentException();
+      status_.errorGeneration = generation_.load();
+      // A fresh start: the next submit rebuilds every stage.
+    }
+  }
+}
+
+void LiveSession::runLoop() {
   StageCache cache;
   Denoiser denoiser;
   std::shared_ptr<const SceneStages> stages;
@@ -172,17 +203,24 @@ void LiveSession::run() {
     }
 
     if (scene) {
+      std::shared_ptr<const SceneStages> next;
+      std::unique_ptr<Film> nextFilm;
       try {
-        // Refused like any other unusable edit, before anything changes.
+        // Refused like any other unusable edit, before anything changes; the film too (its size
+        // against the memory budget), so a refused resolution keeps the last image.
         requireDenoiser(scene->render.denoiser);
-        stages = cache.update(*scene);
-      } catch (const GlowError& e) {
+        next = cache.update(*scene);
+        nextFilm = std::make_unique<Film>(next->render->width, next->render->height);
+      } catch (...) {
+        // Anything a stage throws (a GlowError, std::bad_alloc, a library's exception) is this
+        // edit's pipeline error: the UI shows it and undoes the edit; the worker lives on.
         std::lock_guard lock(mutex_);
-        status_.error = e.what();
+        status_.error = describeCurrentException();
         status_.errorGeneration = generation;
         status_.counters = cache.counters();
         continue;  // keep rendering what was there before
       }
+      stages = next;
       {
         std::lock_guard lock(mutex_);
         stages_ = stages;
@@ -215,7 +253,7 @@ void LiveSession::run() {
         }
       }
       renderer = std::make_unique<Renderer>(stages->render, options);
-      film = std::make_unique<Film>(stages->render->width, stages->render->height);
+      film = std::move(nextFilm);
       continue;  // re-check for a newer edit before the first full pass
     }
 
@@ -246,9 +284,9 @@ void LiveSession::run() {
     if (settings.denoise) {
       try {
         frame->denoised = denoiser.denoise(denoiserInput(frame->film), stages->scene.render.denoiser).rgb;
-      } catch (const GlowError& e) {  // Open Image Denoise failing at run time: show the raw image
+      } catch (...) {  // Open Image Denoise failing at run time: show the raw image
         std::lock_guard lock(mutex_);
-        status_.error = e.what();
+        status_.error = describeCurrentException();
         status_.errorGeneration = generation;
       }
     }

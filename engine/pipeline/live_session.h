@@ -84,6 +84,7 @@ class LiveSession {
 
  private:
   void run();
+  void runLoop();
   void publish(std::shared_ptr<const LiveFrame> frame);
 
   std::atomic<uint64_t> generation_{0};

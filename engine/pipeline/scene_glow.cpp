@@ -28,6 +28,10 @@ ResolvedDischarge resolveDischarge(const Scene& scene) {
 }
 
 std::vector<DischargeSettings> strandSettings(const StrandSet& set, const ResolvedDischarge& d) {
+  // Refused before a copy of the settings exists for every strand (10^7 strands: gigabytes).
+  GlowField::requireMemoryFor(set.strands, [&](const Strand& s) -> const DischargeSettings& {
+    return s.mesh >= 0 ? d.mesh[s.mesh] : d.explicitStrand[s.explicit_index];
+  });
   std::vector<DischargeSettings> out;
   out.reserve(set.strands.size());
   for (const Strand& s : set.strands) out.push_back(s.mesh >= 0 ? d.mesh[s.mesh] : d.explicitStrand[s.explicit_index]);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace glow {
 
@@ -24,9 +25,18 @@ float toFloat(double v) {
 
 }  // namespace
 
+uint64_t Film::memoryFor(int width, int height) {
+  // Resolved buffers, EXR pixels and denoiser planes: measured with `glow render --denoise` at
+  // 1024x1024 and 2048x2048 (docs/testing.md "Resource limits").
+  constexpr uint64_t kDerivedBytesPerPixel = 400;
+  return bytesFor(static_cast<uint64_t>(width) * static_cast<uint64_t>(height), sizeof(Pixel) + kDerivedBytesPerPixel);
+}
+
 Film::Film(int width, int height) : width_(width), height_(height) {
   if (width <= 0 || height <= 0)
     throw GlowError("film: resolution must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
+  requireMemory(memoryFor(width, height), "a " + std::to_string(width) + "x" + std::to_string(height) +
+                                              " film (render.width x render.height, or --resolution)");
   pixels_.resize(static_cast<size_t>(width) * height);
 }
 

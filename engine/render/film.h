@@ -53,7 +53,12 @@ struct FilmBuffers {
 
 class Film {
  public:
+  // Refuses, before allocating, a film that does not fit the memory budget (core/memory_budget.h).
   Film(int width, int height);
+
+  // What a film of this size costs: its accumulators, and what rendering makes from them (the
+  // resolved buffers, the interleaved EXR pixels, the denoiser's planes), per pixel.
+  static uint64_t memoryFor(int width, int height);
 
   int width() const { return width_; }
   int height() const { return height_; }

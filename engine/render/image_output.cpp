@@ -1,5 +1,6 @@
 #include "render/image_output.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -8,31 +9,34 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/file_access.h"
 
 namespace glow {
 
 namespace {
 
 // Writes `pixels` (interleaved, spec.nchannels per pixel, in spec.format) to a temporary file
-// with the plugin `format`, then renames it to `path`. The temporary file's name does not end in
-// the format's extension, so the plugin is chosen by name rather than inferred.
+// with the plugin `format`, then renames it to `path` (io/atomic_file.h: what may be replaced,
+// stale temporaries, signals). The temporary file's name does not end in the format's extension,
+// so the plugin is chosen by name rather than inferred.
 void writeAtomically(const std::string& path, const char* format, const OIIO::ImageSpec& spec, const void* pixels) {
-  const std::string temp = temporaryPathFor(path);
-  auto fail = [&](const std::string& why) {
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    throw GlowError("cannot write " + path + ": " + why);
-  };
+  TemporaryFile temp(path);
+  auto fail = [&](const std::string& why) { failPath(path, "cannot write: " + why); };
   auto out = OIIO::ImageOutput::create(format);
   if (!out) fail(std::string("no ") + format + " writer: " + OIIO::geterror());
-  if (!out->open(temp, spec)) fail(out->geterror());
+  // Encoded into memory, then written by TemporaryFile::write: OpenImageIO's PNG writer does
+  // not report a failed write (a full disk gave a cut PNG and exit code 0).
+  OIIO::Filesystem::IOVecOutput encoded;
+  if (!out->set_ioproxy(&encoded)) fail(std::string("the ") + format + " writer cannot write to memory");
+  if (!out->open(temp.path(), spec)) fail(out->geterror());
   const bool wrote = out->write_image(spec.format, pixels);
   const std::string writeError = wrote ? std::string() : out->geterror();
   const bool closed = out->close();
-  if (!wrote) fail(writeError.empty() ? "write failed (disk full?)" : writeError);
-  if (!closed) fail(out->geterror().empty() ? "close failed (disk full?)" : out->geterror());
+  if (!wrote) fail(writeError.empty() ? "write failed" : writeError);
+  if (!closed) fail(out->geterror().empty() ? "close failed" : out->geterror());
   out.reset();
-  commitTemporaryFile(temp, path);
+  temp.write(encoded.buffer().data(), encoded.buffer().size());
+  temp.commit();
 }
 
 size_t pixelCount(const FilmBuffers& f) { return static_cast<size_t>(f.width) * f.height; }
@@ -173,8 +177,11 @@ void writePng(const std::string& path, const FilmBuffers& film, const PngOptions
     const Rgb display = toneMap(isFinite(radiance) ? radiance : Rgb(0.0), options.curve);
     for (int c = 0; c < 3; ++c) pixels[3 * i + c] = static_cast<unsigned char>(std::lround(display[c] * 255.0));
   }
-  OIIO::ImageSpec spec(film.width, film.height, 3, OIIO::TypeDesc::UINT8);
-  writeAtomically(path, "png", spec, pixels.data());
+  writePngBytes(path, film.width, film.height, pixels.data());
+}
+
+void writePngBytes(const std::string& path, int width, int height, const uint8_t* rgb) {
+  writeAtomically(path, "png", OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb);
 }
 
 }  // namespace glow

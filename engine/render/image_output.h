@@ -44,6 +44,8 @@ struct PngOptions {
 };
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options);
+// An 8-bit RGB image, rows from the top, written atomically as PNG (the editor's screenshots).
+void writePngBytes(const std::string& path, int width, int height, const uint8_t* rgb);
 
 inline constexpr const char* kPresetAttribute = "glow:preset";
 

@@ -5,8 +5,10 @@
 // (seed, pixel, sample index, dimension) and every pixel's samples are added in index order by
 // one task, so the film is identical bit for bit on any number of threads.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "render/film.h"
 #include "render/path_tracer.h"
@@ -26,11 +28,20 @@ struct RendererOptions {
 // The options the preset's render settings ask for (max_depth, seed).
 RendererOptions rendererOptions(const RenderSettings& settings);
 
-// Cancelled once *generation differs from expected (a default token never cancels).
+// Checked before every tile. Cancelled once *generation differs from expected (the editor's
+// edits), once *interrupt is non-zero (a signal, core/interrupt.h), or once the deadline has
+// passed (`glow render --time`, honoured within a tile rather than a whole pass). A default token
+// never cancels.
 struct CancelToken {
   const std::atomic<uint64_t>* generation = nullptr;
   uint64_t expected = 0;
-  bool cancelled() const { return generation && generation->load(std::memory_order_relaxed) != expected; }
+  const std::atomic<int>* interrupt = nullptr;
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  bool cancelled() const {
+    return (generation && generation->load(std::memory_order_relaxed) != expected) ||
+           (interrupt && interrupt->load(std::memory_order_relaxed) != 0) ||
+           (deadline && std::chrono::steady_clock::now() >= *deadline);
+  }
 };
 
 struct PassResult {

@@ -2,10 +2,16 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/memory_budget.h"
 #include "strands/root_distribution.h"
 #include "strands/strand_curve.h"
 
 namespace glow {
+
+namespace {
+// A generated strand: its sampled root, the strand, and its copy into the scene's set.
+constexpr uint64_t kBytesPerStrand = 2 * sizeof(Strand) + 2 * sizeof(uint32_t);
+}  // namespace
 
 std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceSharpness& sharpness,
                                         const StrandSettings& settings, int32_t meshIndex,
@@ -22,6 +28,8 @@ std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceS
     messages.push_back(who + "no vertex is sharp enough (all faces flat or threshold too high): no strands");
     return {};
   }
+  requireMemory(bytesFor(static_cast<uint64_t>(settings.count), kBytesPerStrand),
+                "$.meshes[" + std::to_string(meshIndex) + "].strands.count = " + std::to_string(settings.count) + " strands");
   const std::vector<uint32_t> picked = sampleRoots(roots, static_cast<size_t>(settings.count), settings.seed);
   std::vector<Strand> strands(picked.size());
   tbb::parallel_for(size_t(0), picked.size(), [&](size_t i) {
@@ -34,6 +42,10 @@ std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceS
 }
 
 StrandSet generateSceneStrands(const Scene& scene, const SceneGeometry& geometry) {
+  uint64_t total = scene.strands.size();
+  for (const SceneMesh& m : scene.meshes) total += static_cast<uint64_t>(m.strands.count);
+  requireMemory(bytesFor(total, kBytesPerStrand),
+                "the scene's " + std::to_string(total) + " strands (the sum of $.meshes[*].strands.count)");
   StrandSet set;
   set.sharpness.resize(scene.meshes.size());
   for (size_t m = 0; m < scene.meshes.size() && m < geometry.meshes.size(); ++m) {

@@ -70,7 +70,7 @@ std::vector<nlohmann::json> logLines(const std::string& output) {
 // allocations until exit that are not Glow's. Glow's own code is leak-checked by every other test.
 test::CommandResult runEditor(const std::string& args) {
   return test::runCommand("ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a -s '-screen 0 1600x900x24' " +
-                          std::string(GLOW_EDITOR_PATH) + " --size 1600x900 " + args);
+                          std::string(GLOW_EDITOR_PATH) + " --size 1600x900 --no-recovery " + args);
 }
 
 TEST(EditorGui, ScriptedSessionOnTheDefaultScene) {

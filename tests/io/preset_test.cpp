@@ -162,7 +162,9 @@ TEST(AtomicSave, UnwritablePathIsAClearError) {
     savePreset(readPresetFile(kDefaultPreset), "/nonexistent-dir/scene.json");
     ADD_FAILURE() << "expected an error";
   } catch (const GlowError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot write /nonexistent-dir/scene.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/scene.json: the folder /nonexistent-dir does not exist"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -258,7 +258,8 @@ TEST(RenderCommand, WritesExrAndPngAndReportsTheRate) {
 }
 
 // docs/cli.md's exit codes: 0 for --help, 2 for a malformed command line (with the parser's
-// message naming the option), 1 for an error found while running (`glow: error:`).
+// message naming the option, also for a value out of range), 1 for an error found while running
+// (`glow: error:`).
 TEST(RenderCommand, ExitCodesTellAMalformedCommandLineFromAFailedRun) {
   const fs::path dir = scratchDir("exit");
   savePreset(testing::materialsScene(8, 6), (dir / "scene.json").string());
@@ -269,7 +270,9 @@ TEST(RenderCommand, ExitCodesTellAMalformedCommandLineFromAFailedRun) {
   EXPECT_EQ(run(render + (dir / "scene.json").string() + " --no-such-option -o " + (dir / "a.exr").string(), dir / "log.txt"), 2);
   EXPECT_NE(readAll(dir / "log.txt").find("--no-such-option"), std::string::npos) << readAll(dir / "log.txt");
   EXPECT_EQ(run(render + (dir / "scene.json").string(), dir / "log.txt"), 2);  // -o is required
-  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --resolution 0x5 -o " + (dir / "a.exr").string(), dir / "log.txt"), 1);
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --resolution 0x5 -o " + (dir / "a.exr").string(), dir / "log.txt"), 2);
+  EXPECT_NE(readAll(dir / "log.txt").find("--resolution"), std::string::npos) << readAll(dir / "log.txt");
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " -o " + (dir / "missing" / "a.exr").string(), dir / "log.txt"), 1);
   EXPECT_NE(readAll(dir / "log.txt").find("glow: error:"), std::string::npos) << readAll(dir / "log.txt");
   EXPECT_FALSE(fs::exists(dir / "a.exr"));
   fs::remove_all(dir);

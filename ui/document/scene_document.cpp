@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
+#include "io/json_reader.h"
 #include "io/preset.h"
 
 namespace glow {
@@ -63,6 +64,11 @@ void SceneDocument::reset(Scene scene, std::string path) {
   redo_.clear();
 }
 
+void SceneDocument::resetUnsaved(Scene scene, std::string path) {
+  reset(std::move(scene), std::move(path));
+  savedJson_.clear();
+}
+
 void SceneDocument::markSaved(Scene saved, std::string path) {
   scene_ = std::move(saved);
   path_ = std::move(path);
@@ -98,7 +104,9 @@ RecentFiles RecentFiles::load() {
 
 void RecentFiles::add(const std::string& kind, const std::string& path) {
   auto& list = kind == "meshes" ? meshes_ : presets_;
-  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  std::error_code ec;
+  const std::string absolute = std::filesystem::absolute(path, ec).lexically_normal().string();
+  if (ec) return;  // a convenience list: a path that cannot be made absolute is not remembered
   std::erase(list, absolute);
   list.insert(list.begin(), absolute);
   if (list.size() > kMaxRecent) list.resize(kMaxRecent);
@@ -111,9 +119,10 @@ const std::vector<std::string>& RecentFiles::list(const std::string& kind) const
 void RecentFiles::save() const {
   try {
     const std::string path = recentPath();
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
     const nlohmann::json j{{"presets", presets_}, {"meshes", meshes_}};
-    writeFileAtomically(path, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+    writeFileAtomically(path, [&](std::ostream& out) { out << toJsonText(j, 2) << "\n"; });
   } catch (const std::exception&) {
     // Not being able to remember recent files must never stop the editor.
   }

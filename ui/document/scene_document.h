@@ -34,6 +34,9 @@ class SceneDocument {
 
   // Replaces the scene (after "open"): history cleared, saved state = this scene.
   void reset(Scene scene, std::string path);
+  // After a crash recovery (document/recovery.h): the restored scene, to be saved to `path`
+  // ("" if it never was); history cleared, and unsaved until it is saved.
+  void resetUnsaved(Scene scene, std::string path);
   // After a successful save to `path`: the saved scene (its paths rebased) becomes current.
   void markSaved(Scene saved, std::string path);
 

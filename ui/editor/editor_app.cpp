@@ -4,17 +4,19 @@
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-
-#include <OpenImageIO/imageio.h>
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 
+#include "core/interrupt.h"
 #include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "io/preset.h"
+#include "render/image_output.h"
 #include "panels/panels.h"
 #include "script/script_runner.h"
 #include "viewport/viewport.h"
@@ -66,15 +68,22 @@ void writeScreenshot(const std::string& path, int width, int height) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
   glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-  const std::string temp = temporaryPathFor(path) + ".png";
-  auto out = OIIO::ImageOutput::create(temp);
-  if (!out || !out->open(temp, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8)))
-    throw GlowError("cannot write " + path + (out ? ": " + out->geterror() : ""));
-  // OpenGL rows start at the bottom.
-  const OIIO::stride_t row = static_cast<OIIO::stride_t>(width) * 3;
-  out->write_image(OIIO::TypeDesc::UINT8, rgb.data() + (height - 1) * row, OIIO::AutoStride, -row);
-  out->close();
-  commitTemporaryFile(temp, path);
+  // OpenGL rows start at the bottom: flipped, then written like every PNG (render/image_output.h).
+  const size_t row = static_cast<size_t>(width) * 3;
+  std::vector<uint8_t> flipped(rgb.size());
+  for (int y = 0; y < height; ++y) std::copy_n(&rgb[(height - 1 - y) * row], row, &flipped[y * row]);
+  writePngBytes(path, width, height, flipped.data());
+}
+
+// The exception in flight, for the error popup.
+std::string describeException() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "an unknown exception";
+  }
 }
 
 std::string windowTitle(const EditorContext& ctx) {
@@ -102,6 +111,7 @@ void syncSession(EditorContext& ctx, uint64_t& handledError) {
 }  // namespace
 
 int runEditor(const EditorOptions& options) {
+  installInterruptHandlers();
   // Everything that can fail before a window exists fails here, on the command line.
   const std::string presetPath = options.preset.empty() ? std::string(GLOW_RESOURCE_DIR) + "/default.json" : options.preset;
   LoadedScene loaded;
@@ -150,9 +160,13 @@ int runEditor(const EditorOptions& options) {
   int exitCode = 0;
   {
     LiveSession session;
+    RecoverySession recovery;
     EditorContext ctx;
     ctx.window = window;
     ctx.session = &session;
+    ctx.recovery = &recovery;
+    if (!options.ignoreRecovery) ctx.recoveryOffer = recovery.leftOver();
+    if (!recovery.error().empty()) ctx.lastMessage = recovery.error();
     ctx.recent = RecentFiles::load();
     ctx.scriptMode = script.has_value();
     ctx.document.reset(loaded.scene, options.preset);
@@ -164,7 +178,7 @@ int runEditor(const EditorOptions& options) {
     uint64_t handledError = 0;
     std::string lastTitle;
 
-    while (!ctx.quitRequested) {
+    while (!ctx.quitRequested && !interruptRequested()) {
       glfwWaitEventsTimeout(1.0 / 60.0);
       const auto frameStart = std::chrono::steady_clock::now();
       if (glfwWindowShouldClose(window)) {
@@ -190,23 +204,35 @@ int runEditor(const EditorOptions& options) {
       layout.leftWidth = 240;
       layout.rightWidth = 380;
 
-      drawMenuBar(ctx);
-      drawOutliner(ctx, layout);
-      drawProperties(ctx, layout);
-      viewport.draw(ctx, layout);
-      drawStatusBar(ctx, layout);
-      drawDialogs(ctx);
-      handleShortcuts(ctx);
-
+      // The frame's UI work under a guard (issue 16): an exception from a panel, a dialog or the
+      // script is shown in the error popup and the scene is kept; ImGui's window stack is
+      // unwound so the next frame starts clean.
       std::string screenshot;
-      if (script) {
-        script->step(ctx, screenshot);
-        if (script->finished()) {
-          exitCode = script->exitCode();
-          ctx.quitRequested = true;
+      try {
+        drawMenuBar(ctx);
+        drawOutliner(ctx, layout);
+        drawProperties(ctx, layout);
+        viewport.draw(ctx, layout);
+        drawStatusBar(ctx, layout);
+        drawDialogs(ctx);
+        handleShortcuts(ctx);
+        if (script) {
+          script->step(ctx, screenshot);
+          if (script->finished()) {
+            exitCode = script->exitCode();
+            ctx.quitRequested = true;
+          }
         }
+        syncSession(ctx, handledError);
+        if (glfwGetTime() - ctx.lastAutosave >= ctx.autosaveSeconds) {
+          ctx.autosave();
+          ctx.lastAutosave = glfwGetTime();
+        }
+      } catch (...) {
+        ImGui::ErrorCheckEndFrameRecover(nullptr);
+        if (ctx.document.editing()) ctx.document.commitEdit();
+        ctx.reportError("Internal error (the scene was kept): " + describeException());
       }
-      syncSession(ctx, handledError);
       const std::string title = windowTitle(ctx);
       if (title != lastTitle) glfwSetWindowTitle(window, (lastTitle = title).c_str());
 
@@ -229,12 +255,20 @@ int runEditor(const EditorOptions& options) {
       glfwSwapBuffers(window);
     }
     ctx.exportJob.cancel();
+    if (interruptRequested()) {
+      // SIGINT/SIGTERM (a logout, a farm's kill): the unsaved changes go to the recovery file
+      // and are offered at the next start; nothing the user saved is touched.
+      ctx.autosave();
+    } else {
+      recovery.finish();  // a clean exit: nothing to recover next time
+    }
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);
   glfwTerminate();
+  if (const int signal = pendingInterrupt()) exitBySignal(signal);
   return exitCode;
 }
 

@@ -10,6 +10,7 @@ struct EditorOptions {
   std::string preset;      // empty: the default scene in resources/
   std::string script;      // --script FILE
   int width = 1600, height = 900;
+  bool ignoreRecovery = false;  // --no-recovery: do not offer left-over recovery files
 };
 
 // Returns the process exit code.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "document/recovery.h"
 #include "document/scene_document.h"
 #include "editor/export_job.h"
 #include "pipeline/live_session.h"
@@ -67,8 +68,18 @@ struct EditorContext {
   uint64_t submittedGeneration = 0;
   std::string submittedText;        // the scene text last handed to the session
   std::vector<double> frameTimesMs; // UI frame times, for the scripted report
+  // Autosave (document/recovery.h): this session's recovery file, and the left-over ones of
+  // sessions that did not end cleanly, offered at start until restored or discarded.
+  RecoverySession* recovery = nullptr;
+  std::vector<RecoveredScene> recoveryOffer;
+  double autosaveSeconds = 30.0;
+  double lastAutosave = 0.0;        // glfwGetTime() of the last autosave
 
   void reportError(const std::string& message) { errors.push_back(message); }
+  // Before risky work (open, add a mesh, export) and on the timer: write the recovery file.
+  void autosave() {
+    if (recovery && !recovery->autosave(document)) lastMessage = recovery->error();
+  }
 };
 
 }  // namespace glow::ui

@@ -1,6 +1,10 @@
 #include "editor/export_job.h"
 
 #include <chrono>
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/file_access.h"
 
 #include "io/preset.h"
 #include "render/denoiser.h"
@@ -29,6 +33,10 @@ std::string ExportJob::takeResult() {
 
 bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request) {
   if (running_.load() || !stages) return false;
+  // The output rules of `glow render` (issue 14), before the render starts.
+  if (std::filesystem::path(request.path).extension() != ".exr")
+    failPath(request.path, "the export is an OpenEXR file: name it .exr");
+  checkOutputWritable(request.path);
   join();
   running_ = true;
   progress_ = 0.0;
@@ -66,6 +74,8 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
       }
     } catch (const std::exception& e) {
       outcome = std::string("export failed: ") + e.what();
+    } catch (...) {
+      outcome = "export failed: an unknown exception";
     }
     {
       std::lock_guard lock(mutex_);

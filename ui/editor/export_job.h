@@ -23,7 +23,8 @@ struct ExportRequest {
 class ExportJob {
  public:
   ~ExportJob();
-  // Starts rendering `stages` (its scene at the requested size). False if one is running.
+  // Starts rendering `stages` (its scene at the requested size). False if one is running; a
+  // GlowError when the output cannot be written (checked before anything renders).
   bool start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request);
   void cancel();
   bool running() const { return running_.load(); }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "panels/panels.h"
 
@@ -43,28 +44,31 @@ void drawFileDialog(EditorContext& ctx) {
   const char* title = dialogTitle(d.purpose);
   if (d.justOpened) {
     ImGui::OpenPopup(title);
-    if (d.directory.empty()) d.directory = fs::current_path().string();
+    std::error_code ec;
+    if (d.directory.empty()) d.directory = fs::current_path(ec).string();
+    if (d.directory.empty()) d.directory = "/";
     d.justOpened = false;
   }
   ImGui::SetNextWindowSize(ImVec2(640, 420), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
-  ImGui::TextDisabled("%s", d.directory.c_str());
+  ImGui::TextDisabled("%s", displayPath(d.directory).c_str());
   ImGui::BeginChild("entries", ImVec2(0, -60), true);
   const auto exts = extensionsFor(d.purpose);
-  std::error_code ec;
   if (ImGui::Selectable("..")) d.directory = fs::path(d.directory).parent_path().string();
-  std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(d.directory, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
+  // Listed through io/file_access.h: an entry that cannot be looked at (a link loop, no
+  // permission) is left out instead of throwing from inside the frame.
+  std::vector<DirectoryEntry> entries = listDirectory(d.directory);
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    return std::make_pair(!a.is_directory(), a.path().filename()) < std::make_pair(!b.is_directory(), b.path().filename());
+    return std::make_pair(!a.directory, a.name) < std::make_pair(!b.directory, b.name);
   });
   for (const auto& e : entries) {
-    const std::string name = e.path().filename().string();
-    if (e.is_directory()) {
-      if (ImGui::Selectable((name + "/").c_str())) d.directory = e.path().string();
-    } else if (exts.empty() || std::find(exts.begin(), exts.end(), e.path().extension().string()) != exts.end()) {
-      if (ImGui::Selectable(name.c_str(), d.path == e.path().string(), ImGuiSelectableFlags_AllowDoubleClick)) {
-        d.path = e.path().string();
+    const std::string full = (fs::path(d.directory) / e.name).string();
+    const std::string shown = displayPath(e.name);
+    if (e.directory) {
+      if (ImGui::Selectable((shown + "/").c_str())) d.directory = full;
+    } else if (exts.empty() || std::find(exts.begin(), exts.end(), fs::path(e.name).extension().string()) != exts.end()) {
+      if (ImGui::Selectable(shown.c_str(), d.path == full, ImGuiSelectableFlags_AllowDoubleClick)) {
+        d.path = full;
         if (ImGui::IsMouseDoubleClicked(0)) finishFileDialog(ctx, d.path);
       }
     }
@@ -133,6 +137,28 @@ void drawUnsavedPrompt(EditorContext& ctx) {
   ImGui::EndPopup();
 }
 
+// A session that ended without a clean exit left its recovery file: offer it, newest first.
+void drawRecoveryPrompt(EditorContext& ctx) {
+  if (ctx.recoveryOffer.empty() || !ctx.errors.empty()) return;
+  const char* title = "Recover unsaved changes";
+  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const RecoveredScene& r = ctx.recoveryOffer.front();
+  ImGui::Text("Glow did not close cleanly. The unsaved changes to %s were kept (autosaved %s).",
+              r.documentPath.empty() ? "an untitled scene" : displayPath(r.documentPath).c_str(), r.savedAt.c_str());
+  ImGui::Text("Restore them? The open scene is replaced; nothing on disk changes until you save.");
+  if (ImGui::Button("Restore", ImVec2(100, 0))) {
+    restoreRecovery(ctx);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard", ImVec2(100, 0))) {
+    discardRecovery(ctx);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
 void drawErrors(EditorContext& ctx) {
   if (ctx.errors.empty()) return;
   const char* title = "Error";
@@ -168,7 +194,12 @@ void drawExportDialog(EditorContext& ctx) {
   ImGui::Checkbox("Denoise (denoised.R/G/B)", &r.denoise);
   ImGui::TextDisabled("All buffers: beauty, albedo, normal, depth, variance, sample count; the preset in the metadata.");
   if (ImGui::Button("Render", ImVec2(100, 0))) {
-    ctx.exportJob.start(ctx.session->latestStages(), r);
+    ctx.autosave();
+    try {
+      ctx.exportJob.start(ctx.session->latestStages(), r);
+    } catch (const std::exception& e) {  // an output that cannot be written: said before rendering
+      ctx.reportError(std::string("Could not export:\n") + e.what());
+    }
     ctx.exportDialogOpen = false;
     ImGui::CloseCurrentPopup();
   }
@@ -189,6 +220,7 @@ void drawDialogs(EditorContext& ctx) {
   drawFileDialog(ctx);
   drawUnsavedPrompt(ctx);
   drawExportDialog(ctx);
+  drawRecoveryPrompt(ctx);
   drawErrors(ctx);
 }
 

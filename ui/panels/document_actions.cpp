@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "core/utf8.h"
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "panels/panels.h"
 
@@ -18,6 +20,7 @@ void commitWorkingScene(EditorContext& ctx, const Scene& working, bool changed) 
 namespace {
 
 void openNow(EditorContext& ctx, const std::string& path) {
+  ctx.autosave();  // the scene being replaced, in case what follows goes wrong
   try {
     // Loading validates the whole preset and reads every mesh before anything is replaced, so a
     // bad file leaves the open scene exactly as it was.
@@ -55,17 +58,49 @@ bool savePreset(EditorContext& ctx, const std::string& path) {
 }
 
 void addMeshFile(EditorContext& ctx, const std::string& path) {
-  Scene scene = ctx.document.scene();
-  SceneMesh mesh;
-  mesh.name = std::filesystem::path(path).stem().string();
-  mesh.source = MeshFile{std::filesystem::absolute(path).string()};
-  mesh.strands.count = 200;
-  scene.meshes.push_back(mesh);
-  // The live session reads the file; if it cannot, its error comes back and the edit is undone.
-  ctx.document.apply(scene);
-  ctx.selection = {Selection::Kind::Mesh, scene.meshes.size() - 1};
-  ctx.recent.add("meshes", path);
-  ctx.recent.save();
+  ctx.autosave();
+  try {
+    // A preset stores paths as UTF-8 text: refused now rather than at the next save.
+    if (!isValidUtf8(path))
+      throw GlowError(displayPath(path) + ": the file name is not valid UTF-8, so a preset cannot store it; rename the file");
+    Scene scene = ctx.document.scene();
+    SceneMesh mesh;
+    mesh.name = std::filesystem::path(path).stem().string();
+    mesh.source = MeshFile{absolutePath(path)};
+    mesh.strands.count = 200;
+    scene.meshes.push_back(mesh);
+    // The live session reads the file; if it cannot, its error comes back and the edit is undone.
+    ctx.document.apply(scene);
+    ctx.selection = {Selection::Kind::Mesh, scene.meshes.size() - 1};
+    ctx.recent.add("meshes", path);
+    ctx.recent.save();
+  } catch (const std::exception& e) {
+    ctx.reportError(std::string("Could not add the mesh:\n") + e.what());
+  }
+}
+
+void restoreRecovery(EditorContext& ctx) {
+  if (ctx.recoveryOffer.empty()) throw GlowError("no recovery file is offered");
+  const RecoveredScene r = ctx.recoveryOffer.front();
+  try {
+    ctx.document.resetUnsaved(parseRecoveredScene(r), r.documentPath);
+  } catch (const std::exception& e) {
+    // Kept on disk for a later look; only no longer offered.
+    ctx.recoveryOffer.erase(ctx.recoveryOffer.begin());
+    ctx.reportError(std::string("Could not restore the recovery file:\n") + e.what());
+    return;
+  }
+  ctx.selection = {};
+  ctx.lastMessage = "restored the unsaved changes of " +
+                    (r.documentPath.empty() ? std::string("an untitled scene") : displayPath(r.documentPath));
+  discardRecovery(ctx);
+  ctx.autosave();  // the restored changes are this session's now
+}
+
+void discardRecovery(EditorContext& ctx) {
+  if (ctx.recoveryOffer.empty()) return;
+  if (ctx.recovery) ctx.recovery->discard(ctx.recoveryOffer.front());
+  ctx.recoveryOffer.erase(ctx.recoveryOffer.begin());
 }
 
 void requestQuit(EditorContext& ctx) {

@@ -22,6 +22,10 @@ void openPreset(EditorContext& ctx, const std::string& path, bool askIfDirty = t
 bool savePreset(EditorContext& ctx, const std::string& path);   // false (and an error) on failure
 void addMeshFile(EditorContext& ctx, const std::string& path);
 void requestQuit(EditorContext& ctx);
+// The first offered recovery file (EditorContext::recoveryOffer): restored into the document
+// (unsaved, its meshes loaded by the live session), or removed.
+void restoreRecovery(EditorContext& ctx);
+void discardRecovery(EditorContext& ctx);
 void handleShortcuts(EditorContext& ctx);
 
 // The scene the panels edit this frame: a copy, written back (as one undo step per gesture) by

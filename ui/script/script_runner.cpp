@@ -1,6 +1,7 @@
 #include "script/script_runner.h"
 
 #include <GLFW/glfw3.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
@@ -17,7 +18,8 @@ namespace {
 
 const std::vector<std::string> kCommands = {"set", "display", "overlay", "select", "wait_passes", "wait_frames",
                                             "wait_seconds", "screenshot", "save", "open", "undo", "redo",
-                                            "export", "log", "frame_times", "reset_frame_times", "max_samples", "quit"};
+                                            "export", "log", "frame_times", "reset_frame_times", "max_samples", "autosave",
+                                            "recovery", "quit"};
 
 constexpr double kWaitTimeoutSeconds = 600.0;
 
@@ -100,7 +102,7 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     const Json::json_pointer pointer(arg(1));
     if (!preset.contains(pointer)) throw GlowError("no value at " + arg(1) + " in the preset");
     preset[pointer] = Json::parse(arg(2));
-    ctx.document.apply(parsePreset(preset.dump(), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
+    ctx.document.apply(parsePreset(toJsonText(preset), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
     return true;
   }
   if (cmd == "display") {
@@ -178,12 +180,17 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                     {"dirty", ctx.document.dirty()},
                     {"errors", ctx.errors},
                     {"pipeline_error", status.error},
+                    {"pid", static_cast<int64_t>(::getpid())},
+                    {"recovery_offered", ctx.recoveryOffer.size()},
+                    {"recovery_file", ctx.recovery ? ctx.recovery->path() : std::string()},
+                    {"document", ctx.document.path()},
+                    {"message", ctx.lastMessage},
                     {"counters",
                      {{"mesh_loads", status.counters.meshLoads},
                       {"strand_builds", status.counters.strandBuilds},
                       {"glow_solves", status.counters.glowSolves},
                       {"render_builds", status.counters.renderBuilds}}}};
-    std::cout << line.dump() << std::endl;
+    std::cout << toJsonText(line) << std::endl;
     return true;
   }
   if (cmd == "frame_times") {
@@ -192,8 +199,19 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                       {"p99_ms", percentile(ctx.frameTimesMs, 0.99)},
                       {"max_ms", percentile(ctx.frameTimesMs, 1.0)},
                       {"all_ms", ctx.frameTimesMs}};
-    writeFileAtomically(arg(1), [&](std::ostream& out) { out << report.dump(2) << "\n"; });
-    std::cout << "frame times " << report.dump() << std::endl;
+    writeFileAtomically(arg(1), [&](std::ostream& out) { out << toJsonText(report, 2) << "\n"; });
+    std::cout << "frame times " << toJsonText(report) << std::endl;
+    return true;
+  }
+  if (cmd == "autosave") {
+    if (!ctx.recovery || !ctx.recovery->autosave(ctx.document))
+      throw GlowError("autosave failed: " + (ctx.recovery ? ctx.recovery->error() : std::string("no recovery session")));
+    return true;
+  }
+  if (cmd == "recovery") {
+    if (arg(1) == "restore") restoreRecovery(ctx);
+    else if (arg(1) == "discard") discardRecovery(ctx);
+    else throw GlowError("recovery: expected restore or discard, got \"" + arg(1) + "\"");
     return true;
   }
   if (cmd == "max_samples") {

@@ -12,7 +12,10 @@
 //   screenshot FILE.png        the whole window, as drawn
 //   save FILE.json | open FILE.json | undo | redo
 //   export FILE.exr SPP WxH    background export; waits until it is written
-//   log LABEL                  one JSON line on stdout: generation, spp, stage counters, errors
+//   log LABEL                  one JSON line on stdout: generation, spp, stage counters, errors,
+//                              the process id, recovery files offered
+//   autosave                   write the recovery file now (document/recovery.h)
+//   recovery restore|discard   answer the offer of a left-over recovery file
 //   frame_times FILE.json      median and 99th percentile of the UI frame times so far
 //   quit
 //

@@ -1,0 +1,32 @@
+# libFuzzer targets (docs/testing.md "Fuzzing"): Debian's clang 14 with libFuzzer from
+# libclang-rt-14-dev, under ASan + UBSan. Configured on its own (scripts/build.sh fuzz); builds
+# only the engine folders the targets reach (no renderer, so no Embree or OpenImageIO).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GLOW_BUILD_FUZZERS needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
+endif()
+set(GLOW_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+file(GLOB GLOW_FUZZ_ENGINE_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/engine/core/*.cpp ${PROJECT_SOURCE_DIR}/engine/io/*.cpp
+  ${PROJECT_SOURCE_DIR}/engine/io/mesh_readers/*.cpp ${PROJECT_SOURCE_DIR}/engine/scene/*.cpp
+  ${PROJECT_SOURCE_DIR}/engine/strands/*.cpp ${PROJECT_SOURCE_DIR}/engine/discharge/*.cpp)
+add_library(glow_fuzz_engine STATIC ${GLOW_FUZZ_ENGINE_SOURCES})
+target_include_directories(glow_fuzz_engine PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_compile_definitions(glow_fuzz_engine PUBLIC
+  GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources" _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
+target_compile_options(glow_fuzz_engine PUBLIC ${GLOW_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+target_link_libraries(glow_fuzz_engine PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json Threads::Threads)
+
+function(glow_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE glow_fuzz_engine)
+  target_link_options(${name} PRIVATE ${GLOW_FUZZ_FLAGS} -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+glow_fuzzer(fuzz_preset fuzz_preset.cpp)
+glow_fuzzer(fuzz_pipeline fuzz_pipeline.cpp)
+foreach(format Obj Off Ply Stl Om)
+  string(TOLOWER ${format} lower)
+  glow_fuzzer(fuzz_${lower} fuzz_mesh.cpp)
+  target_compile_definitions(fuzz_${lower} PRIVATE GLOW_FUZZ_FORMAT=${format})
+endforeach()

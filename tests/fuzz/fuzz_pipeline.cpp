@@ -1,0 +1,12 @@
+// libFuzzer target of the strands and solve stages on small meshes (fuzz_targets.h: strandsAndSolve).
+#include "fuzz_targets.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  glow::fuzz::setUp();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (!glow::fuzz::strandsAndSolve(std::string_view(reinterpret_cast<const char*>(data), size))) __builtin_trap();
+  return 0;
+}
