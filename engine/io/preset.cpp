@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
+#include "core/field_visitors.h"
 #include "core/utf8.h"
 #include "io/atomic_file.h"
 #include "io/discharge_preset.h"
 #include "io/file_access.h"
-#include "io/field_visitors.h"
 #include "io/mesh_file.h"
 
 namespace glow {

@@ -4,8 +4,8 @@
 
 #include "core/colormap.h"
 #include "core/interrupt.h"
+#include "core/json_reader.h"
 #include "io/atomic_file.h"
-#include "io/json_reader.h"
 #include "io/mesh_file.h"
 
 namespace glow {

@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "core/utf8.h"
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "io/preset.h"
 
 namespace glow {

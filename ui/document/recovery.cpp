@@ -15,7 +15,7 @@
 
 #include "io/atomic_file.h"
 #include "io/file_access.h"
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "io/preset.h"
 
 namespace glow {

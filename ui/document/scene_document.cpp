@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "io/preset.h"
 
 namespace glow {
