@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "io/file_access.h"
 #include "render/sampling.h"
 
 namespace glow {
@@ -61,11 +63,17 @@ ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> ra
 
 Environment makeEnvironment(const EnvironmentSettings& s, const std::string& imagePath) {
   if (imagePath.empty()) return ConstantEnvironment{s.color * s.intensity};
+  // Through the checked place for user paths first: OpenImageIO would wait on a FIFO for ever.
+  if (pathKind(imagePath) != PathKind::RegularFile)
+    failPath(imagePath, "the environment image is not a regular file (" + describeKind(imagePath) + ")");
   auto in = OIIO::ImageInput::open(imagePath);
   if (!in) throw GlowError("environment image " + imagePath + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, nc = spec.nchannels;
   if (w <= 0 || h <= 0 || nc <= 0) throw GlowError("environment image " + imagePath + ": empty image");
+  // The float pixels, the radiance and the sampling distribution, before any of them exists.
+  requireMemory(bytesFor(static_cast<uint64_t>(w) * static_cast<uint64_t>(h), 4 * static_cast<uint64_t>(nc) + 80),
+                "the " + std::to_string(w) + "x" + std::to_string(h) + " environment image " + displayPath(imagePath));
   std::vector<float> data(static_cast<size_t>(w) * h * nc);
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
     throw GlowError("environment image " + imagePath + ": " + in->geterror());

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "render/query_log.h"
 #include "render/embree_scene.h"
 
@@ -113,6 +114,11 @@ void GlowAccel::intersect(const RTCIntersectFunctionNArguments* args) {
 
 GlowAccel::GlowAccel(const GlowField& field) {
   constexpr int K = GlowStrand::kBoundSegments;
+  // Each segment's capsule, its primitive index and its share of Embree's BVH (about 64 bytes a
+  // primitive): refused before allocation when it does not fit (core/memory_budget.h).
+  requireMemory(bytesFor(field.strandCount(), K * (sizeof(SegmentCapsule) + sizeof(uint32_t) + 64)),
+                "the renderer's bounds of " + std::to_string(field.strandCount()) +
+                    " strands (the sum of $.meshes[*].strands.count)");
   capsules_.resize(field.strandCount() * K);
   for (size_t i = 0; i < field.strandCount(); ++i) {
     const GlowStrand& g = field.strand(i);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "panels/panels.h"
 
@@ -35,7 +36,7 @@ double percentile(std::vector<double> v, double q) {
 ScriptRunner ScriptRunner::load(const std::string& path) {
   ScriptRunner r;
   r.file_ = path;
-  std::istringstream in(readTextFile(path));
+  std::istringstream in(readRegularFile(path, kMaxScriptBytes, "script"));
   std::string text;
   size_t line = 0;
   while (std::getline(in, text)) {
