@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# ThreadSanitizer (scripts/build.sh tsan): only the threaded parts' tests, the live session, the
-# renderer and the editor's export (docs/testing.md "ThreadSanitizer"): the engine and four files,
-# so the build fits CI's time.
+# ThreadSanitizer (scripts/build.sh tsan): only the tests of the threads Glow starts, the live
+# session, the renderer's cancel and signal flags and the editor's export, with TBB on one thread
+# (threads/tsan_one_tbb_thread.cpp says why; docs/testing.md "ThreadSanitizer"): the engine and
+# four files, so the build fits CI's time.
 if(GLOW_TSAN)
-  add_executable(glow_thread_tests threads/threaded_parts_test.cpp pipeline/stage_cache_test.cpp
-                 render/renderer_test.cpp ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp)
+  add_executable(glow_thread_tests threads/threaded_parts_test.cpp threads/tsan_one_tbb_thread.cpp
+                 pipeline/stage_cache_test.cpp ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp)
   target_include_directories(glow_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui)
   target_compile_definitions(glow_thread_tests PRIVATE GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
@@ -18,8 +19,10 @@ file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 if(NOT GLOW_BUILD_EDITOR)
   list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/gui/")
 endif()
-# The editor's background export is one of the threaded parts (tests/threads); it needs no GL.
-add_executable(glow_tests ${GLOW_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp)
+# The editor's background export is one of the threaded parts (tests/threads), and autosave and
+# recovery are tested without a window (tests/document); none of the three needs GL.
+add_executable(glow_tests ${GLOW_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp
+               ${PROJECT_SOURCE_DIR}/ui/document/recovery.cpp ${PROJECT_SOURCE_DIR}/ui/document/scene_document.cpp)
 target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/ui)
 target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"

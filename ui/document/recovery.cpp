@@ -111,7 +111,13 @@ void RecoverySession::discard(const RecoveredScene& scene) const {
 
 bool RecoverySession::autosave(const SceneDocument& document) {
   if (lock_ < 0) return false;
-  if (!document.dirty()) return true;
+  if (!document.dirty()) {
+    // Saved since the last autosave: the preset holds it all, and an older autosave offered after
+    // a crash would be a step back from what was saved.
+    if (!lastText_.empty()) ::unlink(file_.c_str());
+    lastText_.clear();
+    return true;
+  }
   const Json preset = presetToJson(document.scene());
   const std::string text = toJsonText(preset);
   if (text == lastText_) return true;

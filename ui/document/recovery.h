@@ -43,8 +43,9 @@ class RecoverySession {
   // Removes a left-over recovery file (after it was restored or declined).
   void discard(const RecoveredScene& scene) const;
 
-  // Writes the document now if it differs from the last autosave (and from its saved state).
-  // Returns false and sets error() when the write fails; the editor carries on.
+  // Writes the document now if it differs from the last autosave (and from its saved state); a
+  // document with nothing unsaved removes the recovery file instead. Returns false and sets
+  // error() when the write fails; the editor carries on.
   bool autosave(const SceneDocument& document);
   // The clean exit: this session's recovery file is removed.
   void finish();

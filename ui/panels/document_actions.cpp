@@ -48,6 +48,7 @@ bool savePreset(EditorContext& ctx, const std::string& path) {
   try {
     Scene saved = glow::savePreset(ctx.document.scene(), path);
     ctx.document.markSaved(std::move(saved), path);
+    ctx.autosave();  // clean now: this session's recovery file goes
     ctx.recent.add("presets", path);
     ctx.recent.save();
     return true;

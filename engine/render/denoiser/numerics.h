@@ -10,8 +10,10 @@
 // Marks a function whose loops are compiled for AVX-512, AVX2 and baseline x86-64, the widest
 // the CPU has being picked at load time (GCC/Clang function multi-versioning). Every variant
 // runs the same float operations per pixel in the same order; on one machine the result does not
-// depend on the thread count. Elsewhere, one baseline version.
-#if defined(__x86_64__) && defined(__GNUC__)
+// depend on the thread count. Elsewhere, one baseline version; and under ThreadSanitizer, whose
+// instrumented ifunc resolvers run during relocation, before its runtime exists (a SIGSEGV at
+// load, docs/testing.md "ThreadSanitizer").
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_THREAD__)
 #define GLOW_DENOISER_HOT_LOOP \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
