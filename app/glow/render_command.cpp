@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "common/cli_values.h"
+#include "number_options.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "io/atomic_file.h"
@@ -205,12 +206,12 @@ void addRenderCommand(CLI::App& app) {
       "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
   cmd->add_option("preset", o->preset, "Preset file (.json)")->required();
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
-      ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
+      ->transform(countIn(1, double(int64_t(1) << 20)));
   cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
-      ->check(CLI::PositiveNumber);
+      ->check(numberIn(0.0, 1e9, true));
   cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)")
       ->check(app::sizeValidator(1, 16384));
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->transform(countIn(1, 1024));
   cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)")->check(app::seedValidator());
   cmd->add_option("-o,--out", o->out,
                   "Output image: .exr (every buffer, the preset in its metadata) or .png (tone-mapped)")
