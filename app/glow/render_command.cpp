@@ -3,15 +3,20 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "commands.h"
+#include "common/cli_values.h"
 #include "number_options.h"
 #include "core/error.h"
+#include "core/interrupt.h"
+#include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "pipeline/final_render.h"
 #include "pipeline/stage_cache.h"
@@ -33,14 +38,30 @@ struct RenderOptions {
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
 };
 
-void applyResolution(const std::string& text, RenderSettings& r) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw GlowError("--resolution: expected WxH with W and H in [1, 16384], got \"" + text + "\"");
-  r.width = w;
-  r.height = h;
+// The output rules (issue 14): the format from the extension, and both outputs checked before
+// any rendering, so a bad name or an unwritable folder is said at once, not after hours.
+enum class ImageFormat { Exr, Png };
+
+ImageFormat formatOf(const std::string& path, const char* option) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".exr") return ImageFormat::Exr;
+  if (ext == ".png") return ImageFormat::Png;
+  failPath(path, std::string(option) +
+                     ": the format comes from the extension: .exr (every buffer, the preset in its metadata) or "
+                     ".png (the tone-mapped image)");
+}
+
+void checkOutputs(const RenderOptions& o) {
+  resolveOutputPath(o.out);
+  if (!o.png.empty()) resolveOutputPath(o.png);
+  formatOf(o.out, "-o");
+  if (!o.png.empty() && formatOf(o.png, "--png") != ImageFormat::Png)
+    failPath(o.png, "--png: the file must end in .png");
+  if (!o.png.empty() && resolveOutputPath(o.png) == resolveOutputPath(o.out))
+    failPath(o.png, "-o and --png name the same file");
+  checkOutputWritable(o.out);
+  if (!o.png.empty()) checkOutputWritable(o.png);
 }
 
 // Progress on stderr: a redrawn bar on a terminal, a plain line per 10% otherwise (logs, farms).
@@ -71,11 +92,16 @@ class Progress {
 };
 
 void run(const RenderOptions& o) {
+  checkOutputs(o);
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
-  Scene scene = readPresetFile(o.preset);
-  if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
+  Scene scene = forScene(o.preset, [&] { return readPresetFile(o.preset); });
+  if (!o.resolution.empty()) {
+    const app::Size2 size = *app::parseSize(o.resolution, 1, 16384);  // checked by the parser
+    scene.render.width = size.width;
+    scene.render.height = size.height;
+  }
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
@@ -83,16 +109,14 @@ void run(const RenderOptions& o) {
   // --time alone renders until the time is up (up to the preset's maximum sample count).
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
+  // The film first: its size is the setting most likely to exceed the memory budget.
+  forScene(o.preset, [&] { Film::requireMemoryFor(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height)); });
 
   // The same stages the editor builds, then the one final-render path (pipeline/final_render.h).
   StageCache stages;
-  std::shared_ptr<const SceneStages> built;
-  try {
-    built = stages.update(scene);  // reads the meshes
-  } catch (const GlowError& e) {
-    throw GlowError(o.preset + ": " + e.what());
-  }
+  std::shared_ptr<const SceneStages> built = forScene(o.preset, [&] { return stages.update(scene); });  // reads the meshes
   for (const std::string& m : built->strands->messages) std::cerr << "glow render: note: " << m << "\n";
+  throwIfInterrupted();
   FinalRenderSettings settings;
   settings.samplesPerPixel = targetSpp;
   settings.seconds = o.seconds;
@@ -100,13 +124,28 @@ void run(const RenderOptions& o) {
   settings.denoiser = scene.render.denoiser;
 
   Progress progress(isatty(STDERR_FILENO));
+  CancelToken interrupted;  // a signal ends the render within a tile (core/interrupt.h)
+  interrupted.interrupt = &interruptFlag();
   const std::optional<FinalImage> image =
-      renderFinal(built->render, rendererOptions(scene.render), settings, {}, [&](const FinalRenderProgress& p) {
+      renderFinal(built->render, rendererOptions(scene.render), settings, interrupted, [&](const FinalRenderProgress& p) {
         progress.update(p.fraction, p.samplesPerPixel, p.seconds, p.samplesPerSecond);
       });
   progress.finish();
-  writeFinalExr(o.out, *image, scene);
-  if (!o.png.empty()) writeFinalPng(o.png, *image, scene, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted);
+  throwIfInterrupted();
+  if (!image) throw GlowError("the render was cancelled");
+  if (image->partialPass) {
+    const FilmBuffers& film = image->film;
+    const uint64_t pixels = static_cast<uint64_t>(film.width) * static_cast<uint64_t>(film.height);
+    const uint64_t ahead = image->samples - static_cast<uint64_t>(image->samplesPerPixel) * pixels;
+    std::fprintf(stderr, "glow render: note: --time ran out during pass %lld: %.1f%% of the pixels have %lld samples, "
+                 "the rest %lld (the samplecount channel says which)\n",
+                 static_cast<long long>(image->samplesPerPixel + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
+                 static_cast<long long>(image->samplesPerPixel + 1), static_cast<long long>(image->samplesPerPixel));
+  }
+  const ToneCurve curve = o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted;
+  if (formatOf(o.out, "-o") == ImageFormat::Exr) writeFinalExr(o.out, *image, scene);
+  else writeFinalPng(o.out, *image, scene, curve);
+  if (!o.png.empty()) writeFinalPng(o.png, *image, scene, curve);
   if (image->rejectedSamples > 0)
     std::cerr << "glow render: note: " << image->rejectedSamples << " samples were NaN or infinite and counted as black\n";
   const double seconds = image->renderSeconds;
@@ -126,15 +165,18 @@ void addRenderCommand(CLI::App& app) {
       "render",
       "Path-trace a preset (MODEL.md section 4) to a multi-channel EXR: beauty, albedo, normal, depth, "
       "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
-  cmd->add_option("preset", o->preset, "Preset file (.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("preset", o->preset, "Preset file (.json)")->required();
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
       ->transform(countIn(1, double(int64_t(1) << 20)));
   cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
       ->check(numberIn(0.0, 1e9, true));
-  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
+  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)")
+      ->check(app::sizeValidator(1, 16384));
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->transform(countIn(1, 1024));
-  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
-  cmd->add_option("-o,--out", o->out, "Output EXR")->required();
+  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)")->check(app::seedValidator());
+  cmd->add_option("-o,--out", o->out,
+                  "Output image: .exr (every buffer, the preset in its metadata) or .png (tone-mapped)")
+      ->required();
   cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
   cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
   cmd->add_flag("--denoise", o->denoise,

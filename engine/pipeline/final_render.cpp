@@ -1,5 +1,6 @@
 #include "pipeline/final_render.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "io/preset.h"
@@ -22,10 +23,19 @@ std::optional<FinalImage> renderFinal(std::shared_ptr<const RenderScene> scene, 
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   FinalImage image;
+  CancelToken pass = cancel;  // the caller's cancel, and the time limit tile by tile
+  if (settings.seconds) {
+    const auto limit = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*settings.seconds));
+    pass.deadline = cancel.deadline ? std::min(*cancel.deadline, limit) : limit;
+  }
   while (image.samplesPerPixel < settings.samplesPerPixel && !(settings.seconds && elapsed() >= *settings.seconds)) {
-    const PassResult r = renderer.renderPass(film, 1, cancel);
-    if (!r.completed || cancel.cancelled()) return std::nullopt;
+    const PassResult r = renderer.renderPass(film, 1, pass);
+    if (cancel.cancelled()) return std::nullopt;
     image.samples += r.samples;
+    if (!r.completed) {
+      image.partialPass = true;
+      break;
+    }
     ++image.samplesPerPixel;
     if (progress) {
       const double t = elapsed();

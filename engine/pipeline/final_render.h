@@ -43,10 +43,14 @@ struct FinalImage {
   double renderSeconds = 0.0;
   uint64_t samples = 0;          // camera samples traced
   uint64_t rejectedSamples = 0;  // NaN or infinite samples counted as black
+  // The time limit ran out inside the last pass: its finished tiles are kept, so some pixels have
+  // samplesPerPixel + 1 samples (the samplecount channel says which).
+  bool partialPass = false;
 };
 
 // Renders `scene` pass by pass (one sample per pixel each), calling progress after every pass.
-// Returns nullopt when cancelled: nothing is half-written.
+// The time limit is checked before every tile, not only between passes. Returns nullopt when
+// `cancel` cancels (an edit or a signal): nothing is half-written.
 std::optional<FinalImage> renderFinal(std::shared_ptr<const RenderScene> scene, const RendererOptions& options,
                                       const FinalRenderSettings& settings, const CancelToken& cancel = {},
                                       const std::function<void(const FinalRenderProgress&)>& progress = {});

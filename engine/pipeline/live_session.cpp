@@ -36,6 +36,21 @@ class BackgroundPriority : public tbb::task_scheduler_observer {
   void on_scheduler_entry(bool) override { lowerThisThreadsPriority(); }
 };
 
+// The exception in flight as a message for the status line.
+std::string describeCurrentException() {
+  try {
+    throw;
+  } catch (const GlowError& e) {
+    return e.what();
+  } catch (const std::bad_alloc&) {
+    return "out of memory (GLOW_MEMORY_LIMIT allows more than this machine can give)";
+  } catch (const std::exception& e) {
+    return std::string("internal error: ") + e.what();
+  } catch (...) {
+    return "internal error: an unknown exception";
+  }
+}
+
 }  // namespace
 
 #if defined(__has_feature)
@@ -134,6 +149,22 @@ void LiveSession::publish(std::shared_ptr<const LiveFrame> frame) {
 }
 
 void LiveSession::run() {
+  // Whatever escapes one step of the loop (a render pass, the denoiser, the sharpness view) is
+  // reported like a failed edit and the loop goes on: the worker thread never dies (issue 19).
+  for (;;) {
+    try {
+      runLoop();
+      return;
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      status_.error = describeCurrentException();
+      status_.errorGeneration = generation_.load();
+      // A fresh start: the next submit rebuilds every stage.
+    }
+  }
+}
+
+void LiveSession::runLoop() {
   StageCache cache;
   Denoiser denoiser;
   std::shared_ptr<const SceneStages> stages;
@@ -173,12 +204,16 @@ void LiveSession::run() {
     if (scene) {
       std::shared_ptr<const SceneStages> next;
       try {
-        // Refused like any other unusable edit, before anything changes.
+        // Refused like any other unusable edit, before anything changes; the film too (its size
+        // against the memory budget), so a refused resolution keeps the last image.
         requireDenoiser(scene->render.denoiser);
         next = cache.update(*scene);
-      } catch (const GlowError& e) {
+        Film::requireMemoryFor(next->render->width, next->render->height);
+      } catch (...) {
+        // Anything a stage throws (a GlowError, std::bad_alloc, a library's exception) is this
+        // edit's pipeline error: the UI shows it and undoes the edit; the worker lives on.
         std::lock_guard lock(mutex_);
-        status_.error = e.what();
+        status_.error = describeCurrentException();
         status_.errorGeneration = generation;
         status_.counters = cache.counters();
         continue;  // keep rendering what was there before
@@ -281,9 +316,9 @@ void LiveSession::run() {
       try {
         frame->denoised = std::make_shared<const std::vector<float>>(
             denoiser.denoise(denoiserInput(*buffers), stages->scene.render.denoiser).rgb);
-      } catch (const GlowError& e) {  // Open Image Denoise failing at run time: show the raw image
+      } catch (...) {  // Open Image Denoise failing at run time: show the raw image
         std::lock_guard lock(mutex_);
-        status_.error = e.what();
+        status_.error = describeCurrentException();
         status_.errorGeneration = generation;
       }
     }

@@ -43,6 +43,9 @@ class SceneDocument {
   // Replaces the scene (after "open" or "new"): history cleared, saved state = this scene, or
   // with `saved` false a scene that was never saved (dirty until it is).
   void reset(Scene scene, std::string path, bool saved = true);
+  // After a crash recovery (document/recovery.h): the restored scene, to be saved to `path`
+  // ("" if it never was); history cleared, and unsaved until it is saved.
+  void resetUnsaved(Scene scene, std::string path);
   // After a successful save to `path`: the saved scene (its paths rebased) becomes current.
   void markSaved(Scene saved, std::string path);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "document/recovery.h"
 #include "document/scene_document.h"
 #include "editor/export_job.h"
 #include "pipeline/live_session.h"
@@ -81,8 +82,18 @@ struct EditorContext {
   std::vector<double> proxyFrameMs; // time to draw the drag proxy (CPU + GL until finished)
   std::vector<double> proxyCpuMs;   // the process's CPU time in those draws (the UI and GL threads)
   bool proxyShownLastFrame = false; // the viewport showed the proxy, not a traced pass
+  // Autosave (document/recovery.h): this session's recovery file, and the left-over ones of
+  // sessions that did not end cleanly, offered at start until restored or discarded.
+  RecoverySession* recovery = nullptr;
+  std::vector<RecoveredScene> recoveryOffer;
+  double autosaveSeconds = 30.0;
+  double lastAutosave = 0.0;        // glfwGetTime() of the last autosave
 
   void reportError(const std::string& message) { errors.push_back(message); }
+  // Before risky work (open, add a mesh, export) and on the timer: write the recovery file.
+  void autosave() {
+    if (recovery && !recovery->autosave(document)) lastMessage = recovery->error();
+  }
 };
 
 }  // namespace glow::ui

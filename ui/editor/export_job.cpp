@@ -1,5 +1,9 @@
 #include "editor/export_job.h"
 
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "pipeline/final_render.h"
 
 namespace glow::ui {
@@ -46,6 +50,8 @@ bool ExportJob::launch(std::function<ExportOutcome(const CancelToken&)> work) {
       outcome = work(cancel);
     } catch (const std::exception& e) {
       outcome = {ExportOutcome::Kind::Failed, std::string("export failed: ") + e.what()};
+    } catch (...) {
+      outcome = {ExportOutcome::Kind::Failed, "export failed: an unknown exception"};
     }
     {
       std::lock_guard lock(mutex_);
@@ -56,8 +62,15 @@ bool ExportJob::launch(std::function<ExportOutcome(const CancelToken&)> work) {
   return true;
 }
 
+// The output rules of `glow render` (issue 14), before the render starts.
+void checkExportPath(const std::string& path) {
+  if (std::filesystem::path(path).extension() != ".exr") failPath(path, "the export is an OpenEXR file: name it .exr");
+  checkOutputWritable(path);
+}
+
 bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request) {
   if (!stages) return false;
+  checkExportPath(request.path);
   return launch([this, stages, request](const CancelToken& cancel) -> ExportOutcome {
     Scene scene = stages->scene;
     scene.render.width = request.width;
@@ -80,6 +93,7 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
 
 bool ExportJob::startFilm(std::shared_ptr<const LiveFrame> frame, const std::string& path) {
   if (!frame || frame->preview || !frame->film || !frame->stages) return false;
+  checkExportPath(path);
   return launch([frame, path](const CancelToken&) -> ExportOutcome {
     FinalImage image;
     image.film = *frame->film;

@@ -37,7 +37,8 @@ struct ExportOutcome {
 class ExportJob {
  public:
   ~ExportJob();
-  // Starts rendering `stages` (its scene at the requested size). False if one is running.
+  // Starts rendering `stages` (its scene at the requested size). False if one is running; a
+  // GlowError when the output cannot be written (checked before anything renders).
   bool start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request);
   // Starts writing the viewport's film `frame` (with its denoised image) to `path`.
   bool startFilm(std::shared_ptr<const LiveFrame> frame, const std::string& path);

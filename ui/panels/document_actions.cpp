@@ -7,6 +7,8 @@
 
 #include "document/look_dev_defaults.h"
 #include "io/mesh_file.h"
+#include "core/utf8.h"
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "panels/panels.h"
 
@@ -21,6 +23,7 @@ void commitWorkingScene(EditorContext& ctx, const Scene& working, bool changed) 
 namespace {
 
 void openNow(EditorContext& ctx, const std::string& path) {
+  ctx.autosave();  // the scene being replaced, in case what follows goes wrong
   try {
     // Loading validates the whole preset and reads every mesh before anything is replaced, so a
     // bad file leaves the open scene exactly as it was.
@@ -48,6 +51,7 @@ bool savePreset(EditorContext& ctx, const std::string& path) {
   try {
     Scene saved = glow::savePreset(ctx.document.scene(), path);
     ctx.document.markSaved(std::move(saved), path);
+    ctx.autosave();  // clean now: this session's recovery file goes
     ctx.recent.add("presets", path);
     ctx.recent.save();
     return true;
@@ -68,11 +72,42 @@ void addMesh(EditorContext& ctx, SceneMesh mesh, const TriangleMesh& geometry) {
 }
 
 void addMeshFile(EditorContext& ctx, const std::string& path) {
+  ctx.autosave();
+  // A preset stores paths as UTF-8 text: refused now rather than at the next save.
+  if (!isValidUtf8(path)) {
+    ctx.reportError("Could not add the mesh:\n" + displayPath(path) +
+                    ": the file name is not valid UTF-8, so a preset cannot store it; rename the file");
+    return;
+  }
   // Read in the background: the window keeps drawing while a large mesh loads.
-  const std::string absolute = std::filesystem::absolute(path).string();
+  const std::string absolute = absolutePath(path);
   ctx.imports.push_back({absolute, std::async(std::launch::async, [absolute] { return loadMeshFile(absolute); })});
   ctx.recent.add("meshes", path);
   ctx.recent.save();
+}
+
+void restoreRecovery(EditorContext& ctx) {
+  if (ctx.recoveryOffer.empty()) throw GlowError("no recovery file is offered");
+  const RecoveredScene r = ctx.recoveryOffer.front();
+  try {
+    ctx.document.resetUnsaved(parseRecoveredScene(r), r.documentPath);
+  } catch (const std::exception& e) {
+    // Kept on disk for a later look; only no longer offered.
+    ctx.recoveryOffer.erase(ctx.recoveryOffer.begin());
+    ctx.reportError(std::string("Could not restore the recovery file:\n") + e.what());
+    return;
+  }
+  ctx.selection = {};
+  ctx.lastMessage = "restored the unsaved changes of " +
+                    (r.documentPath.empty() ? std::string("an untitled scene") : displayPath(r.documentPath));
+  discardRecovery(ctx);
+  ctx.autosave();  // the restored changes are this session's now
+}
+
+void discardRecovery(EditorContext& ctx) {
+  if (ctx.recoveryOffer.empty()) return;
+  if (ctx.recovery) ctx.recovery->discard(ctx.recoveryOffer.front());
+  ctx.recoveryOffer.erase(ctx.recoveryOffer.begin());
 }
 
 void finishMeshImports(EditorContext& ctx) {

@@ -28,6 +28,10 @@ void addMesh(EditorContext& ctx, SceneMesh mesh, const TriangleMesh& geometry);
 // File > New: the new-scene template, framed and lit.
 void newDocument(EditorContext& ctx, bool askIfDirty = true);
 void requestQuit(EditorContext& ctx);
+// The first offered recovery file (EditorContext::recoveryOffer): restored into the document
+// (unsaved, its meshes loaded by the live session), or removed.
+void restoreRecovery(EditorContext& ctx);
+void discardRecovery(EditorContext& ctx);
 void handleShortcuts(EditorContext& ctx);
 
 // The scene the panels edit this frame: a copy, written back (as one undo step per gesture) by

@@ -43,6 +43,8 @@ const std::vector<Signature>& signatures() {
       {"frame_times", {Arg::Text}},
       {"reset_frame_times", {}},
       {"max_samples", {Arg::Count}},
+      {"autosave", {}},
+      {"recovery", {Arg::Text}},
       {"quit", {}},
   };
   return s;

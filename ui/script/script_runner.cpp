@@ -1,6 +1,7 @@
 #include "script/script_runner.h"
 
 #include <GLFW/glfw3.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "document/look_dev_defaults.h"
 #include "panels/panels.h"
@@ -30,7 +32,7 @@ double percentile(std::vector<double> v, double q) {
 ScriptRunner ScriptRunner::load(const std::string& path) {
   ScriptRunner r;
   r.file_ = path;
-  r.commands_ = parseScript(readTextFile(path), path);
+  r.commands_ = parseScript(readRegularFile(path, kMaxScriptBytes, "script"), path);
   return r;
 }
 
@@ -78,7 +80,7 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     const Json::json_pointer pointer(arg(1));
     if (!preset.contains(pointer)) throw GlowError("no value at " + arg(1) + " in the preset");
     preset[pointer] = Json::parse(arg(2));
-    ctx.document.apply(parsePreset(preset.dump(), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
+    ctx.document.apply(parsePreset(toJsonText(preset), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
     return true;
   }
   if (cmd == "display") {
@@ -200,6 +202,11 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                     {"message", ctx.lastMessage},
                     {"errors", ctx.errors},
                     {"pipeline_error", status.error},
+                    {"pid", static_cast<int64_t>(::getpid())},
+                    {"recovery_offered", ctx.recoveryOffer.size()},
+                    {"recovery_file", ctx.recovery ? ctx.recovery->path() : std::string()},
+                    {"document", ctx.document.path()},
+                    {"message", ctx.lastMessage},
                     {"counters",
                      {{"mesh_loads", status.counters.meshLoads},
                       {"surface_builds", status.counters.surfaceBuilds},
@@ -210,7 +217,7 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                       {"glow_solves", status.counters.glowSolves},
                       {"glow_light_builds", status.counters.glowLightBuilds},
                       {"render_builds", status.counters.renderBuilds}}}};
-    std::cout << line.dump() << std::endl;
+    std::cout << toJsonText(line) << std::endl;
     return true;
   }
   if (cmd == "frame_times") {
@@ -225,8 +232,19 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                       {"proxy_cpu_median_ms", percentile(ctx.proxyCpuMs, 0.5)},
                       {"proxy_cpu_p99_ms", percentile(ctx.proxyCpuMs, 0.99)},
                       {"proxy_all_ms", ctx.proxyFrameMs}};
-    writeFileAtomically(arg(1), [&](std::ostream& out) { out << report.dump(2) << "\n"; });
-    std::cout << "frame times " << report.dump() << std::endl;
+    writeFileAtomically(arg(1), [&](std::ostream& out) { out << toJsonText(report, 2) << "\n"; });
+    std::cout << "frame times " << toJsonText(report) << std::endl;
+    return true;
+  }
+  if (cmd == "autosave") {
+    if (!ctx.recovery || !ctx.recovery->autosave(ctx.document))
+      throw GlowError("autosave failed: " + (ctx.recovery ? ctx.recovery->error() : std::string("no recovery session")));
+    return true;
+  }
+  if (cmd == "recovery") {
+    if (arg(1) == "restore") restoreRecovery(ctx);
+    else if (arg(1) == "discard") discardRecovery(ctx);
+    else throw GlowError("recovery: expected restore or discard, got \"" + arg(1) + "\"");
     return true;
   }
   if (cmd == "max_samples") {

@@ -21,7 +21,10 @@
 //   release                    lets go of the drag (confirms a gizmo)
 //   log LABEL                  one JSON line on stdout: generation, spp, restarts, stage counters,
 //                              whether the proxy is on screen, errors, the mesh count, whether
-//                              the studio lights the scene, the status bar's last message
+//                              the studio lights the scene, the status bar's last message, the
+//                              process id, recovery files offered
+//   autosave                   write the recovery file now (document/recovery.h)
+//   recovery restore|discard   answer the offer of a left-over recovery file
 //   frame_times FILE.json      median and 99th percentile of the UI frame times so far, and of
 //                              the drag proxy's draw times
 //   reset_frame_times | max_samples N
