@@ -203,12 +203,16 @@ void LiveSession::runLoop() {
 
     if (scene) {
       std::shared_ptr<const SceneStages> next;
+      std::unique_ptr<Film> nextFilm;  // only for an edit that restarts the accumulation
+      const RendererOptions options = rendererOptions(scene->render);
+      bool restart = false;
       try {
         // Refused like any other unusable edit, before anything changes; the film too (its size
-        // against the memory budget), so a refused resolution keeps the last image.
+        // against the memory budget, and its allocation), so a refused resolution keeps the last image.
         requireDenoiser(scene->render.denoiser);
         next = cache.update(*scene);
-        Film::requireMemoryFor(next->render->width, next->render->height);
+        restart = !renderer || renderer->scenePointer() != next->render || !(renderer->options() == options);
+        if (restart) nextFilm = std::make_unique<Film>(next->render->width, next->render->height);
       } catch (...) {
         // Anything a stage throws (a GlowError, std::bad_alloc, a library's exception) is this
         // edit's pipeline error: the UI shows it and undoes the edit; the worker lives on.
@@ -219,9 +223,6 @@ void LiveSession::runLoop() {
         continue;  // keep rendering what was there before
       }
       stages = next;
-      const RendererOptions options = rendererOptions(scene->render);
-      const bool restart = !renderer || renderer->scenePointer() != stages->render ||
-                           !(renderer->options() == options);
       {
         std::lock_guard lock(mutex_);
         stages_ = stages;
@@ -271,7 +272,7 @@ void LiveSession::runLoop() {
         }
       }
       renderer = std::make_unique<Renderer>(stages->render, options);
-      film = std::make_unique<Film>(stages->render->width, stages->render->height);
+      film = std::move(nextFilm);
       continue;  // re-check for a newer edit before the first full pass
     }
 
