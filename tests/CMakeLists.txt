@@ -29,6 +29,9 @@ target_compile_definitions(glow_tests PRIVATE
   GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
 # OpenMesh: the independent reader the project's own mesh readers are checked against.
+# GCC 12 warns inside OpenMesh's own property containers (-Wmaybe-uninitialized, a false positive
+# of the ASan build's inlining); our code in that file is checked by every other warning.
+set_source_files_properties(io/mesh_readers_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(glow_tests PRIVATE glow_engine glow_ui_core OpenMeshCore GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
