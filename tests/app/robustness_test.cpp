@@ -188,12 +188,13 @@ TEST(Robustness, TimeIsHonouredWithinAPass) {
 // Whatever still escapes becomes one line and exit code 1 (the top-level guard). Here a real
 // std::bad_alloc: the budget is overridden far above what the address-space limit allows.
 TEST(Robustness, AnEscapingExceptionIsOneLineAndExitCodeOne) {
-  test::TempDir dir;
 #if defined(__SANITIZE_ADDRESS__)
-  const std::string limits = "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=512:detect_leaks=0 ";
-#else
-  const std::string limits = "ulimit -v 1048576; ";
+  // ASan's operator new reports an out-of-memory and aborts instead of throwing std::bad_alloc
+  // (even with allocator_may_return_null=1, which only makes malloc return null).
+  GTEST_SKIP() << "ASan's allocator aborts on out-of-memory instead of throwing std::bad_alloc; the release suite runs this";
 #endif
+  test::TempDir dir;
+  const std::string limits = "ulimit -v 1048576; ";
   const auto r = test::runCommand(limits + "GLOW_MEMORY_LIMIT=1T " + test::cli() + " render " + kPreset +
                                   " --spp 1 --resolution 8192x8192 -o " + dir.file("x.exr"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
