@@ -21,8 +21,7 @@ if(NOT GLOW_BUILD_EDITOR)
 endif()
 # The editor's background export is one of the threaded parts (tests/threads), and autosave and
 # recovery are tested without a window (tests/document); none of the three needs GL.
-add_executable(glow_tests ${GLOW_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp
-               ${PROJECT_SOURCE_DIR}/ui/document/recovery.cpp ${PROJECT_SOURCE_DIR}/ui/document/scene_document.cpp)
+add_executable(glow_tests ${GLOW_TEST_SOURCES})  # the editor's window-free logic comes from glow_ui_core
 target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/ui)
 target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"

@@ -1,10 +1,11 @@
-# glow_ui_core: the editor's logic that needs no window (the document and its undo, the look-dev
+# glow_ui_core: the editor's logic that needs no window (the document and its undo, the recovery file, the look-dev
 # defaults, the drag pacing, the display transform, the export job, the script's parser); unit
 # tested without a display. glow_ui: ImGui panels, the viewport and its OpenGL proxy, the
 # editor's main loop.
 set(GLOW_UI_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/document/scene_document.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/document/look_dev_defaults.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/document/recovery.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/editor/export_job.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/script/script_parser.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/viewport/display_image.cpp
