@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include "support/error_of.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "discharge/glow_field.h"
@@ -26,14 +27,7 @@ struct BudgetOverride {
   std::string saved;
 };
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-    return "";
-  } catch (const GlowError& e) {
-    return e.what();
-  }
-}
+using test::errorOf;
 
 TEST(MemoryBudget, SizesParseAndPrint) {
   EXPECT_EQ(parseByteSize("2G"), uint64_t(2) << 30);

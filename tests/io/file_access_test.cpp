@@ -9,6 +9,7 @@
 
 #include <fstream>
 
+#include "support/error_of.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/file_access.h"
@@ -18,14 +19,7 @@
 namespace glow {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-    return "";
-  } catch (const GlowError& e) {
-    return e.what();
-  }
-}
+using test::errorOf;
 
 TEST(FileAccess, OnlyRegularFilesWithinTheBoundAreRead) {
   test::TempDir dir;
