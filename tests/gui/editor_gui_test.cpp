@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/script_log.h"
 #include "io/atomic_file.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
@@ -59,14 +60,7 @@ double meanAbsoluteDifference(const Screenshot& a, const Screenshot& b, Region r
   return sum / (3.0 * (r.x1 - r.x0) * (r.y1 - r.y0));
 }
 
-std::vector<nlohmann::json> logLines(const std::string& output) {
-  std::vector<nlohmann::json> lines;
-  std::istringstream in(output);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
+using test::logLines;
 
 // Under the sanitizer build the editor runs without LeakSanitizer: Mesa's OpenGL and X11 keep
 // allocations until exit that are not Glow's. Glow's own code is leak-checked by every other test.

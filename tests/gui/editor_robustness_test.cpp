@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/script_log.h"
 #include "io/atomic_file.h"
 #include "support/process.h"
 #include "support/run_command.h"
@@ -20,14 +21,7 @@ namespace {
 const std::string kCases = std::string(GLOW_SHARED_MESH_DIR) + "/../robustness-cases";
 const std::string kPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
 
-std::vector<nlohmann::json> logLines(const std::string& output) {
-  std::vector<nlohmann::json> lines;
-  std::istringstream in(output);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
+using test::logLines;
 
 // The editor under Xvfb, its recovery folder inside the test's folder.
 std::string editorCommand(const test::TempDir& dir, const std::string& args) {
