@@ -8,5 +8,7 @@ void addStrandsCommand(CLI::App& app);
 void addPresetReferenceCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addSolveCommand(CLI::App& app);
+void addWedgeCommand(CLI::App& app);    // and wedge-merge
+void addMergeCommand(CLI::App& app);
 
 }  // namespace glow::cli

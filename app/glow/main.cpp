@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   glow::cli::addPresetReferenceCommand(app);
   glow::cli::addSolveCommand(app);
   glow::cli::addRenderCommand(app);
+  glow::cli::addMergeCommand(app);
+  glow::cli::addWedgeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

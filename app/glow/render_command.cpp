@@ -1,23 +1,25 @@
 // glow render PRESET: progressive path tracing of a preset to an EXR (+ PNG), headless
-// (MODEL.md section 4, issue 4). Thin: parse, build the render scene, run passes, report, write.
+// (MODEL.md section 4, issue 4), of the whole frame or of a tile (--region, --tile) that
+// `glow merge` puts together. Thin: parse, build the render scene, render, report, write.
 #include <tbb/global_control.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "commands.h"
+#include "common_options.h"
+#include "progress_bar.h"
 #include "core/error.h"
 #include "io/preset.h"
+#include "pipeline/final_render.h"
+#include "pipeline/shard.h"
 #include "render/denoiser.h"
-#include "render/oidn_denoiser.h"
 #include "render/glow_scene.h"
-#include "render/image_output.h"
-#include "render/renderer.h"
+#include "render/oidn_denoiser.h"
+#include "render/render_scene.h"
 
 namespace glow::cli {
 
@@ -25,119 +27,75 @@ namespace {
 
 struct RenderOptions {
   std::string preset, out, png;
-  std::optional<int64_t> spp;
-  std::optional<double> seconds;
-  std::string resolution;  // WxH
+  RenderQualityOptions quality;
+  PresetEditOptions edits;
   std::optional<int> threads;
   std::optional<uint64_t> seed;
+  std::string region, tile;  // X0,Y0,X1,Y1 / I/N
   bool linearPng = false;
   bool denoise = false;
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
-};
-
-using Clock = std::chrono::steady_clock;
-
-void applyResolution(const std::string& text, RenderSettings& r) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw GlowError("--resolution: expected WxH with W and H in [1, 16384], got \"" + text + "\"");
-  r.width = w;
-  r.height = h;
-}
-
-// Progress on stderr: a redrawn bar on a terminal, a plain line per 10% otherwise (logs, farms).
-class Progress {
- public:
-  explicit Progress(bool terminal) : terminal_(terminal) {}
-  void update(double fraction, int64_t spp, double seconds, double samplesPerSecond) {
-    fraction = std::min(1.0, fraction);
-    if (terminal_) {
-      const int width = 30, filled = static_cast<int>(fraction * width);
-      std::fprintf(stderr, "\r[%s%s] %3.0f%%  %lld spp  %.1f s  %.2f Msamples/s ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), 100.0 * fraction, static_cast<long long>(spp), seconds,
-                   samplesPerSecond * 1e-6);
-      std::fflush(stderr);
-    } else if (static_cast<int>(fraction * 10) > lastDecile_) {
-      lastDecile_ = static_cast<int>(fraction * 10);
-      std::fprintf(stderr, "glow render: %3.0f%% %lld spp %.1f s %.2f Msamples/s\n", 100.0 * fraction,
-                   static_cast<long long>(spp), seconds, samplesPerSecond * 1e-6);
-    }
-  }
-  void finish() {
-    if (terminal_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool terminal_;
-  int lastDecile_ = -1;
 };
 
 void run(const RenderOptions& o) {
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
-  LoadedScene loaded = loadScene(o.preset);
+  LoadedScene loaded = loadScene(o.preset, o.edits.edits());
   Scene& scene = loaded.scene;
-  if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
+  const int64_t targetSpp = o.quality.apply(scene);
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
-  if (o.denoise || scene.render.denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
-  // --time alone renders until the time is up (up to the preset's maximum sample count).
-  const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
-  scene.render.spp = targetSpp;
+  const int width = static_cast<int>(scene.render.width), height = static_cast<int>(scene.render.height);
+  std::optional<PixelBounds> region;
+  if (!o.region.empty()) region = parsePixelBounds(o.region, width, height, "--region");
+  if (!o.tile.empty()) region = tileBounds(width, height, parseShard(o.tile, "--tile"));
+  // A tile is not denoised: the filter reaches across tile borders, so `glow merge` denoises the
+  // whole frame instead.
+  const bool denoise = (o.denoise || scene.render.denoise) && !region;
+  if (o.denoise && region)
+    std::cerr << "glow render: note: a tile is not denoised; glow merge denoises the whole frame\n";
+  if (denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
 
   std::vector<std::string> messages;
   auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
   for (const std::string& m : messages) std::cerr << "glow render: note: " << m << "\n";
   const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
-  Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
 
-  Progress progress(isatty(STDERR_FILENO));
-  const auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  int64_t done = 0;
-  uint64_t samples = 0;
-  while (done < targetSpp && !(o.seconds && elapsed() >= *o.seconds)) {
-    samples += renderer.renderPass(film, 1).samples;
-    ++done;
-    const double t = elapsed();
-    // Whichever limit is nearer decides how far along the render is.
-    const double bySamples = static_cast<double>(done) / targetSpp, byTime = o.seconds ? t / *o.seconds : 0.0;
-    progress.update(std::max(bySamples, byTime), done, t, samples / t);
-  }
+  ProgressBar progress("glow render", isatty(STDERR_FILENO));
+  FinalRenderRequest request;
+  request.spp = targetSpp;
+  request.seconds = o.quality.seconds;
+  request.region = region;
+  request.progress = [&](const FinalRenderProgress& p) { progress.update(p); };
+  const FinalRender render = renderFinal(renderer, request);
   progress.finish();
-  const double seconds = elapsed();
 
-  const FilmBuffers buffers = film.resolve();
   DenoisedImage denoised;
   std::string denoiseError;  // a denoiser failing at run time must not lose the render
-  if (o.denoise || scene.render.denoise) {
+  if (denoise) {
     try {
-      denoised = glow::denoise(denoiserInput(buffers), scene.render.denoiser);
+      denoised = glow::denoise(denoiserInput(render.film), scene.render.denoiser);
     } catch (const GlowError& e) {
       denoiseError = e.what();
     }
   }
-  const double exposure = exposureScale(scene.camera);
-  ExrOptions exr;
-  exr.exposureScale = exposure;
-  exr.presetJson = presetToText(scene);
-  exr.attributes = {{"glow:spp", std::to_string(done)},
-                    {"glow:render_seconds", std::to_string(seconds)},
-                    {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
+  ExrOptions exr = finalRenderExrOptions(scene, render, true);
   exr.denoised = denoised.rgb;
-  writeExr(o.out, buffers, exr);
+  writeExr(o.out, render.film, exr);
   if (!o.png.empty())
-    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb});
-  if (film.rejectedSamples() > 0)
-    std::cerr << "glow render: note: " << film.rejectedSamples() << " samples were NaN or infinite and counted as black\n";
-  std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
-              static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
-              static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
-              o.png.empty() ? "" : " and ", o.png.c_str());
+    writePng(o.png, render.film,
+             {exposureScale(scene.camera), o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb});
+  if (render.rejected > 0)
+    std::cerr << "glow render: note: " << render.rejected << " samples were NaN or infinite and counted as black\n";
+  const PixelBounds& b = render.region;
+  const std::string where = region ? " pixels " + std::to_string(b.x0) + "," + std::to_string(b.y0) + "," +
+                                         std::to_string(b.x1) + "," + std::to_string(b.y1) + " of" : "";
+  std::printf("rendered%s %dx%d, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n", where.c_str(), width, height,
+              static_cast<long long>(render.spp), render.seconds,
+              render.samples / std::max(render.seconds, 1e-9) * 1e-6, o.out.c_str(), o.png.empty() ? "" : " and ",
+              o.png.c_str());
   if (!denoiseError.empty())
     throw GlowError(denoiseError + "; " + o.out + " was written without the denoised image");
 }
@@ -149,15 +107,16 @@ void addRenderCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render",
       "Path-trace a preset (MODEL.md section 4) to a multi-channel EXR: beauty, albedo, normal, depth, "
-      "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
+      "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG. --region or "
+      "--tile renders a part of the frame for glow merge.");
   cmd->add_option("preset", o->preset, "Preset file (.json)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
-      ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
-  cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
+  addRenderQualityOptions(*cmd, o->quality);
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
+  auto* region = cmd->add_option("--region", o->region,
+                                 "Render only pixels [X0, X1) x [Y0, Y1): X0,Y0,X1,Y1 (a tile for glow merge)");
+  cmd->add_option("--tile", o->tile, "Render tile I of N (0-based): a band of whole rows, for glow merge")
+      ->excludes(region);
   cmd->add_option("-o,--out", o->out, "Output EXR")->required();
   cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
   cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
@@ -167,6 +126,7 @@ void addRenderCommand(CLI::App& app) {
                   "builtin (the feature-guided a-trous filter) or oidn (Open Image Denoise, in builds with "
                   "GLOW_WITH_OIDN); default: the preset's render.denoiser")
       ->check(CLI::IsMember({"builtin", "oidn"}));
+  addPresetEditOption(*cmd, o->edits);
   cmd->callback([o] { run(*o); });
 }
 

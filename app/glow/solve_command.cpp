@@ -8,7 +8,10 @@
 #include <optional>
 
 #include "commands.h"
+#include "common_options.h"
 #include "discharge/glow_field.h"
+#include "discharge/solve_profile.h"
+#include "discharge/solve_summary.h"
 #include "io/atomic_file.h"
 #include "io/preset.h"
 #include "pipeline/scene_glow.h"
@@ -23,6 +26,7 @@ struct SolveOptions {
   std::optional<std::string> integrator, mode, policy;
   std::optional<int64_t> steps;
   std::optional<double> tolerance;
+  PresetEditOptions edits;
 };
 
 // The command line's choices replace the preset's on every strand (scene, mesh and strand
@@ -40,30 +44,25 @@ constexpr const char* kHeader =
     "integrator,mode,policy,steps,substeps,rejected_steps,clamped_steps,max_step_rate,max_taken_rate,"
     "clamped,saturated,unstable,step_limit";
 
-// One row per strand and node. The state comes through GlowField::profile, so point-wise mode
-// really integrates from the root for every row, as the renderer's lookups would.
+// One row per strand and node (discharge/solve_profile.h), with the strand's solver diagnostics.
 void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& set) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10) << kHeader << "\n";
-  for (size_t i = 0; i < field.strandCount(); ++i) {
-    const GlowStrand& g = field.strand(i);
-    if (g.degenerate()) continue;
+  for (const SolveProfileRow& row : solveProfile(field)) {
+    const GlowStrand& g = field.strand(row.strand);
     const SolverSettings& solver = g.solver.settings();
     const StrandDiagnostics& d = g.diagnostics;
-    for (int64_t n = 0; n <= g.table.intervals(); ++n) {
-      const double s = g.table.nodePosition(n);
-      const StrandSample p = field.profile(i, s);
-      out << i << "," << set.strands[i].mesh << "," << n << "," << s << "," << p.gamma << "," << std::sqrt(p.widthSq)
-          << "," << p.alpha << "," << p.powerDensity << "," << p.power << "," << p.activeRadius << ","
-          << toString(solver.integrator) << "," << toString(solver.mode) << "," << toString(solver.policy) << ","
-          << d.steps << "," << d.substeps << "," << d.rejectedSteps << "," << d.clampedSteps << "," << d.maxStepRate
-          << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << ","
-          << d.stepLimit << "\n";
-    }
+    const StrandSample& p = row.state;
+    out << row.strand << "," << set.strands[row.strand].mesh << "," << row.node << "," << row.s << "," << p.gamma << ","
+        << std::sqrt(p.widthSq) << "," << p.alpha << "," << p.powerDensity << "," << p.power << "," << p.activeRadius
+        << "," << toString(solver.integrator) << "," << toString(solver.mode) << "," << toString(solver.policy) << ","
+        << d.steps << "," << d.substeps << "," << d.rejectedSteps << "," << d.clampedSteps << "," << d.maxStepRate
+        << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << "," << d.stepLimit
+        << "\n";
   }
 }
 
 void run(const SolveOptions& o) {
-  const LoadedScene loaded = loadScene(o.preset);
+  const LoadedScene loaded = loadScene(o.preset, o.edits.edits());
   const StrandSet set = generateSceneStrands(loaded.scene, loaded.geometry);
   std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
   for (GlowStrandInput& input : inputs) applyOverrides(o, input.settings.solver);
@@ -71,19 +70,12 @@ void run(const SolveOptions& o) {
 
   writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
 
-  StrandDiagnostics all;
-  int64_t flagged = 0, skipped = 0;
-  for (size_t i = 0; i < field.strandCount(); ++i) {
-    const StrandDiagnostics& d = field.strand(i).diagnostics;
-    all.merge(d);
-    flagged += d.clamped || d.unstable || d.stepLimit;
-    skipped += field.strand(i).degenerate();
-  }
+  const SolveSummary summary = summarizeSolve(field);
   for (const auto& msg : set.messages) std::cerr << "glow solve: note: " << msg << "\n";
-  if (skipped > 0) std::cerr << "glow solve: note: " << skipped << " zero-length strands skipped\n";
-  std::cout << "solved " << field.strandCount() - skipped << " strands, " << all.substeps << " steps taken; total power "
-            << field.totalPower() << "; max h|k| " << all.maxStepRate << "; flags: " << describeFlags(all) << " ("
-            << flagged << " strands clamped, unstable or out of budget)\n"
+  if (summary.skipped > 0) std::cerr << "glow solve: note: " << summary.skipped << " zero-length strands skipped\n";
+  std::cout << "solved " << summary.strands << " strands, " << summary.all.substeps << " steps taken; total power "
+            << summary.totalPower << "; max h|k| " << summary.all.maxStepRate << "; flags: " << describeFlags(summary.all)
+            << " (" << summary.flaggedStrands << " strands clamped, unstable or out of budget)\n"
             << "wrote " << o.out << "\n";
 }
 
@@ -113,6 +105,7 @@ void addSolveCommand(CLI::App& app) {
                   "exactly the asked steps, results clamped to finite non-negative values and flagged")
       ->check(CLI::IsMember({"default", "raw"}));
   cmd->add_option("--out", o->out, "Output CSV (written atomically)")->required();
+  addPresetEditOption(*cmd, o->edits);
   cmd->callback([o] { run(*o); });
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "common_options.h"
 #include "io/preset.h"
 #include "io/strand_export.h"
 #include "strands/root_distribution.h"
@@ -18,18 +19,20 @@ struct StrandsOptions {
   std::optional<int64_t> count;
   std::optional<double> threshold, length, jitter;
   std::optional<uint64_t> seed;
+  PresetEditOptions edits;
 };
 
 // A mesh file becomes a one-mesh scene with 200 strands unless --count says otherwise.
-LoadedScene sceneFromInput(const std::string& input) {
+LoadedScene sceneFromInput(const std::string& input, const std::vector<PresetEdit>& edits) {
   const std::string ext = std::filesystem::path(input).extension().string();
-  if (ext == ".json") return loadScene(input);
+  if (ext == ".json") return loadScene(input, edits);
   LoadedScene loaded;
   SceneMesh mesh;
   mesh.name = std::filesystem::path(input).stem().string();
   mesh.source = MeshFile{std::filesystem::absolute(input).string()};
   mesh.strands.count = 200;
   loaded.scene.meshes.push_back(mesh);
+  loaded.scene = applyPresetEdits(loaded.scene, edits);
   loaded.geometry = loadSceneGeometry(loaded.scene);
   return loaded;
 }
@@ -43,7 +46,7 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
 }
 
 void run(const StrandsOptions& o) {
-  LoadedScene loaded = sceneFromInput(o.input);
+  LoadedScene loaded = sceneFromInput(o.input, o.edits.edits());
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
     if (m.strands.count > 0) applyOverrides(o, m.strands);
@@ -95,6 +98,7 @@ void addStrandsCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed");
   cmd->add_option("--out", o->out, "Output strands.json")->required();
   cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
+  addPresetEditOption(*cmd, o->edits);
   cmd->callback([o] { run(*o); });
 }
 

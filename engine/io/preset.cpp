@@ -258,20 +258,20 @@ Scene savePreset(const Scene& scene, const std::string& path) {
   return saved;
 }
 
+std::shared_ptr<const TriangleMesh> loadSceneMesh(const Scene& scene, size_t index) {
+  const SceneMesh& m = scene.meshes.at(index);
+  try {
+    if (const auto* file = std::get_if<MeshFile>(&m.source))
+      return std::make_shared<TriangleMesh>(loadMeshFile(resolvePresetPath(scene, file->path)));
+    return std::make_shared<TriangleMesh>(buildProceduralMesh(std::get<ProceduralMesh>(m.source)));
+  } catch (const GlowError& e) {
+    throw GlowError("$.meshes[" + std::to_string(index) + "].source: " + e.what());
+  }
+}
+
 SceneGeometry loadSceneGeometry(const Scene& scene) {
   SceneGeometry geometry;
-  for (size_t i = 0; i < scene.meshes.size(); ++i) {
-    const SceneMesh& m = scene.meshes[i];
-    const std::string where = "$.meshes[" + std::to_string(i) + "].source: ";
-    try {
-      if (const auto* file = std::get_if<MeshFile>(&m.source))
-        geometry.meshes.push_back(std::make_shared<TriangleMesh>(loadMeshFile(resolvePresetPath(scene, file->path))));
-      else
-        geometry.meshes.push_back(std::make_shared<TriangleMesh>(buildProceduralMesh(std::get<ProceduralMesh>(m.source))));
-    } catch (const GlowError& e) {
-      throw GlowError(where + e.what());
-    }
-  }
+  for (size_t i = 0; i < scene.meshes.size(); ++i) geometry.meshes.push_back(loadSceneMesh(scene, i));
   return geometry;
 }
 

@@ -30,6 +30,8 @@ struct LoadedScene {
 };
 LoadedScene loadScene(const std::string& presetPath);
 SceneGeometry loadSceneGeometry(const Scene& scene);
+// Mesh `index` of the scene; a GlowError names "$.meshes[index].source" and the file's problem.
+std::shared_ptr<const TriangleMesh> loadSceneMesh(const Scene& scene, size_t index);
 
 // Resolves a path written in a preset against the preset's folder.
 std::string resolvePresetPath(const Scene& scene, const std::string& path);

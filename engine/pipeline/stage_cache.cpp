@@ -1,5 +1,7 @@
 #include "pipeline/stage_cache.h"
 
+#include <algorithm>
+
 #include "io/discharge_preset.h"
 #include "io/mesh_file.h"
 #include "io/preset.h"
@@ -14,26 +16,31 @@ double millisecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// ---- What each stage reads: two scenes with equal keys give equal stage outputs. ----------
+}  // namespace
 
-bool sameStrandInputs(const Scene& a, const Scene& b) {
-  if (a.meshes.size() != b.meshes.size() || a.strands.size() != b.strands.size()) return false;
-  for (size_t i = 0; i < a.meshes.size(); ++i) {
-    const SceneMesh &x = a.meshes[i], &y = b.meshes[i];
-    if (!(x.source == y.source && x.transform == y.transform && x.strands == y.strands)) return false;
-  }
-  for (size_t i = 0; i < a.strands.size(); ++i)
-    if (a.strands[i].curve.p != b.strands[i].curve.p) return false;
-  return a.base_dir == b.base_dir;
+Json strandStageKey(const Scene& scene) {
+  const Json preset = presetToJson(scene);
+  Json key = {{"meshes", Json::array()}, {"strands", Json::array()}, {"base_dir", scene.base_dir}};
+  for (const Json& m : preset["meshes"])
+    key["meshes"].push_back({{"source", m["source"]}, {"transform", m["transform"]}, {"strands", m["strands"]}});
+  for (const Json& s : preset["strands"]) key["strands"].push_back(s["points"]);
+  return key;
 }
 
-bool sameDischargeInputs(const Scene& a, const Scene& b) {
-  if (writeDischarge(a.discharge) != writeDischarge(b.discharge)) return false;
+Json dischargeStageKey(const Scene& scene) {
+  Json key = {{"scene", writeDischarge(scene.discharge)}, {"meshes", Json::array()}, {"strands", Json::array()}};
+  for (const SceneMesh& m : scene.meshes) key["meshes"].push_back(m.discharge_override);
+  for (const ExplicitStrand& s : scene.strands) key["strands"].push_back(s.discharge_override);
+  return key;
+}
+
+namespace {
+
+bool sameSurfaceInputs(const Scene& a, const Scene& b) {
+  if (a.meshes.size() != b.meshes.size()) return false;
   for (size_t i = 0; i < a.meshes.size(); ++i)
-    if (a.meshes[i].discharge_override != b.meshes[i].discharge_override) return false;
-  for (size_t i = 0; i < a.strands.size(); ++i)
-    if (a.strands[i].discharge_override != b.strands[i].discharge_override) return false;
-  return true;
+    if (!(a.meshes[i].source == b.meshes[i].source && a.meshes[i].transform == b.meshes[i].transform)) return false;
+  return a.base_dir == b.base_dir;
 }
 
 bool sameRenderInputs(const Scene& a, const Scene& b) {
@@ -78,21 +85,25 @@ std::shared_ptr<const SceneStages> StageCache::update(const Scene& scene) {
   });
 
   const SceneStages* prev = current_.get();
-  const bool strandsValid = prev && sameStrandInputs(prev->scene, scene);
+  const bool strandsValid = prev && strandStageKey(prev->scene) == strandStageKey(scene);
   if (strandsValid) {
     next->strands = prev->strands;
     next->strandsVersion = prev->strandsVersion;
   } else {
     const auto t0 = Clock::now();
     next->strands = std::make_shared<const StrandSet>(generateSceneStrands(scene, next->geometry));
-    next->strandsVersion = (prev ? prev->strandsVersion : 0) + 1;
+    next->strandsVersion = ++lastStrandsVersion_;
     timings_.strandsMs = millisecondsSince(t0);
     ++counters_.strandBuilds;
   }
 
-  if (strandsValid && sameDischargeInputs(prev->scene, scene)) {
-    next->glow = prev->glow;
-    next->glowVersion = prev->glowVersion;
+  const Json dischargeKey = dischargeStageKey(scene);
+  const auto cachedGlow = std::find_if(glowHistory_.begin(), glowHistory_.end(), [&](const CachedGlow& c) {
+    return c.strandsVersion == next->strandsVersion && c.key == dischargeKey;
+  });
+  if (cachedGlow != glowHistory_.end()) {
+    next->glow = cachedGlow->glow;
+    next->glowVersion = cachedGlow->glowVersion;
   } else {
     const auto t0 = Clock::now();
     const ResolvedDischarge discharge = resolveDischarge(scene);
@@ -104,18 +115,30 @@ std::shared_ptr<const SceneStages> StageCache::update(const Scene& scene) {
     } else {
       next->glow = std::make_shared<const GlowField>(glowStrandInputs(*next->strands, discharge));
     }
-    next->glowVersion = (prev ? prev->glowVersion : 0) + 1;
+    next->glowVersion = ++lastGlowVersion_;
     timings_.glowMs = millisecondsSince(t0);
     ++counters_.glowSolves;
+    glowHistory_.insert(glowHistory_.begin(), {next->strandsVersion, dischargeKey, next->glow, next->glowVersion});
+    if (glowHistory_.size() > kGlowHistory) glowHistory_.pop_back();
   }
 
-  if (prev && prev->render && prev->glowVersion == next->glowVersion && sameRenderInputs(prev->scene, scene)) {
+  if (prev && prev->surfaces && sameSurfaceInputs(prev->scene, scene)) {
+    next->surfaces = prev->surfaces;
+    next->surfacesVersion = prev->surfacesVersion;
+  } else {
+    next->surfaces = buildSurfaces(scene, next->geometry);
+    next->surfacesVersion = ++lastSurfacesVersion_;
+    ++counters_.surfaceBuilds;
+  }
+
+  if (prev && prev->render && prev->glowVersion == next->glowVersion && prev->surfacesVersion == next->surfacesVersion &&
+      sameRenderInputs(prev->scene, scene)) {
     next->render = prev->render;
     next->renderVersion = prev->renderVersion;
   } else {
     const auto t0 = Clock::now();
-    next->render = buildRenderScene(scene, next->geometry, next->glow);
-    next->renderVersion = (prev ? prev->renderVersion : 0) + 1;
+    next->render = buildRenderScene(scene, next->geometry, next->glow, next->surfaces);
+    next->renderVersion = ++lastRenderVersion_;
     timings_.renderMs = millisecondsSince(t0);
     ++counters_.renderBuilds;
   }

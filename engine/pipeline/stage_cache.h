@@ -1,8 +1,10 @@
 #pragma once
 // The data flow of DESIGN.md as a cache: Scene -> geometry -> StrandSet -> GlowField ->
-// RenderScene. Each stage is a pure function of its inputs; update() compares the inputs of every
-// stage with those it last ran on and re-runs only the stages whose inputs changed, so a material
-// tweak never re-solves strands and a discharge tweak never re-samples them.
+// RenderScene, with the surface BVH a stage of its own. Each stage is a pure function of its
+// inputs; update() compares the inputs of every stage with those it last ran on and re-runs only
+// the stages whose inputs changed, so a material tweak never re-solves strands, a discharge tweak
+// never re-samples them and neither rebuilds the BVH. The last few glow solves are kept, so going
+// back to earlier physics (undo, the next camera of a wedge) does not solve again.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -21,7 +23,8 @@ struct StageCounters {
   uint64_t meshLoads = 0;      // mesh files read or procedural meshes built
   uint64_t strandBuilds = 0;   // sharpness + roots + curves of the scene
   uint64_t glowSolves = 0;     // discharge solves of every strand
-  uint64_t renderBuilds = 0;   // render scene (BVH, BSDFs, camera, environment) builds
+  uint64_t surfaceBuilds = 0;  // Embree BVH builds of the meshes in world space
+  uint64_t renderBuilds = 0;   // render scene (BSDFs, camera, environment, glow light) builds
 };
 
 struct StageTimings {
@@ -36,11 +39,20 @@ struct SceneStages {
   SceneGeometry geometry;
   std::shared_ptr<const StrandSet> strands;
   std::shared_ptr<const GlowField> glow;
+  std::shared_ptr<const EmbreeScene> surfaces;
   std::shared_ptr<const RenderScene> render;
   uint64_t strandsVersion = 0;
   uint64_t glowVersion = 0;
+  uint64_t surfacesVersion = 0;
   uint64_t renderVersion = 0;
 };
+
+// What the strand and discharge stages read of a scene: two scenes with equal keys give the same
+// strands (mesh sources, transforms, strand settings, hand-drawn curves) and, with the same
+// strands, the same solve (the discharge section and every override). The cache compares them;
+// a wedge orders its points by them so that points sharing a stage run one after the other.
+Json strandStageKey(const Scene& scene);
+Json dischargeStageKey(const Scene& scene);
 
 class StageCache {
  public:
@@ -60,6 +72,18 @@ class StageCache {
     std::shared_ptr<const TriangleMesh> mesh;
   };
   std::vector<CachedMesh> meshes_;
+  // Recent solves: the glow of the strands of strandsVersion under the discharge inputs `key`.
+  struct CachedGlow {
+    uint64_t strandsVersion = 0;
+    Json key;
+    std::shared_ptr<const GlowField> glow;
+    uint64_t glowVersion = 0;
+  };
+  static constexpr size_t kGlowHistory = 8;
+  std::vector<CachedGlow> glowHistory_;
+  // Versions count up for ever (never reused, even after a failed update), so a version names
+  // one stage output.
+  uint64_t lastStrandsVersion_ = 0, lastGlowVersion_ = 0, lastSurfacesVersion_ = 0, lastRenderVersion_ = 0;
   std::shared_ptr<const SceneStages> current_;
   StageCounters counters_;
   StageTimings timings_;

@@ -98,10 +98,23 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
   const int nc = static_cast<int>(names.size());
 
   OIIO::ImageSpec spec(film.width, film.height, nc, OIIO::TypeDesc::FLOAT);
+  if (options.window.fullWidth > 0) {
+    const ExrWindow& w = options.window;
+    if (w.x < 0 || w.y < 0 || w.x + film.width > w.fullWidth || w.y + film.height > w.fullHeight)
+      throw GlowError("writeExr: a " + std::to_string(film.width) + "x" + std::to_string(film.height) +
+                      " tile at (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") does not fit a " +
+                      std::to_string(w.fullWidth) + "x" + std::to_string(w.fullHeight) + " frame");
+    spec.x = w.x;
+    spec.y = w.y;
+    spec.full_x = spec.full_y = 0;
+    spec.full_width = w.fullWidth;
+    spec.full_height = w.fullHeight;
+  }
   spec.channelnames = names;
   spec.alpha_channel = 3;
   spec.z_channel = depthChannel;
   spec.attribute("compression", "zip");
+  if (!options.stampDate) spec.attribute("DateTime", "");  // OpenImageIO stamps the time otherwise
   spec.attribute(kPresetAttribute, options.presetJson);
   for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
 
@@ -159,22 +172,48 @@ ExrFilm readExr(const std::string& path) {
                       ", not a whole number of samples");
     out.film.sampleCount[i] = static_cast<uint32_t>(count[i]);
   }
+  bool hasDenoised = false;
+  for (const std::string& name : spec.channelnames) hasDenoised |= name == "denoised.R";
+  if (hasDenoised) read({"denoised.R", "denoised.G", "denoised.B"}, out.denoised);
+  out.window = {spec.x, spec.y, spec.full_width, spec.full_height};
   out.presetJson = spec.get_string_attribute(kPresetAttribute);
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    const std::string name = p.name().string();
+    if (name.rfind("glow:", 0) == 0 && name != kPresetAttribute && p.type() == OIIO::TypeDesc::STRING)
+      out.attributes.emplace_back(name, p.get_string());
+  }
+  return out;
+}
+
+std::string ExrFilm::attribute(const std::string& key) const {
+  for (const auto& [k, v] : attributes)
+    if (k == key) return v;
+  return "";
+}
+
+DisplayImage toneMapped(const FilmBuffers& film, const PngOptions& options) {
+  requireSize(options.image, film, "writePng: image");
+  const std::span<const float> rgb = options.image.empty() ? std::span<const float>(film.beauty) : options.image;
+  const size_t n = pixelCount(film);
+  DisplayImage out{film.width, film.height, std::vector<unsigned char>(3 * n)};
+  for (size_t i = 0; i < n; ++i) {
+    const Rgb radiance = Rgb(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]) * options.exposureScale;
+    const Rgb display = toneMap(isFinite(radiance) ? radiance : Rgb(0.0), options.curve);
+    for (int c = 0; c < 3; ++c) out.rgb[3 * i + c] = static_cast<unsigned char>(std::lround(display[c] * 255.0));
+  }
   return out;
 }
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options) {
-  requireSize(options.image, film, "writePng: image");
-  const std::span<const float> rgb = options.image.empty() ? std::span<const float>(film.beauty) : options.image;
-  const size_t n = pixelCount(film);
-  std::vector<unsigned char> pixels(3 * n);
-  for (size_t i = 0; i < n; ++i) {
-    const Rgb radiance = Rgb(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]) * options.exposureScale;
-    const Rgb display = toneMap(isFinite(radiance) ? radiance : Rgb(0.0), options.curve);
-    for (int c = 0; c < 3; ++c) pixels[3 * i + c] = static_cast<unsigned char>(std::lround(display[c] * 255.0));
-  }
-  OIIO::ImageSpec spec(film.width, film.height, 3, OIIO::TypeDesc::UINT8);
-  writeAtomically(path, "png", spec, pixels.data());
+  writePng(path, toneMapped(film, options));
+}
+
+void writePng(const std::string& path, const DisplayImage& image) {
+  if (image.width < 1 || image.height < 1 || image.rgb.size() != 3 * static_cast<size_t>(image.width) * image.height)
+    throw GlowError("cannot write " + path + ": the image is " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + " with " + std::to_string(image.rgb.size()) + " bytes");
+  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  writeAtomically(path, "png", spec, image.rgb.data());
 }
 
 }  // namespace glow

@@ -19,14 +19,18 @@ std::vector<TriangleMesh> worldMeshes(const Scene& scene, const SceneGeometry& g
   return meshes;
 }
 
+std::shared_ptr<const EmbreeScene> buildSurfaces(const Scene& scene, const SceneGeometry& geometry) {
+  return std::make_shared<const EmbreeScene>(worldMeshes(scene, geometry));
+}
+
 std::shared_ptr<const RenderScene> buildRenderScene(const Scene& scene, const SceneGeometry& geometry,
-                                                    std::shared_ptr<const GlowField> glow) {
+                                                    std::shared_ptr<const GlowField> glow,
+                                                    std::shared_ptr<const EmbreeScene> surfaces) {
   auto rs = std::make_shared<RenderScene>();
   rs->width = static_cast<int>(scene.render.width);
   rs->height = static_cast<int>(scene.render.height);
   rs->camera = makeCamera(scene.camera, rs->width, rs->height);
-  const std::vector<TriangleMesh> meshes = worldMeshes(scene, geometry);
-  rs->surfaces = std::make_unique<EmbreeScene>(meshes);
+  rs->surfaces = surfaces ? std::move(surfaces) : buildSurfaces(scene, geometry);
   rs->bsdfs.reserve(scene.meshes.size());
   for (const SceneMesh& m : scene.meshes) rs->bsdfs.push_back(makeBsdf(m.material));
   const std::string image =

@@ -25,12 +25,14 @@ Renderer::Renderer(std::shared_ptr<const RenderScene> scene, RendererOptions opt
   options_.tileSize = std::max(1, options_.tileSize);
 }
 
-void Renderer::renderTile(Film& film, int x0, int y0, int x1, int y1, int samplesPerPixel) const {
+void Renderer::renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1,
+                          int samplesPerPixel) const {
   const RenderScene& scene = *scene_;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
+      const int fx = x - origin.x0, fy = y - origin.y0;
       const uint64_t pixelKey = hashKey(options_.seed, static_cast<uint64_t>(y) * scene.width + x);
-      const uint32_t first = film.sampleCount(x, y);
+      const uint32_t first = film.sampleCount(fx, fy);
       for (int s = 0; s < samplesPerPixel; ++s) {
         Sampler sampler(options_.sampler, pixelKey, first + static_cast<uint32_t>(s));
         // Box pixel filter: a uniform position inside the pixel (pbrt-v4 section 8.8).
@@ -38,18 +40,29 @@ void Renderer::renderTile(Film& film, int x0, int y0, int x1, int y1, int sample
         const Vec2 lens = sampler.get2D();
         const Vec2 filmPoint((x + jitter.x) / scene.width, (y + jitter.y) / scene.height);
         const Ray ray = generateRay(scene.camera, filmPoint, lens);
-        film.addSample(x, y, tracePath(scene, ray, sampler, options_.integrator));
+        film.addSample(fx, fy, tracePath(scene, ray, sampler, options_.integrator));
       }
     }
 }
 
 PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel) const {
+  return renderPass(film, frame(), samplesPerPixel, cancel);
+}
+
+PassResult Renderer::renderPass(Film& film, const PixelBounds& bounds, int samplesPerPixel,
+                                const CancelToken& cancel) const {
   const RenderScene& scene = *scene_;
-  if (film.width() != scene.width || film.height() != scene.height)
+  if (bounds.x0 < 0 || bounds.y0 < 0 || bounds.x1 > scene.width || bounds.y1 > scene.height || bounds.width() < 1 ||
+      bounds.height() < 1)
+    throw GlowError("renderer: pixel bounds " + std::to_string(bounds.x0) + "," + std::to_string(bounds.y0) + "," +
+                    std::to_string(bounds.x1) + "," + std::to_string(bounds.y1) + " are not a non-empty part of the " +
+                    std::to_string(scene.width) + "x" + std::to_string(scene.height) + " frame");
+  if (film.width() != bounds.width() || film.height() != bounds.height())
     throw GlowError("renderer: film is " + std::to_string(film.width()) + "x" + std::to_string(film.height()) +
-                    " but the scene renders " + std::to_string(scene.width) + "x" + std::to_string(scene.height));
+                    " but the pixels to render are " + std::to_string(bounds.width()) + "x" +
+                    std::to_string(bounds.height()));
   const int ts = options_.tileSize;
-  const int tilesX = (scene.width + ts - 1) / ts, tilesY = (scene.height + ts - 1) / ts;
+  const int tilesX = (bounds.width() + ts - 1) / ts, tilesY = (bounds.height() + ts - 1) / ts;
   std::atomic<uint64_t> tilesDone{0};
   std::atomic<bool> stopped{false};
   std::atomic<uint64_t> samples{0}, rays{0};
@@ -59,12 +72,12 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
         stopped.store(true, std::memory_order_relaxed);
         return;
       }
-      const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
-      const int x1 = std::min(x0 + ts, scene.width), y1 = std::min(y0 + ts, scene.height);
+      const int x0 = bounds.x0 + (tile % tilesX) * ts, y0 = bounds.y0 + (tile / tilesX) * ts;
+      const int x1 = std::min(x0 + ts, bounds.x1), y1 = std::min(y0 + ts, bounds.y1);
       // The thread's own counter: valid because a tile runs to its end on one thread (tracePath
       // starts no TBB work, so nothing is stolen in between); nested parallelism would break it.
       const uint64_t raysBefore = EmbreeScene::raysTracedByThisThread();
-      renderTile(film, x0, y0, x1, y1, samplesPerPixel);
+      renderTile(film, bounds, x0, y0, x1, y1, samplesPerPixel);
       rays.fetch_add(EmbreeScene::raysTracedByThisThread() - raysBefore, std::memory_order_relaxed);
       samples.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0) * samplesPerPixel, std::memory_order_relaxed);
       tilesDone.fetch_add(1, std::memory_order_relaxed);

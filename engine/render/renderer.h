@@ -33,6 +33,15 @@ struct CancelToken {
   bool cancelled() const { return generation && generation->load(std::memory_order_relaxed) != expected; }
 };
 
+// Pixel bounds [x0, x1) x [y0, y1) of the image (pbrt-v4's --pixelbounds): a tile of a frame
+// that several processes render apart and `glow merge` puts together.
+struct PixelBounds {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+  bool operator==(const PixelBounds&) const = default;
+};
+
 struct PassResult {
   bool completed = true;      // false: cancelled, some tiles did not get this pass's samples
   uint64_t samples = 0;       // camera samples traced in this pass
@@ -46,12 +55,18 @@ class Renderer {
   // Adds samplesPerPixel samples to every pixel of `film` (which must match the scene's
   // resolution), continuing each pixel's sample sequence where it stopped.
   PassResult renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel = {}) const;
+  // The same for the pixels inside `bounds` only: `film` is the size of the bounds and its pixel
+  // (x, y) is the image's pixel (bounds.x0 + x, bounds.y0 + y). A pixel's samples depend on its
+  // image position alone, so tiles rendered apart equal the whole frame bit for bit.
+  PassResult renderPass(Film& film, const PixelBounds& bounds, int samplesPerPixel, const CancelToken& cancel = {}) const;
+  PixelBounds frame() const { return {0, 0, scene_->width, scene_->height}; }
 
   const RenderScene& scene() const { return *scene_; }
   const RendererOptions& options() const { return options_; }
 
  private:
-  void renderTile(Film& film, int x0, int y0, int x1, int y1, int samplesPerPixel) const;
+  // Image pixels [x0, x1) x [y0, y1) into `film`, whose pixel (0, 0) is image pixel `origin`.
+  void renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, int samplesPerPixel) const;
 
   std::shared_ptr<const RenderScene> scene_;
   RendererOptions options_;

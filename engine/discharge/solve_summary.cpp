@@ -1,0 +1,19 @@
+#include "discharge/solve_summary.h"
+
+namespace glow {
+
+SolveSummary summarizeSolve(const GlowField& field) {
+  SolveSummary s;
+  for (size_t i = 0; i < field.strandCount(); ++i) {
+    const GlowStrand& g = field.strand(i);
+    const StrandDiagnostics& d = g.diagnostics;
+    s.all.merge(d);
+    s.flaggedStrands += d.clamped || d.unstable || d.stepLimit;
+    if (g.degenerate()) ++s.skipped;
+    else ++s.strands;
+  }
+  s.totalPower = field.totalPower();
+  return s;
+}
+
+}  // namespace glow

@@ -1,0 +1,20 @@
+#pragma once
+// One line about a whole solve: what `glow solve` prints, what wedge.json records per point and
+// what the Python module returns beside the per-strand table.
+#include <cstdint>
+
+#include "discharge/glow_field.h"
+
+namespace glow {
+
+struct SolveSummary {
+  int64_t strands = 0;         // solved (non-degenerate) strands
+  int64_t skipped = 0;         // zero-length strands
+  int64_t flaggedStrands = 0;  // clamped, unstable or out of step budget
+  double totalPower = 0.0;
+  StrandDiagnostics all;       // merged over every strand
+};
+
+SolveSummary summarizeSolve(const GlowField& field);
+
+}  // namespace glow
