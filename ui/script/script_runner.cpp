@@ -9,6 +9,7 @@
 
 #include "io/atomic_file.h"
 #include "io/preset.h"
+#include "io/preset_edit.h"
 #include "panels/panels.h"
 
 namespace glow::ui {
@@ -96,11 +97,10 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
   }
   const std::string& cmd = w[0];
   if (cmd == "set") {
-    Json preset = presetToJson(ctx.document.scene());
-    const Json::json_pointer pointer(arg(1));
-    if (!preset.contains(pointer)) throw GlowError("no value at " + arg(1) + " in the preset");
-    preset[pointer] = Json::parse(arg(2));
-    ctx.document.apply(parsePreset(preset.dump(), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
+    // The same edit as `glow ... --set POINTER=VALUE` (io/preset_edit.h).
+    const std::string label = file_ + ":" + std::to_string(c.line);
+    const PresetEdit edit{arg(1), parseEditValue(arg(2), label)};
+    ctx.document.apply(applyPresetEdit(ctx.document.scene(), edit, label));
     return true;
   }
   if (cmd == "display") {

@@ -2,7 +2,8 @@
 // Scripted mode (`glow-editor --script FILE`): drives the real window the way a user would, for
 // the GUI test and for reproducible screenshots. One command a line, '#' starts a comment:
 //
-//   set /json/pointer VALUE    edit the scene through its preset JSON (validated like a load)
+//   set /json/pointer VALUE    edit the scene through its preset JSON, exactly as glow's --set
+//                              (io/preset_edit.h: validated like a load; a bare word is a string)
 //   display BUFFER             beauty | denoised | albedo | normal | depth | sharpness
 //   overlay on|off             the strand overlay
 //   select mesh|strand N       select in the outliner
