@@ -13,6 +13,7 @@ option(GLOW_BUILD_EDITOR "Build the glow-editor GUI (GLFW, OpenGL, ImGui)" ON)
 option(GLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GLOW_WITH_OIDN "Use Intel Open Image Denoise when the build finds it" OFF)
+option(GLOW_BUILD_PYTHON "Build the glow Python module (pybind11) and its pytest suite" ON)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports false -Wrestrict positives inside libstdc++ for "literal" + std::string at -O3
@@ -33,6 +34,26 @@ find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+include(GNUInstallDirs)
+# The Python module links the static engine into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(GLOW_BUILD_PYTHON)
+  # Debian's python3, whose numpy, pytest and matplotlib the module and its tests use, rather
+  # than whichever python3 comes first on PATH (a pyenv shim, say).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  # Where Debian's python3 looks for modules under the install prefix.
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(GLOW_PYTHON_INSTALL_DIR_DEFAULT lib/python3/dist-packages)
+  else()
+    set(GLOW_PYTHON_INSTALL_DIR_DEFAULT lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+  endif()
+  set(GLOW_PYTHON_INSTALL_DIR ${GLOW_PYTHON_INSTALL_DIR_DEFAULT} CACHE PATH "Install directory of the glow module")
+endif()
 
 enable_testing()
 add_subdirectory(engine)
@@ -46,3 +67,7 @@ endif()
 if(GLOW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build/release [--prefix P]`: glow, glow-editor, the Python module and the
+# resources (share/glow, found at run time when this source tree is gone: core/resources.h).
+install(FILES resources/default.json resources/gases.json DESTINATION ${CMAKE_INSTALL_DATADIR}/glow)

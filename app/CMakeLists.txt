@@ -8,3 +8,17 @@ if(GLOW_BUILD_EDITOR)
   target_link_libraries(glow-editor PRIVATE glow_ui CLI11::CLI11)
   set_target_properties(glow-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+install(TARGETS glow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(GLOW_BUILD_EDITOR)
+  install(TARGETS glow-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# `import glow` (python/glow_module.cpp), built into build/<config>/python.
+if(GLOW_BUILD_PYTHON)
+  # NO_EXTRAS: no link-time optimisation of the whole static engine into the module.
+  pybind11_add_module(glow_python MODULE NO_EXTRAS python/glow_module.cpp)
+  target_link_libraries(glow_python PRIVATE glow_engine)
+  set_target_properties(glow_python PROPERTIES OUTPUT_NAME glow LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  install(TARGETS glow_python LIBRARY DESTINATION ${GLOW_PYTHON_INSTALL_DIR})
+endif()

@@ -4,6 +4,7 @@ add_library(glow_engine STATIC ${GLOW_ENGINE_SOURCES})
 target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glow_engine PUBLIC
   GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+  GLOW_INSTALLED_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/glow"
   _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_link_libraries(glow_engine PUBLIC
   glm::glm TBB::tbb embree OpenImageIO::OpenImageIO OpenMeshCore nlohmann_json::nlohmann_json

@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

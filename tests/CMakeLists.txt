@@ -18,3 +18,32 @@ if(GLOW_BUILD_EDITOR)
   add_dependencies(glow_tests glow-editor)
 endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The Python module's suite (tests/python), with Debian's pytest. In a sanitizer build the
+# module is instrumented and the interpreter is not, so the sanitizer runtimes are preloaded,
+# and leak detection is off: CPython keeps its interned objects alive at exit by design.
+if(GLOW_BUILD_PYTHON)
+  set(GLOW_PYTEST_ENV
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+    "GLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "GLOW_CLI=$<TARGET_FILE:glow>"
+    "PYTHONDONTWRITEBYTECODE=1")
+  if(GLOW_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE GLOW_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE GLOW_LIBUBSAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND GLOW_PYTEST_ENV "LD_PRELOAD=${GLOW_LIBASAN}:${GLOW_LIBUBSAN}"
+         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  add_test(NAME python.glow
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.glow PROPERTIES ENVIRONMENT "${GLOW_PYTEST_ENV}" TIMEOUT 600)
+  add_dependencies(glow_tests glow_python)
+endif()
+
+# The Slurm scripts on a real one-node cluster on localhost (docs/farm.md). Release only: it tests
+# the scripts and the bit-for-bit merges, which the sanitizer build's gtest cases cover already,
+# and the sanitizer binaries would triple its time.
+if(NOT GLOW_SANITIZE)
+  add_test(NAME slurm.local_cluster COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm/test-local-cluster.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()

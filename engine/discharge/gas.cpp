@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/resources.h"
 #include "io/json_reader.h"
 
 namespace glow {
@@ -70,7 +71,7 @@ GasLibrary GasLibrary::load(const std::string& path) {
 }
 
 const GasLibrary& GasLibrary::builtin() {
-  static const GasLibrary library = load(std::string(GLOW_RESOURCE_DIR) + "/gases.json");
+  static const GasLibrary library = load(resourcePath("gases.json"));
   return library;
 }
 

@@ -1,5 +1,6 @@
 #include "io/preset_edit.h"
 
+#include <algorithm>
 #include <cctype>
 
 namespace glow {
@@ -129,6 +130,49 @@ Scene applyPresetEdits(const Scene& scene, std::span<const PresetEdit> edits) {
   Scene edited = scene;
   for (const PresetEdit& e : edits) edited = applyPresetEdit(edited, e, "--set " + e.text());
   return edited;
+}
+
+namespace {
+
+std::string escapeToken(const std::string& key) {
+  std::string out;
+  for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return out;
+}
+
+void collectDifferences(const Json& from, const Json& to, const std::string& pointer, std::vector<PresetEdit>& out) {
+  if (from == to) return;
+  if (from.is_object() && to.is_object()) {
+    for (auto it = from.begin(); it != from.end(); ++it)
+      if (!to.contains(it.key())) {  // a removed key: only the whole object can say so
+        out.push_back({pointer, to});
+        return;
+      }
+    for (auto it = to.begin(); it != to.end(); ++it) {
+      const std::string child = pointer + "/" + escapeToken(it.key());
+      if (from.contains(it.key())) collectDifferences(from.at(it.key()), it.value(), child, out);
+      else out.push_back({child, it.value()});
+    }
+    return;
+  }
+  const auto ofObjects = [](const Json& a) {
+    return a.is_array() && !a.empty() && std::all_of(a.begin(), a.end(), [](const Json& v) { return v.is_object(); });
+  };
+  if (from.is_array() && to.is_array() && from.size() == to.size() && ofObjects(from) && ofObjects(to)) {
+    for (size_t i = 0; i < to.size(); ++i) collectDifferences(from[i], to[i], pointer + "/" + std::to_string(i), out);
+    return;
+  }
+  out.push_back({pointer, to});
+}
+
+}  // namespace
+
+std::vector<PresetEdit> presetDifferences(const Json& from, const Json& to) {
+  std::vector<PresetEdit> out;
+  if (from == to) return out;
+  if (!from.is_object() || !to.is_object()) throw GlowError("presetDifferences: presets are JSON objects");
+  collectDifferences(from, to, "", out);
+  return out;
 }
 
 LoadedScene loadScene(const std::string& presetPath, std::span<const PresetEdit> edits) {

@@ -42,6 +42,14 @@ Scene applyPresetEdits(const Scene& scene, std::span<const PresetEdit> edits);
 // The value a preset has at `pointer` (nullptr when there is none).
 const Json* presetValueAt(const Json& preset, const std::string& pointer);
 
+// The edits that turn preset `from` into preset `to`, applied in order by applyPresetEdits: one
+// per changed leaf (a number, string or boolean), one per changed array of numbers ([x, y, z] as
+// a whole), objects and arrays of objects compared key by key and index by index; where keys are
+// removed or an array of objects changes length, the enclosing value as a whole. Empty when the
+// two are equal. (What the editor writes as --set edits of unsaved changes, and how it labels a
+// snapshot by what changed.)
+std::vector<PresetEdit> presetDifferences(const Json& from, const Json& to);
+
 // readPresetFile, the edits, then the meshes of the edited scene (loadScene with edits).
 LoadedScene loadScene(const std::string& presetPath, std::span<const PresetEdit> edits);
 

@@ -66,6 +66,33 @@ TEST(PresetEdit, ValueTextIsJsonOrABareWord) {
   EXPECT_THROW(parseEditValue("", "x"), GlowError);
 }
 
+TEST(PresetEdit, DifferencesReplayedGiveTheOtherPreset) {
+  const Scene a = readPresetFile(kDefaultPreset);
+  Scene b = a;
+  b.discharge.alpha0 = 42.0;
+  b.camera.position = {1, 2, 3};
+  b.meshes[2].strands.count = 17;
+  b.meshes[1].discharge_override = {{"alpha0", 5.0}};
+  b.strands[0].curve.p[2] = {0.1, 0.2, 0.3};
+  const std::vector<PresetEdit> edits = presetDifferences(presetToJson(a), presetToJson(b));
+  std::vector<std::string> pointers;
+  for (const PresetEdit& e : edits) pointers.push_back(e.pointer);
+  EXPECT_EQ(pointers, (std::vector<std::string>{"/camera/position", "/discharge/alpha0", "/meshes/1/discharge",
+                                                "/meshes/2/strands/count", "/strands/0/points"}));
+  EXPECT_EQ(presetToJson(applyPresetEdits(a, edits)), presetToJson(b));
+  EXPECT_TRUE(presetDifferences(presetToJson(a), presetToJson(a)).empty());
+  // A mesh more or less: the mesh list as a whole.
+  Scene c = a;
+  c.meshes.pop_back();
+  const std::vector<PresetEdit> fewer = presetDifferences(presetToJson(a), presetToJson(c));
+  ASSERT_EQ(fewer.size(), 1u);
+  EXPECT_EQ(fewer[0].pointer, "/meshes");
+  EXPECT_EQ(presetToJson(applyPresetEdits(a, fewer)), presetToJson(c));
+  // A removed override: the enclosing object.
+  const std::vector<PresetEdit> back = presetDifferences(presetToJson(b), presetToJson(a));
+  EXPECT_EQ(presetToJson(applyPresetEdits(b, back)), presetToJson(a));
+}
+
 // The load's error classes (tests/io/preset_test.cpp), each through an edit.
 TEST(PresetEditErrors, InvalidJson) { expectEditError("/camera/position=[0, 1", {":1:", "invalid JSON"}); }
 

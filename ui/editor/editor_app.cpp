@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/resources.h"
 #include "io/atomic_file.h"
 #include "io/preset.h"
 #include "panels/panels.h"
@@ -103,7 +104,7 @@ void syncSession(EditorContext& ctx, uint64_t& handledError) {
 
 int runEditor(const EditorOptions& options) {
   // Everything that can fail before a window exists fails here, on the command line.
-  const std::string presetPath = options.preset.empty() ? std::string(GLOW_RESOURCE_DIR) + "/default.json" : options.preset;
+  const std::string presetPath = options.preset.empty() ? resourcePath("default.json") : options.preset;
   LoadedScene loaded;
   try {
     loaded = loadScene(presetPath);
