@@ -222,7 +222,9 @@ DisplayImage composeContactSheet(const ContactSheet& sheet) {
     for (int c = 0; c < L.columns; ++c)
       canvas.text(columnAxis.valueLabels[c], L.gridX + c * (L.cellWidth + kGap) + L.cellWidth / 2, L.columnLabelY,
                   kAxisSize, L.cellWidth, true, kTextColour);
-    canvas.text("rows", kMargin, L.columnLabelY, kAxisSize, L.rowHeaderWidth - kPad, false, kDimText);
+    std::string rowNames;
+    for (size_t a = 0; a + 1 < sheet.axes.size(); ++a) rowNames += (a ? ", " : "") + sheet.axes[a].name;
+    canvas.text("rows: " + rowNames, kMargin, L.columnLabelY, kAxisSize, L.rowHeaderWidth - kPad, false, kDimText);
     for (int r = 0; r < L.rows; ++r) {
       const int y = L.gridY + r * (L.cellHeight + L.labelHeight + kGap);
       const std::vector<std::string> rowLines = lines(L.rowLabels[r]);
