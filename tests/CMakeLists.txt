@@ -5,6 +5,9 @@ file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 if(NOT GLOW_BUILD_EDITOR)
   list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/gui/")
 endif()
+# tests/ui tests the editor's logic without a window (glow_ui on headless ImGui): its own binary,
+# since glow_tests links the engine only.
+list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/ui/")
 add_executable(glow_tests ${GLOW_TEST_SOURCES})
 target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glow_tests PRIVATE
@@ -18,6 +21,15 @@ if(GLOW_BUILD_EDITOR)
   add_dependencies(glow_tests glow-editor)
 endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+if(GLOW_BUILD_EDITOR)
+  file(GLOB GLOW_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*_test.cpp)
+  add_executable(glow_ui_tests ${GLOW_UI_TEST_SOURCES})
+  target_include_directories(glow_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(glow_ui_tests PRIVATE GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+  target_link_libraries(glow_ui_tests PRIVATE glow_ui GTest::gtest_main)
+  gtest_discover_tests(glow_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
 
 # The Python module's suite (tests/python), with Debian's pytest. In a sanitizer build the
 # module is instrumented and the interpreter is not, so the sanitizer runtimes are preloaded,

@@ -79,7 +79,15 @@ Json& slotFor(Json& root, const std::string& pointer, const std::string& label) 
 }  // namespace
 
 std::string PresetEdit::text() const {
-  return pointer + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
+  // A string bare when it reads back as itself (rk4), quoted when it would not ("30", "[x").
+  if (value.is_string()) {
+    const std::string bare = value.get<std::string>();
+    try {
+      if (parseEditValue(bare, "") == value) return pointer + "=" + bare;
+    } catch (const GlowError&) {
+    }
+  }
+  return pointer + "=" + value.dump();
 }
 
 Json parseEditValue(const std::string& text, const std::string& where) {

@@ -1,14 +1,8 @@
 #include "pipeline/live_session.h"
 
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 #include <chrono>
 
-#include <tbb/task_arena.h>
-#include <tbb/task_scheduler_observer.h>
-
+#include "pipeline/background_priority.h"
 #include "pipeline/scene_glow.h"
 #include "pipeline/sharpness_view.h"
 #include "render/oidn_denoiser.h"
@@ -28,36 +22,7 @@ Scene previewOf(const Scene& scene, int divisor) {
   return s;
 }
 
-// Every thread that renders for the session runs at a lower priority than the UI thread, so the
-// window stays responsive on a machine whose cores the renderer would otherwise fill (DESIGN.md:
-// the UI thread never waits for rendering). Threads keep their full speed when the UI is idle.
-constexpr int kRenderNiceness = 19;
-
-void lowerThisThreadsPriority() {
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRenderNiceness);
-}
-
-class BackgroundPriority : public tbb::task_scheduler_observer {
- public:
-  explicit BackgroundPriority(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) { observe(true); }
-  ~BackgroundPriority() override { observe(false); }
-  void on_scheduler_entry(bool) override { lowerThisThreadsPriority(); }
-};
-
 }  // namespace
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
-#define GLOW_LEAK_SANITIZER 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(GLOW_LEAK_SANITIZER)
-// oneTBB 2021.8 frees an observer's proxy lazily, from the worker thread that last held it; when
-// that worker is parked at exit the 40-byte proxy is never freed (oneTBB PR #1410 discusses the
-// same race behind its own leak warning). LeakSanitizer reads this hook at start-up, so every
-// binary that links the live session gets the suppression, not only ctest.
-extern "C" const char* __lsan_default_suppressions() { return "leak:tbb::detail::r1::observe\n"; }
-#endif
 
 SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<DischargeSettings>& settings) {
   const auto t0 = Clock::now();
@@ -81,12 +46,7 @@ SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<Di
 }
 
 LiveSession::LiveSession(LiveSettings settings) : settings_(settings) {
-  worker_ = std::thread([this] {
-    lowerThisThreadsPriority();
-    tbb::task_arena arena;
-    BackgroundPriority priority(arena);
-    arena.execute([this] { run(); });
-  });
+  worker_ = std::thread([this] { runInBackground([this] { run(); }); });
 }
 
 LiveSession::~LiveSession() {

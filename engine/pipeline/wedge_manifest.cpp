@@ -224,16 +224,21 @@ ContactSheet wedgeContactSheetLayout(const Json& plan, const std::vector<WedgePo
   return sheet;
 }
 
+DisplayImage wedgeCellImage(const FilmBuffers& film, std::span<const float> denoised, double exposure) {
+  const std::span<const float> rgb = denoised.empty() ? std::span<const float>(film.beauty) : denoised;
+  std::vector<float> exposed(rgb.size());
+  for (size_t i = 0; i < rgb.size(); ++i) exposed[i] = static_cast<float>(rgb[i] * exposure);
+  return toneMapped(film, {1.0, ToneCurve::AcesFitted, exposed});
+}
+
 ContactSheet wedgeContactSheet(const Json& manifest, const std::vector<std::string>& files) {
   ContactSheet sheet = wedgeContactSheetLayout(manifest["plan"], {});
   const Json& points = manifest["points"];
   for (size_t i = 0; i < points.size(); ++i) {
     const ExrFilm exr = readExr(files.at(i));
-    // The file's values are exposed already; its denoised image, when it has one, is what glow
-    // render's PNG shows.
+    // The file's values are exposed already.
     const std::vector<size_t> coordinates = points[i]["coordinates"].get<std::vector<size_t>>();
-    sheet.cells.push_back(
-        {toneMapped(exr.film, {1.0, ToneCurve::AcesFitted, exr.denoised}), cellLabel(manifest["plan"], coordinates), coordinates});
+    sheet.cells.push_back({wedgeCellImage(exr.film, exr.denoised, 1.0), cellLabel(manifest["plan"], coordinates), coordinates});
   }
   return sheet;
 }

@@ -55,6 +55,12 @@ struct MergedWedge {
 };
 MergedWedge mergeWedgeManifests(const std::vector<std::string>& dirs);
 
+// A point's image in a contact sheet: the film's beauty (its denoised image when given) times
+// the exposure, rounded to float as the EXR stores it, then tone-mapped as glow render's PNG is.
+// So a sheet of films in memory (the editor's Wedge panel) and one of the EXRs (glow wedge) are
+// the same bytes.
+DisplayImage wedgeCellImage(const FilmBuffers& film, std::span<const float> denoised, double exposure);
+
 // The contact sheet of a manifest whose point files are `files` (one per point, in order):
 // each EXR tone-mapped as glow render's PNG would be (its denoised image when it has one).
 ContactSheet wedgeContactSheet(const Json& manifest, const std::vector<std::string>& files);

@@ -10,28 +10,16 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "support/editor_window.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
 namespace glow {
 namespace {
 
-struct Screenshot {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgb;
-  const uint8_t* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
-};
-
-Screenshot readPng(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  Screenshot s;
-  s.width = in->spec().width;
-  s.height = in->spec().height;
-  s.rgb.resize(static_cast<size_t>(s.width) * s.height * 3);
-  in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, s.rgb.data());
-  return s;
-}
+using test::readPng;
+using test::runEditor;
+using test::Screenshot;
 
 // The viewport's image area of a 1600x900 window (outliner 240 px, properties 380 px).
 struct Region {
@@ -64,13 +52,6 @@ std::vector<nlohmann::json> logLines(const std::string& output) {
   while (std::getline(in, line))
     if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
   return lines;
-}
-
-// Under the sanitizer build the editor runs without LeakSanitizer: Mesa's OpenGL and X11 keep
-// allocations until exit that are not Glow's. Glow's own code is leak-checked by every other test.
-test::CommandResult runEditor(const std::string& args) {
-  return test::runCommand("ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a -s '-screen 0 1600x900x24' " +
-                          std::string(GLOW_EDITOR_PATH) + " --size 1600x900 " + args);
 }
 
 TEST(EditorGui, ScriptedSessionOnTheDefaultScene) {

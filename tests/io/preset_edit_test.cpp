@@ -64,6 +64,11 @@ TEST(PresetEdit, ValueTextIsJsonOrABareWord) {
   EXPECT_EQ(parseEditValue("3d/gear.obj", "x"), Json("3d/gear.obj"));
   EXPECT_EQ(parseEditValue("[0, 1, 2]", "x"), Json::array({0, 1, 2}));
   EXPECT_THROW(parseEditValue("", "x"), GlowError);
+  // text() writes what parsePresetEdit reads back as the same edit.
+  for (const Json& v : {Json("rk4"), Json("30"), Json("[1"), Json(" padded"), Json(30), Json(0.1), Json::array({1, 2})}) {
+    const PresetEdit e{"/a/b", v};
+    EXPECT_EQ(parsePresetEdit(e.text()).value, v) << e.text();
+  }
 }
 
 TEST(PresetEdit, DifferencesReplayedGiveTheOtherPreset) {

@@ -17,6 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/preset.h"
 #include "panels/panels.h"
+#include "panels/wedge_panel.h"
 #include "script/script_runner.h"
 #include "viewport/viewport.h"
 
@@ -162,6 +163,7 @@ int runEditor(const EditorOptions& options) {
       ctx.recent.save();
     }
     Viewport viewport;
+    WedgeWindows wedgeWindows;
     uint64_t handledError = 0;
     std::string lastTitle;
 
@@ -195,6 +197,7 @@ int runEditor(const EditorOptions& options) {
       drawOutliner(ctx, layout);
       drawProperties(ctx, layout);
       viewport.draw(ctx, layout);
+      wedgeWindows.draw(ctx);
       drawStatusBar(ctx, layout);
       drawDialogs(ctx);
       handleShortcuts(ctx);
@@ -230,6 +233,7 @@ int runEditor(const EditorOptions& options) {
       glfwSwapBuffers(window);
     }
     ctx.exportJob.cancel();
+    ctx.wedgeJob.cancel();
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -8,6 +8,8 @@
 
 #include "document/scene_document.h"
 #include "editor/export_job.h"
+#include "editor/snapshots.h"
+#include "editor/wedge_job.h"
 #include "pipeline/live_session.h"
 #include "render/tonemap.h"
 
@@ -45,6 +47,22 @@ struct PendingAction {
   std::string path;  // for Open
 };
 
+// The Wedge panel's fields; "Wedge this" (right click on a numeric or enum property) adds an axis.
+struct WedgePanelState {
+  bool open = false;        // the Wedge window
+  bool sheetOpen = false;   // the contact-sheet window
+  std::vector<WedgeAxisField> axes;
+  bool zip = false;
+  int width = 160, height = 90;  // preview quality
+  int spp = 16;
+  bool bySeconds = false;
+  double seconds = 2.0;
+  std::string pngPath = "sheet.png";
+  std::string command;       // the last exported glow wedge command line
+  std::string message;       // the last outcome (exported, adopted, ...)
+  int hoveredCell = -1;
+};
+
 struct EditorContext {
   GLFWwindow* window = nullptr;
   SceneDocument document;
@@ -57,6 +75,11 @@ struct EditorContext {
   PendingAction pending;
   ExportJob exportJob;
   ExportRequest exportRequest;  // the export dialog's fields
+  Snapshots snapshots;          // the viewport's A/B snapshots
+  DisplayImage shownImage;      // the viewport's live image as last shown (what a snapshot keeps)
+  int shownSamples = 0;
+  WedgePanelState wedge;
+  WedgeJob wedgeJob;
   bool exportDialogOpen = false;
   std::vector<std::string> errors;  // shown in the error popup, oldest first
   std::string lastMessage;          // the last informational message (an export finished)

@@ -5,6 +5,7 @@
 #include "discharge/gas.h"
 #include "io/discharge_preset.h"
 #include "panels/field_widgets.h"
+#include "panels/panels.h"
 
 namespace glow::ui {
 
@@ -24,11 +25,16 @@ bool gasCombo(std::string& gas) {
   return changed;
 }
 
-bool editDischarge(DischargeSettings& s) {
+bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& pointer) {
+  FieldEditor editor;
+  editor.pointer = pointer;
+  editor.wedge = [&ctx](const WedgeAxisField& axis) { wedgeThis(ctx, axis); };
   bool changed = gasCombo(s.gas);
+  WedgeAxisField gases;  // "Wedge this" on the gas: every gas of the library
+  for (const Gas& g : GasLibrary::builtin().gases()) gases.list += (gases.list.empty() ? "" : ",") + g.name;
+  editor.offerWedge("gas", gases);
   // Every other key through the one field list (the gas combo above replaces its text field).
   std::string gas = s.gas;
-  FieldEditor editor;
   ImGui::PushID("fields");
   s.visitFields([&](const char* key, auto& field, auto&&... rest) {
     if (std::string_view(key) == "gas") return;
@@ -41,15 +47,15 @@ bool editDischarge(DischargeSettings& s) {
 
 }  // namespace
 
-bool drawDischargeSection(EditorContext&, Scene& working) {
+bool drawDischargeSection(EditorContext& ctx, Scene& working) {
   if (!ImGui::CollapsingHeader("Discharge", ImGuiTreeNodeFlags_DefaultOpen)) return false;
   ImGui::PushID("scene discharge");
-  const bool changed = editDischarge(working.discharge);
+  const bool changed = editDischarge(ctx, working.discharge, "/discharge");
   ImGui::PopID();
   return changed;
 }
 
-bool drawDischargeOverride(EditorContext& ctx, const Scene& working, nlohmann::json& override) {
+bool drawDischargeOverride(EditorContext& ctx, const Scene& working, nlohmann::json& override, const std::string& pointer) {
   if (!ImGui::CollapsingHeader("Discharge override")) return false;
   bool overriding = !override.empty();
   bool changed = false;
@@ -70,7 +76,7 @@ bool drawDischargeOverride(EditorContext& ctx, const Scene& working, nlohmann::j
     return true;
   }
   ImGui::PushID("override");
-  if (editDischarge(resolved)) {
+  if (editDischarge(ctx, resolved, pointer)) {
     changed = true;
     const Json mine = writeDischarge(resolved), scene = writeDischarge(working.discharge);
     nlohmann::json diff = nlohmann::json::object();

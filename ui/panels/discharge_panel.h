@@ -11,7 +11,8 @@ namespace glow::ui {
 // The scene-wide section; true when edited.
 bool drawDischargeSection(EditorContext& ctx, Scene& working);
 // A mesh's or strand's override: a checkbox per key to override it, then the key's widget.
-bool drawDischargeOverride(EditorContext& ctx, const Scene& working, nlohmann::json& override);
+// `pointer` is where the override is in the preset ("/meshes/2/discharge"), for "Wedge this".
+bool drawDischargeOverride(EditorContext& ctx, const Scene& working, nlohmann::json& override, const std::string& pointer);
 void drawDiagnostics(EditorContext& ctx);
 
 }  // namespace glow::ui

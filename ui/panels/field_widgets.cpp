@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include <imgui_stdlib.h>
 
@@ -47,6 +48,48 @@ void fieldTooltip(const char* doc) {
   if (doc && *doc && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", doc);
 }
 
+WedgeAxisField defaultWedgeAxis(const std::string& pointer, double value, Range range, bool integer) {
+  WedgeAxisField axis;
+  axis.pointer = pointer;
+  axis.count = 5;
+  if (range.lo >= 0.0 && value > 0.0) {
+    axis.mode = WedgeAxisField::Mode::Log;
+    axis.from = std::max(range.lo > 0.0 ? range.lo : value / 4, value / 4);
+    axis.to = std::min(range.hi, value * 4);
+  } else {
+    const double span = std::max(1.0, std::abs(value));
+    axis.mode = WedgeAxisField::Mode::Lin;
+    axis.from = std::max(range.lo, value - span);
+    axis.to = std::min(range.hi, value + span);
+  }
+  if (integer) {
+    // The values are rounded (parseWedgeAxis), and two equal after rounding are an error: log
+    // steps stay only while the smallest one is at least 1, else evenly spaced whole numbers.
+    axis.from = std::ceil(axis.from);
+    axis.to = std::floor(axis.to);
+    const double firstLogStep = axis.from * (std::pow(axis.to / axis.from, 1.0 / (axis.count - 1)) - 1.0);
+    if (axis.mode == WedgeAxisField::Mode::Lin || axis.from <= 0.0 || firstLogStep < 1.0) {
+      axis.mode = WedgeAxisField::Mode::Lin;
+      axis.count = static_cast<int>(std::clamp(axis.to - axis.from + 1.0, 1.0, 5.0));
+    }
+  }
+  return axis;
+}
+
+void FieldEditor::offerWedge(const char* key, const WedgeAxisField& axis) {
+  if (!wedge) return;
+  ImGui::PushID(key);
+  if (ImGui::BeginPopupContextItem("wedge menu")) {
+    if (ImGui::MenuItem("Wedge this")) {
+      WedgeAxisField a = axis;
+      a.pointer = pointer + "/" + key;
+      wedge(a);
+    }
+    ImGui::EndPopup();
+  }
+  ImGui::PopID();
+}
+
 void FieldEditor::operator()(const char* k, double& f, Range r, const char* doc) {
   const std::string label = fieldLabel(k);
   const DragStyle s = styleFor(r, f);
@@ -55,6 +98,7 @@ void FieldEditor::operator()(const char* k, double& f, Range r, const char* doc)
                                : ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &f, s.speed, &lo, &hi, "%.4g", s.flags);
   changed |= edited;
   fieldTooltip(doc);
+  offerWedge(k, defaultWedgeAxis("", f, r, false));
 }
 
 void FieldEditor::operator()(const char* k, int64_t& f, Range r, const char* doc) {
@@ -64,6 +108,7 @@ void FieldEditor::operator()(const char* k, int64_t& f, Range r, const char* doc
   if (lo >= 0 && hi > 1000) flags |= ImGuiSliderFlags_Logarithmic;
   changed |= ImGui::SliderScalar(label.c_str(), ImGuiDataType_S64, &f, &lo, &hi, "%lld", flags);
   fieldTooltip(doc);
+  offerWedge(k, defaultWedgeAxis("", static_cast<double>(f), r, true));
 }
 
 void FieldEditor::operator()(const char* k, Vec3& f, Range r, const char* doc) {
@@ -97,6 +142,9 @@ void FieldEditor::operator()(const char* k, Vec2& f, Range r, const char* doc) {
 void FieldEditor::operator()(const char* k, bool& f, const char* doc) {
   changed |= ImGui::Checkbox(fieldLabel(k).c_str(), &f);
   fieldTooltip(doc);
+  WedgeAxisField axis;
+  axis.list = "false,true";
+  offerWedge(k, axis);
 }
 
 void FieldEditor::operator()(const char* k, std::string& f, const char* doc) {

@@ -2,10 +2,12 @@
 // ImGui widgets for any settings struct with visitFields (engine/io/field_visitors.h): the same
 // list of keys, ranges and meanings that drives the preset reader draws the editor's panels, with
 // the meaning as the tooltip. Wide positive ranges get logarithmic sliders, as in Houdini.
+#include <functional>
 #include <string>
 
 #include <imgui.h>
 
+#include "editor/editor_context.h"
 #include "io/field_visitors.h"
 
 namespace glow::ui {
@@ -14,8 +16,19 @@ namespace glow::ui {
 std::string fieldLabel(const char* key);
 void fieldTooltip(const char* doc);
 
+// Values a wedge over a field starts from: an enum's or a boolean's every choice; a number's
+// current value times 1/4 to 4 in 5 log steps when its range is positive, else +-1 (or
+// +-|value|) around it, clamped to the field's range; an integer's, whole numbers that stay
+// distinct after rounding.
+WedgeAxisField defaultWedgeAxis(const std::string& pointer, double value, Range range, bool integer);
+
 struct FieldEditor {
   bool changed = false;
+  // Where these fields are in the preset ("/camera"). With `wedge` set, numeric, enum and
+  // boolean fields get a right-click menu whose "Wedge this" hands `wedge` their axis.
+  std::string pointer;
+  std::function<void(const WedgeAxisField&)> wedge;
+  void offerWedge(const char* key, const WedgeAxisField& axis);
 
   void operator()(const char* k, double& f, Range r, const char* doc);
   void operator()(const char* k, int64_t& f, Range r, const char* doc);
@@ -31,7 +44,10 @@ struct FieldEditor {
     const bool open = ImGui::TreeNodeEx(label.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
     fieldTooltip(doc);
     if (!open) return;
+    const std::string outer = pointer;
+    pointer += std::string("/") + k;
     f.visitFields(*this);
+    pointer = outer;
     ImGui::TreePop();
   }
   template <class E>
@@ -46,13 +62,19 @@ struct FieldEditor {
       ImGui::EndCombo();
     }
     fieldTooltip(doc);
+    WedgeAxisField axis;
+    for (const auto& [name, value] : c.names) axis.list += (axis.list.empty() ? "" : ",") + std::string(name);
+    offerWedge(k, axis);
   }
 };
 
-// Draws every field of `value`; true when the user changed one.
+// Draws every field of `value`; true when the user changed one. `pointer` is where `value` is
+// in the preset, for "Wedge this" (no menu when `wedge` is empty).
 template <class T>
-bool editFields(T& value) {
+bool editFields(T& value, const std::string& pointer = "", const std::function<void(const WedgeAxisField&)>& wedge = {}) {
   FieldEditor editor;
+  editor.pointer = pointer;
+  editor.wedge = wedge;
   value.visitFields(editor);
   return editor.changed;
 }

@@ -86,6 +86,13 @@ void drawMenuBar(EditorContext& ctx) {
     ImGui::Separator();
     if (ImGui::MenuItem("Filmic (ACES)", nullptr, ctx.display.curve == ToneCurve::AcesFitted)) ctx.display.curve = ToneCurve::AcesFitted;
     if (ImGui::MenuItem("Linear", nullptr, ctx.display.curve == ToneCurve::Linear)) ctx.display.curve = ToneCurve::Linear;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Take Snapshot", "K")) takeSnapshot(ctx);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Window")) {
+    ImGui::MenuItem("Wedge", nullptr, &ctx.wedge.open);
+    ImGui::MenuItem("Contact Sheet", nullptr, &ctx.wedge.sheetOpen, ctx.wedgeJob.latest() != nullptr);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -24,6 +24,18 @@ void addMeshFile(EditorContext& ctx, const std::string& path);
 void requestQuit(EditorContext& ctx);
 void handleShortcuts(EditorContext& ctx);
 
+// Snapshots (editor/snapshots.h): the viewport as shown now, with its preset (key K, the button,
+// the script's `snapshot`); a snapshot's preset back as one undoable edit.
+void takeSnapshot(EditorContext& ctx);
+void restoreSnapshot(EditorContext& ctx, size_t index);
+
+// The Wedge panel's actions (panels/wedge_panel.h draws it). "Wedge this": adds (or replaces) the axis of `pointer`, with values to start from.
+void wedgeThis(EditorContext& ctx, const WedgeAxisField& axis);
+bool startWedge(EditorContext& ctx);                     // false (and an error) for a bad value
+bool adoptWedgeCell(EditorContext& ctx, size_t point);   // the cell's values, one undoable edit
+bool exportWedgeSheet(EditorContext& ctx, const std::string& path);
+bool exportWedgeCommand(EditorContext& ctx, const std::string& path);  // also ctx.wedge.command
+
 // The scene the panels edit this frame: a copy, written back (as one undo step per gesture) by
 // commitWorkingScene when a widget changed it.
 void commitWorkingScene(EditorContext& ctx, const Scene& working, bool changed);

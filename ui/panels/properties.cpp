@@ -3,6 +3,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <functional>
+
 #include "panels/discharge_panel.h"
 #include "panels/field_widgets.h"
 #include "panels/panels.h"
@@ -30,14 +32,16 @@ bool variantCombo(const char* label, Variant& value, std::index_sequence<I...>) 
   return changed;
 }
 
+using WedgeSink = std::function<void(const WedgeAxisField&)>;
+
 template <class Variant>
-bool editVariant(const char* label, Variant& value) {
+bool editVariant(const char* label, Variant& value, const std::string& pointer, const WedgeSink& wedge) {
   bool changed = variantCombo(label, value, std::make_index_sequence<std::variant_size_v<Variant>>{});
-  changed |= std::visit([](auto& kind) { return editFields(kind); }, value);
+  changed |= std::visit([&](auto& kind) { return editFields(kind, pointer, wedge); }, value);
   return changed;
 }
 
-bool editMeshSource(SceneMesh& mesh) {
+bool editMeshSource(SceneMesh& mesh, const std::string& pointer, const WedgeSink& wedge) {
   bool changed = false;
   bool isFile = std::holds_alternative<MeshFile>(mesh.source);
   if (ImGui::RadioButton("Procedural", !isFile) && isFile) {
@@ -53,29 +57,31 @@ bool editMeshSource(SceneMesh& mesh) {
     changed |= ImGui::InputText("Path", &file->path, ImGuiInputTextFlags_EnterReturnsTrue);
     fieldTooltip("OBJ, OFF, PLY, STL or OM; relative to the preset. Press Enter to load.");
   } else {
-    changed |= editVariant("Kind", std::get<ProceduralMesh>(mesh.source));
+    changed |= editVariant("Kind", std::get<ProceduralMesh>(mesh.source), pointer + "/source", wedge);
   }
   return changed;
 }
 
-bool editMesh(SceneMesh& mesh) {
+// `pointer` is the mesh's place in the preset ("/meshes/2").
+bool editMesh(SceneMesh& mesh, const std::string& pointer, const WedgeSink& wedge) {
   bool changed = false;
   changed |= ImGui::InputText("Name", &mesh.name);
-  if (ImGui::CollapsingHeader("Source", ImGuiTreeNodeFlags_DefaultOpen)) changed |= editMeshSource(mesh);
+  if (ImGui::CollapsingHeader("Source", ImGuiTreeNodeFlags_DefaultOpen)) changed |= editMeshSource(mesh, pointer, wedge);
   if (ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen)) {
-    changed |= editFields(mesh.transform);
+    changed |= editFields(mesh.transform, pointer + "/transform", wedge);
     // Non-zero scale: the preset reader rejects 0.
     for (int i = 0; i < 3; ++i)
       if (mesh.transform.scale[i] == 0.0) mesh.transform.scale[i] = 1e-3;
   }
   if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
-    changed |= editVariant("Type", mesh.material);
+    changed |= editVariant("Type", mesh.material, pointer + "/material", wedge);
     if (auto* c = std::get_if<ConductorMaterial>(&mesh.material)) {
       const auto& names = metalNames();
       if (std::find(names.begin(), names.end(), c->metal) == names.end()) c->metal = names.front();
     }
   }
-  if (ImGui::CollapsingHeader("Strands", ImGuiTreeNodeFlags_DefaultOpen)) changed |= editFields(mesh.strands);
+  if (ImGui::CollapsingHeader("Strands", ImGuiTreeNodeFlags_DefaultOpen))
+    changed |= editFields(mesh.strands, pointer + "/strands", wedge);
   return changed;
 }
 
@@ -102,16 +108,19 @@ void drawProperties(EditorContext& ctx, const WindowLayout& layout) {
   Scene working = ctx.document.scene();
   bool changed = false;
   const Selection sel = ctx.selection;
+  const WedgeSink wedge = [&ctx](const WedgeAxisField& axis) { wedgeThis(ctx, axis); };
   if (sel.kind == Selection::Kind::Mesh && sel.index < working.meshes.size()) {
     ImGui::PushID("mesh");
     SceneMesh& mesh = working.meshes[sel.index];
-    changed |= editMesh(mesh);
-    changed |= drawDischargeOverride(ctx, working, mesh.discharge_override);
+    const std::string pointer = "/meshes/" + std::to_string(sel.index);
+    changed |= editMesh(mesh, pointer, wedge);
+    changed |= drawDischargeOverride(ctx, working, mesh.discharge_override, pointer + "/discharge");
     ImGui::PopID();
   } else if (sel.kind == Selection::Kind::Strand && sel.index < working.strands.size()) {
     ImGui::PushID("strand");
     changed |= editStrand(working.strands[sel.index]);
-    changed |= drawDischargeOverride(ctx, working, working.strands[sel.index].discharge_override);
+    changed |= drawDischargeOverride(ctx, working, working.strands[sel.index].discharge_override,
+                                     "/strands/" + std::to_string(sel.index) + "/discharge");
     ImGui::PopID();
   } else {
     ImGui::TextDisabled("Select a mesh or strand in the Scene list.");
@@ -120,9 +129,9 @@ void drawProperties(EditorContext& ctx, const WindowLayout& layout) {
   ImGui::Separator();
   ImGui::TextDisabled("Scene");
   changed |= drawDischargeSection(ctx, working);
-  if (ImGui::CollapsingHeader("Camera")) changed |= editFields(working.camera);
-  if (ImGui::CollapsingHeader("Environment")) changed |= editFields(working.environment);
-  if (ImGui::CollapsingHeader("Render")) changed |= editFields(working.render);
+  if (ImGui::CollapsingHeader("Camera")) changed |= editFields(working.camera, "/camera", wedge);
+  if (ImGui::CollapsingHeader("Environment")) changed |= editFields(working.environment, "/environment", wedge);
+  if (ImGui::CollapsingHeader("Render")) changed |= editFields(working.render, "/render", wedge);
   if (ImGui::CollapsingHeader("Viewport", ImGuiTreeNodeFlags_DefaultOpen)) {
     int buffer = static_cast<int>(ctx.display.buffer);
     if (ImGui::Combo("Display", &buffer, kDisplayNames, 6)) ctx.display.buffer = DisplayBuffer(buffer);

@@ -18,7 +18,10 @@ namespace {
 
 const std::vector<std::string> kCommands = {"set", "display", "overlay", "select", "wait_passes", "wait_frames",
                                             "wait_seconds", "screenshot", "save", "open", "undo", "redo",
-                                            "export", "log", "frame_times", "reset_frame_times", "max_samples", "quit"};
+                                            "export", "log", "frame_times", "reset_frame_times", "max_samples", "quit",
+                                            "snapshot", "compare", "divider", "restore_snapshot", "wedge_axis",
+                                            "wedge_quality", "wedge_start", "wait_wedge", "wedge_adopt",
+                                            "wedge_export_png", "wedge_export_command"};
 
 constexpr double kWaitTimeoutSeconds = 600.0;
 
@@ -182,6 +185,7 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                      {{"mesh_loads", status.counters.meshLoads},
                       {"strand_builds", status.counters.strandBuilds},
                       {"glow_solves", status.counters.glowSolves},
+                      {"surface_builds", status.counters.surfaceBuilds},
                       {"render_builds", status.counters.renderBuilds}}}};
     std::cout << line.dump() << std::endl;
     return true;
@@ -202,6 +206,81 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
   }
   if (cmd == "reset_frame_times") {
     ctx.frameTimesMs.clear();
+    return true;
+  }
+  if (cmd == "snapshot") {
+    takeSnapshot(ctx);
+    return true;
+  }
+  if (cmd == "compare") {
+    // compare off|split|difference [A B]: A and B are snapshot numbers as labelled (#1, #2, ...)
+    // or "live".
+    SnapshotCompare& c = ctx.snapshots.compare;
+    const std::string& mode = arg(1);
+    if (mode == "off") c.mode = SnapshotCompare::Mode::Off;
+    else if (mode == "split") c.mode = SnapshotCompare::Mode::Split;
+    else if (mode == "difference") c.mode = SnapshotCompare::Mode::Difference;
+    else throw GlowError("compare: \"" + mode + "\" is not off, split or difference");
+    auto side = [&](const std::string& word) {
+      if (word == "live") return -1;
+      const auto& list = ctx.snapshots.list();
+      for (size_t i = 0; i < list.size(); ++i)
+        if (std::to_string(list[i].id) == word) return static_cast<int>(i);
+      throw GlowError("compare: there is no snapshot #" + word);
+    };
+    if (w.size() > 2) c.a = side(arg(2));
+    if (w.size() > 3) c.b = side(arg(3));
+    if (w.size() > 4) c.gain = std::stod(arg(4));
+    return true;
+  }
+  if (cmd == "divider") {
+    ctx.snapshots.compare.divider = std::clamp(std::stod(arg(1)), 0.0, 1.0);
+    return true;
+  }
+  if (cmd == "restore_snapshot") {
+    const auto& list = ctx.snapshots.list();
+    for (size_t i = 0; i < list.size(); ++i)
+      if (std::to_string(list[i].id) == arg(1)) {
+        restoreSnapshot(ctx, i);
+        return true;
+      }
+    throw GlowError("restore_snapshot: there is no snapshot #" + arg(1));
+  }
+  if (cmd == "wedge_axis") {  // what "Wedge this" does, with the values given
+    wedgeThis(ctx, WedgeAxisField::fromSpec(arg(1), arg(2)));
+    return true;
+  }
+  if (cmd == "wedge_quality") {
+    const std::string size = arg(1);
+    ctx.wedge.width = std::stoi(size.substr(0, size.find('x')));
+    ctx.wedge.height = std::stoi(size.substr(size.find('x') + 1));
+    ctx.wedge.spp = std::stoi(arg(2));
+    return true;
+  }
+  if (cmd == "wedge_start") {
+    if (!startWedge(ctx)) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "wait_wedge") {
+    const auto sheet = ctx.wedgeJob.latest();
+    if (sheet && !sheet->error.empty()) throw GlowError(sheet->error);
+    if (sheet && !ctx.wedgeJob.running() && !sheet->running) {
+      if (sheet->finished != sheet->points.size()) throw GlowError("the wedge stopped after " + std::to_string(sheet->finished) + " points");
+      return true;
+    }
+    if (now > waitUntil_) throw GlowError("timed out waiting for the wedge");
+    return false;
+  }
+  if (cmd == "wedge_adopt") {  // a click on cell N
+    if (!adoptWedgeCell(ctx, std::stoul(arg(1)))) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "wedge_export_png") {
+    if (!exportWedgeSheet(ctx, arg(1))) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "wedge_export_command") {
+    if (!exportWedgeCommand(ctx, arg(1))) throw GlowError(ctx.errors.back());
     return true;
   }
   if (cmd == "quit") {

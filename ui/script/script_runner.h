@@ -15,6 +15,15 @@
 //   export FILE.exr SPP WxH    background export; waits until it is written
 //   log LABEL                  one JSON line on stdout: generation, spp, stage counters, errors
 //   frame_times FILE.json      median and 99th percentile of the UI frame times so far
+//   snapshot                   what K and the Snapshot button do: keep the viewport's image and preset
+//   compare off|split|difference [A B [GAIN]]   A/B: snapshot numbers as labelled (1, 2, ...) or live
+//   divider X                  the split's divider at X (0..1 of the width), as a drag would put it
+//   restore_snapshot N         snapshot #N's preset back as the scene (one undoable edit)
+//   wedge_axis POINTER VALUES  what "Wedge this" does, with values as --vary takes them (10,30 or log:1:100:5)
+//   wedge_quality WxH SPP      the Wedge panel's preview quality
+//   wedge_start | wait_wedge   the panel's Render button; wait until every cell is filled
+//   wedge_adopt N              a click on cell N of the contact sheet (one undoable edit)
+//   wedge_export_png FILE | wedge_export_command FILE   the sheet's two exports
 //   quit
 //
 // A failing command (bad pointer, invalid value, timeout) ends the script with exit code 1.

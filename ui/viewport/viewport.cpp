@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 
+#include "core/colormap.h"
 #include "render/camera.h"
 #include "render/film_projection.h"
 #include "scene/camera_moves.h"
@@ -76,51 +78,72 @@ std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer,
 }
 
 Viewport::Viewport() = default;
-Viewport::~Viewport() {
-  if (texture_) glDeleteTextures(1, &texture_);
-}
+Viewport::~Viewport() = default;
 
 void Viewport::upload(EditorContext& ctx) {
   const auto frame = ctx.session->latestFrame();
   const auto sharpness = ctx.display.buffer == DisplayBuffer::Sharpness ? ctx.session->latestSharpnessView() : nullptr;
   const double exposure = exposureScale(ctx.document.scene().camera);
-  if (frame.get() == shownFrame_ && sharpness.get() == shownSharpness_ && ctx.display.buffer == shownBuffer_ &&
-      ctx.display.curve == shownCurve_ && exposure == shownExposure_)
-    return;
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;
-  if (ctx.display.buffer == DisplayBuffer::Sharpness) {
-    if (!sharpness) return;
-    width = sharpness->width;
-    height = sharpness->height;
-    rgba.assign(static_cast<size_t>(width) * height * 4, 255);
+  const bool liveChanged = !(frame.get() == shownFrame_ && sharpness.get() == shownSharpness_ &&
+                             ctx.display.buffer == shownBuffer_ && ctx.display.curve == shownCurve_ &&
+                             exposure == shownExposure_);
+  if (liveChanged) {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+    if (ctx.display.buffer == DisplayBuffer::Sharpness) {
+      if (!sharpness) return;
+      width = sharpness->width;
+      height = sharpness->height;
+      rgba.assign(static_cast<size_t>(width) * height * 4, 255);
+      for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
+        for (int k = 0; k < 3; ++k) rgba[4 * i + k] = byte(sharpness->rgb[3 * i + k]);
+    } else {
+      if (!frame) return;
+      width = frame->film.width;
+      height = frame->film.height;
+      rgba = displayPixels(*frame, ctx.display.buffer, ctx.display.curve, exposure);
+    }
+    liveRgba_ = std::move(rgba);
+    ++liveVersion_;
+    // What a snapshot keeps: the live image as shown.
+    DisplayImage& shown = ctx.shownImage;
+    shown = {width, height, std::vector<unsigned char>(static_cast<size_t>(width) * height * 3)};
     for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
-      for (int k = 0; k < 3; ++k) rgba[4 * i + k] = byte(sharpness->rgb[3 * i + k]);
-  } else {
-    if (!frame) return;
-    width = frame->film.width;
-    height = frame->film.height;
-    rgba = displayPixels(*frame, ctx.display.buffer, ctx.display.curve, exposure);
+      for (int k = 0; k < 3; ++k) shown.rgb[3 * i + k] = liveRgba_[4 * i + k];
+    ctx.shownSamples = frame && ctx.display.buffer != DisplayBuffer::Sharpness ? frame->samplesPerPixel : 0;
+    frame_ = frame;
+    shownFrame_ = frame.get();
+    shownSharpness_ = sharpness.get();
+    shownBuffer_ = ctx.display.buffer;
+    shownCurve_ = ctx.display.curve;
+    shownExposure_ = exposure;
   }
-  if (!texture_) {
-    glGenTextures(1, &texture_);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (ctx.snapshots.compare.mode != SnapshotCompare::Mode::Off && !ctx.snapshots.empty()) {
+    uploadCompare(ctx);
+  } else if (liveChanged || !compareKey_.empty()) {
+    texture_.upload(ctx.shownImage.width, ctx.shownImage.height, liveRgba_.data());
+    compareKey_.clear();
+    compareError_.clear();
   }
-  glBindTexture(GL_TEXTURE_2D, texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  textureWidth_ = width;
-  textureHeight_ = height;
-  frame_ = frame;
-  shownFrame_ = frame.get();
-  shownSharpness_ = sharpness.get();
-  shownBuffer_ = ctx.display.buffer;
-  shownCurve_ = ctx.display.curve;
-  shownExposure_ = exposure;
+}
+
+// The comparison, recomposed when its inputs change (a divider drag, a new live pass).
+void Viewport::uploadCompare(EditorContext& ctx) {
+  const SnapshotCompare& c = ctx.snapshots.compare;
+  const auto& list = ctx.snapshots.list();
+  auto idOf = [&](int i) { return i >= 0 && i < int(list.size()) ? std::to_string(list[i].id) : "live" + std::to_string(liveVersion_); };
+  const std::string key = std::to_string(int(c.mode)) + "|" + idOf(c.a) + "|" + idOf(c.b) + "|" + std::to_string(c.divider) +
+                          "|" + std::to_string(c.gain);
+  if (key == compareKey_) return;
+  compareKey_ = key;
+  try {
+    const DisplayImage image = ctx.snapshots.compareImage(ctx.shownImage);
+    texture_.upload(image);
+    compareError_.clear();
+  } catch (const GlowError& e) {
+    compareError_ = e.what();
+    texture_.upload(ctx.shownImage.width, ctx.shownImage.height, liveRgba_.data());
+  }
 }
 
 void Viewport::draw(EditorContext& ctx, const WindowLayout& layout) {
@@ -131,10 +154,13 @@ void Viewport::draw(EditorContext& ctx, const WindowLayout& layout) {
   }());
   upload(ctx);
   const ImVec2 pos(layout.leftWidth, layout.menuHeight);
-  const ImVec2 size(layout.width - layout.leftWidth - layout.rightWidth, layout.height - layout.menuHeight - layout.statusHeight);
+  const ImVec2 full(layout.width - layout.leftWidth - layout.rightWidth, layout.height - layout.menuHeight - layout.statusHeight);
+  // The snapshot strip takes the bottom of the viewport once there is a snapshot.
+  const float stripHeight = ctx.snapshots.empty() ? 0.0f : 112.0f;
+  const ImVec2 size(full.x, full.y - stripHeight);
   ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::SetNextWindowSize(full);
   ImGui::Begin("Viewport", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
                    ImGuiWindowFlags_NoScrollWithMouse);
@@ -148,14 +174,19 @@ void Viewport::draw(EditorContext& ctx, const WindowLayout& layout) {
   const ImVec2 imageMin(pos.x + 0.5f * (size.x - imageSize.x), pos.y + 0.5f * (size.y - imageSize.y));
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(pos, ImVec2(pos.x + size.x, pos.y + size.y), IM_COL32(18, 18, 20, 255));
-  if (texture_)
-    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), imageMin,
-                   ImVec2(imageMin.x + imageSize.x, imageMin.y + imageSize.y));
+  if (!texture_.empty())
+    draw->AddImage(texture_.imguiId(), imageMin, ImVec2(imageMin.x + imageSize.x, imageMin.y + imageSize.y));
   ImGui::SetCursorScreenPos(imageMin);
   ImGui::InvisibleButton("##image", imageSize, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
                                                    ImGuiButtonFlags_MouseButtonRight);
-  drawOverlays(ctx, imageMin, imageSize);
+  const bool comparing = ctx.snapshots.compare.mode != SnapshotCompare::Mode::Off && !ctx.snapshots.empty();
+  if (comparing) drawCompareOverlays(ctx, imageMin, imageSize);
+  else drawOverlays(ctx, imageMin, imageSize);
   handleInput(ctx, imageMin, imageSize);
+  // The snapshot button, top right (K).
+  ImGui::SetCursorScreenPos(ImVec2(pos.x + size.x - 118, pos.y + 6));
+  if (ImGui::Button("Snapshot (K)")) takeSnapshot(ctx);
+  if (stripHeight > 0.0f) drawSnapshotStrip(ctx, ImVec2(pos.x, pos.y + size.y), ImVec2(full.x, stripHeight));
   ImGui::End();
 }
 
@@ -240,6 +271,13 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
     for (char key : {'G', 'R', 'S'})
       if (ImGui::IsKeyPressed(key, false)) drag_ = {key, io.MousePos, working};
   }
+  // While comparing as a split, the left button drags the divider (a wipe, as in RV or Nuke).
+  SnapshotCompare& compare = ctx.snapshots.compare;
+  const bool splitting = compare.mode == SnapshotCompare::Mode::Split && !ctx.snapshots.empty();
+  if (splitting && ImGui::IsItemActive() && ImGui::IsMouseDown(0) && !io.KeyAlt) {
+    compare.divider = std::clamp(double((io.MousePos.x - imageMin.x) / imageSize.x), 0.0, 1.0);
+    return;
+  }
 
   if (hovered) {
     // Orbit: middle drag (Blender) or Alt+left (Maya, Houdini); pan: Shift+middle or Alt+middle;
@@ -261,7 +299,7 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
       changed = true;
     }
     // Click to select what is under the cursor.
-    if (ImGui::IsMouseReleased(0) && !io.KeyAlt && ImGui::GetMouseDragDelta(0).x == 0 && ImGui::GetMouseDragDelta(0).y == 0) {
+    if (!splitting && ImGui::IsMouseReleased(0) && !io.KeyAlt && ImGui::GetMouseDragDelta(0).x == 0 && ImGui::GetMouseDragDelta(0).y == 0) {
       if (const auto stages = ctx.session->latestStages()) {
         const Vec2 film((io.MousePos.x - imageMin.x) / imageSize.x, (io.MousePos.y - imageMin.y) / imageSize.y);
         const Camera camera = makeCamera(stages->scene.camera, int(stages->scene.render.width), int(stages->scene.render.height));
@@ -292,8 +330,121 @@ void Viewport::handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImV
       }
     }
     if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) ctx.display.showStrands = !ctx.display.showStrands;
+    if (ImGui::IsKeyPressed(GLFW_KEY_K, false) && !io.KeyCtrl) takeSnapshot(ctx);
   }
   commitWorkingScene(ctx, working, changed);
+}
+
+void Viewport::drawCompareOverlays(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize) {
+  const Snapshots& snapshots = ctx.snapshots;
+  const SnapshotCompare& c = snapshots.compare;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 imageMax(imageMin.x + imageSize.x, imageMin.y + imageSize.y);
+  auto label = [&](const ImVec2& at, const std::string& text) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), IM_COL32(0, 0, 0, 170), 3.0f);
+    draw->AddText(at, IM_COL32(255, 255, 255, 235), text.c_str());
+  };
+  const std::string a = "A: " + snapshots.sideLabel(c.a), b = "B: " + snapshots.sideLabel(c.b);
+  if (!compareError_.empty()) {
+    label(ImVec2(imageMin.x + 10, imageMin.y + 10), compareError_);
+    return;
+  }
+  if (c.mode == SnapshotCompare::Mode::Split) {
+    const float x = imageMin.x + float(c.divider) * imageSize.x;
+    draw->AddLine(ImVec2(x, imageMin.y), ImVec2(x, imageMax.y), IM_COL32(255, 255, 255, 220), 2.0f);
+    draw->AddCircleFilled(ImVec2(x, imageMin.y + imageSize.y * 0.5f), 7.0f, IM_COL32(255, 255, 255, 230));
+    label(ImVec2(imageMin.x + 10, imageMin.y + 10), a);
+    label(ImVec2(imageMax.x - 10 - ImGui::CalcTextSize(b.c_str()).x, imageMin.y + 10), b);
+    return;
+  }
+  // Difference: the legend's viridis scale from 0 to 1/gain of full scale.
+  label(ImVec2(imageMin.x + 10, imageMin.y + 10), "|A - B|   " + a + "   " + b);
+  const float barWidth = 220, barHeight = 12;
+  const ImVec2 bar(imageMax.x - barWidth - 16, imageMax.y - 40);
+  draw->AddRectFilled(ImVec2(bar.x - 8, bar.y - 22), ImVec2(bar.x + barWidth + 8, bar.y + barHeight + 22), IM_COL32(0, 0, 0, 170), 3.0f);
+  for (int i = 0; i < int(barWidth); ++i) {
+    const Vec3 v = viridis(i / (barWidth - 1));
+    draw->AddRectFilled(ImVec2(bar.x + i, bar.y), ImVec2(bar.x + i + 1, bar.y + barHeight),
+                        IM_COL32(int(255 * v.x), int(255 * v.y), int(255 * v.z), 255));
+  }
+  char top[64];
+  std::snprintf(top, sizeof top, "%.1f%%", 100.0 / c.gain);
+  draw->AddText(ImVec2(bar.x, bar.y + barHeight + 3), IM_COL32(255, 255, 255, 220), "0");
+  draw->AddText(ImVec2(bar.x + barWidth - ImGui::CalcTextSize(top).x, bar.y + barHeight + 3), IM_COL32(255, 255, 255, 220), top);
+  char title[64];
+  std::snprintf(title, sizeof title, "largest channel difference, gain x%g", c.gain);
+  draw->AddText(ImVec2(bar.x, bar.y - 18), IM_COL32(255, 255, 255, 220), title);
+}
+
+void Viewport::drawSnapshotStrip(EditorContext& ctx, const ImVec2& pos, const ImVec2& size) {
+  Snapshots& snapshots = ctx.snapshots;
+  SnapshotCompare& c = snapshots.compare;
+  ImGui::SetCursorScreenPos(pos);
+  ImGui::BeginChild("snapshot strip", size, false, ImGuiWindowFlags_HorizontalScrollbar);
+  // Thumbnails by snapshot id; drop those of deleted snapshots.
+  std::erase_if(thumbnails_, [&](const auto& t) {
+    return std::none_of(snapshots.list().begin(), snapshots.list().end(), [&](const Snapshot& s) { return s.id == t.first; });
+  });
+  ImGui::BeginGroup();
+  int mode = static_cast<int>(c.mode);
+  ImGui::TextDisabled("Compare");
+  ImGui::RadioButton("Off", &mode, 0);
+  ImGui::RadioButton("Split", &mode, 1);
+  ImGui::RadioButton("Difference", &mode, 2);
+  c.mode = SnapshotCompare::Mode(mode);
+  ImGui::EndGroup();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::TextDisabled("A: %s", snapshots.sideLabel(c.a).c_str());
+  ImGui::TextDisabled("B: %s", snapshots.sideLabel(c.b).c_str());
+  if (c.mode == SnapshotCompare::Mode::Difference) {
+    float gain = float(c.gain);
+    ImGui::SetNextItemWidth(120);
+    if (ImGui::SliderFloat("gain", &gain, 1.0f, 64.0f, "x%.1f", ImGuiSliderFlags_Logarithmic)) c.gain = gain;
+  } else if (c.mode == SnapshotCompare::Mode::Split) {
+    float divider = float(c.divider);
+    ImGui::SetNextItemWidth(120);
+    if (ImGui::SliderFloat("divider", &divider, 0.0f, 1.0f, "%.2f")) c.divider = divider;
+  }
+  ImGui::BeginDisabled(c.a < 0);
+  if (ImGui::SmallButton("Restore A")) restoreSnapshot(ctx, size_t(c.a));
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Put snapshot A's preset back as the scene (one undoable edit)");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Delete A")) snapshots.remove(size_t(c.a));
+  ImGui::EndDisabled();
+  ImGui::EndGroup();
+  const float thumbHeight = size.y - 34;
+  for (size_t i = 0; i < snapshots.list().size(); ++i) {
+    const Snapshot& s = snapshots.list()[i];
+    auto t = std::find_if(thumbnails_.begin(), thumbnails_.end(), [&](const auto& x) { return x.first == s.id; });
+    if (t == thumbnails_.end()) {
+      thumbnails_.emplace_back(s.id, GlTexture{});
+      thumbnails_.back().second.upload(s.image);
+      t = thumbnails_.end() - 1;
+    }
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::PushID(static_cast<int>(s.id));
+    const float w = thumbHeight * float(s.image.width) / float(std::max(1, s.image.height));
+    const bool isA = c.a == int(i), isB = c.b == int(i);
+    ImGui::PushStyleColor(ImGuiCol_Button, isA ? ImVec4(0.95f, 0.55f, 0.25f, 1) : isB ? ImVec4(0.3f, 0.6f, 1.0f, 1)
+                                                                                     : ImVec4(0.2f, 0.2f, 0.22f, 1));
+    if (ImGui::ImageButton(t->second.imguiId(), ImVec2(w, thumbHeight), ImVec2(0, 0), ImVec2(1, 1), 2)) {
+      c.a = int(i);
+      if (c.mode == SnapshotCompare::Mode::Off) c.mode = SnapshotCompare::Mode::Split;
+    }
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemClicked(1)) c.b = int(i);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s, %d spp\nleft click: A, right click: B (B is the live viewport until chosen)", s.label.c_str(),
+                        s.samplesPerPixel);
+    ImGui::TextUnformatted(s.label.c_str());
+    ImGui::PopID();
+    ImGui::EndGroup();
+  }
+  ImGui::EndChild();
 }
 
 }  // namespace glow::ui

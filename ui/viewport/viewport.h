@@ -10,6 +10,7 @@
 
 #include "editor/editor_context.h"
 #include "panels/panels.h"
+#include "viewport/gl_texture.h"
 
 namespace glow::ui {
 
@@ -24,11 +25,20 @@ class Viewport {
 
  private:
   void upload(EditorContext& ctx);
+  void uploadCompare(EditorContext& ctx);
   void handleInput(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize);
   void drawOverlays(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize);
+  void drawCompareOverlays(EditorContext& ctx, const ImVec2& imageMin, const ImVec2& imageSize);
+  // The snapshot strip along the bottom: thumbnails (left click: A, right click: B), the compare
+  // mode, Restore and Delete.
+  void drawSnapshotStrip(EditorContext& ctx, const ImVec2& pos, const ImVec2& size);
 
-  unsigned texture_ = 0;
-  int textureWidth_ = 0, textureHeight_ = 0;
+  GlTexture texture_;        // what the viewport shows: the live image or the comparison
+  std::vector<uint8_t> liveRgba_;
+  uint64_t liveVersion_ = 0;  // bumped whenever liveRgba_ changes
+  std::string compareKey_;    // the comparison in texture_ ("" when it shows the live image)
+  std::string compareError_;
+  std::vector<std::pair<uint64_t, GlTexture>> thumbnails_;  // by snapshot id
   // What the texture shows, to upload only when it changes.
   const void* shownFrame_ = nullptr;
   const void* shownSharpness_ = nullptr;
