@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "io/preset.h"
 
 namespace glow {

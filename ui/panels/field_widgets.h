@@ -1,5 +1,5 @@
 #pragma once
-// ImGui widgets for any settings struct with visitFields (engine/io/field_visitors.h): the same
+// ImGui widgets for any settings struct with visitFields (engine/core/field_visitors.h): the same
 // list of keys, ranges and meanings that drives the preset reader draws the editor's panels, with
 // the meaning as the tooltip. Wide positive ranges get logarithmic sliders, as in Houdini.
 #include <functional>
@@ -7,8 +7,8 @@
 
 #include <imgui.h>
 
+#include "core/field_visitors.h"
 #include "editor/editor_context.h"
-#include "io/field_visitors.h"
 
 namespace glow::ui {
 
