@@ -9,7 +9,7 @@ case "$config" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
   asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_SANITIZE=ON -DGLOW_BUILD_BENCH=OFF) ;;
   fuzz) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_BUILD_FUZZERS=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++) ;;
-  tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_TSAN=ON -DGLOW_BUILD_BENCH=OFF -DGLOW_BUILD_EDITOR=OFF) ;;
+  tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_TSAN=ON -DGLOW_BUILD_BENCH=OFF -DGLOW_BUILD_EDITOR=OFF -DGLOW_BUILD_PYTHON=OFF) ;;
   *) echo "usage: scripts/build.sh [release|asan|fuzz|tsan]" >&2; exit 2 ;;
 esac
 targets=()

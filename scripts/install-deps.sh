@@ -11,6 +11,8 @@ packages=(
   # The fuzzers (tests/fuzz): clang 14, whose libFuzzer runtime is in libclang-rt-14-dev;
   # util-linux for the failure-injection tests' private mounts (unshare).
   clang libclang-rt-14-dev llvm util-linux
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

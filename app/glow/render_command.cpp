@@ -1,5 +1,6 @@
 // glow render PRESET: progressive path tracing of a preset to an EXR (+ PNG), headless
-// (MODEL.md section 4, issue 4). Thin: parse, build the render scene, run passes, report, write.
+// (MODEL.md section 4, issue 4), of the whole frame or of a tile (--region, --tile) that
+// `glow merge` puts together. Thin: parse, build the render scene, render, report, write.
 #include <tbb/global_control.h>
 #include <unistd.h>
 
@@ -12,13 +13,16 @@
 
 #include "commands.h"
 #include "common/cli_values.h"
+#include "common_options.h"
 #include "number_options.h"
+#include "progress_bar.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "io/atomic_file.h"
 #include "io/file_access.h"
 #include "io/preset.h"
 #include "pipeline/final_render.h"
+#include "pipeline/shard.h"
 #include "pipeline/stage_cache.h"
 #include "render/oidn_denoiser.h"
 
@@ -28,11 +32,11 @@ namespace {
 
 struct RenderOptions {
   std::string preset, out, png;
-  std::optional<int64_t> spp;
-  std::optional<double> seconds;
-  std::string resolution;  // WxH
+  RenderQualityOptions quality;
+  PresetEditOptions edits;
   std::optional<int> threads;
   std::optional<uint64_t> seed;
+  std::string region, tile;  // X0,Y0,X1,Y1 / I/N
   bool linearPng = false;
   bool denoise = false;
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
@@ -64,97 +68,74 @@ void checkOutputs(const RenderOptions& o) {
   if (!o.png.empty()) checkOutputWritable(o.png);
 }
 
-// Progress on stderr: a redrawn bar on a terminal, a plain line per 10% otherwise (logs, farms).
-class Progress {
- public:
-  explicit Progress(bool terminal) : terminal_(terminal) {}
-  void update(double fraction, int64_t spp, double seconds, double samplesPerSecond) {
-    fraction = std::min(1.0, fraction);
-    if (terminal_) {
-      const int width = 30, filled = static_cast<int>(fraction * width);
-      std::fprintf(stderr, "\r[%s%s] %3.0f%%  %lld spp  %.1f s  %.2f Msamples/s ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), 100.0 * fraction, static_cast<long long>(spp), seconds,
-                   samplesPerSecond * 1e-6);
-      std::fflush(stderr);
-    } else if (static_cast<int>(fraction * 10) > lastDecile_) {
-      lastDecile_ = static_cast<int>(fraction * 10);
-      std::fprintf(stderr, "glow render: %3.0f%% %lld spp %.1f s %.2f Msamples/s\n", 100.0 * fraction,
-                   static_cast<long long>(spp), seconds, samplesPerSecond * 1e-6);
-    }
-  }
-  void finish() {
-    if (terminal_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool terminal_;
-  int lastDecile_ = -1;
-};
-
 void run(const RenderOptions& o) {
   checkOutputs(o);
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
-  Scene scene = forScene(o.preset, [&] { return readPresetFile(o.preset); });
-  if (!o.resolution.empty()) {
-    const app::Size2 size = *app::parseSize(o.resolution, 1, 16384);  // checked by the parser
-    scene.render.width = size.width;
-    scene.render.height = size.height;
-  }
+  Scene scene = applyPresetEdits(forScene(o.preset, [&] { return readPresetFile(o.preset); }), o.edits.edits());
+  const int64_t targetSpp = o.quality.apply(scene);
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
-  if (o.denoise || scene.render.denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
-  // --time alone renders until the time is up (up to the preset's maximum sample count).
-  const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
-  scene.render.spp = targetSpp;
+  const int width = static_cast<int>(scene.render.width), height = static_cast<int>(scene.render.height);
+  std::optional<PixelBounds> region;
+  if (!o.region.empty()) region = parsePixelBounds(o.region, width, height, "--region");
+  if (!o.tile.empty()) region = tileBounds(width, height, parseShard(o.tile, "--tile"));
+  // A tile is not denoised: the filter reaches across tile borders, so `glow merge` denoises the
+  // whole frame instead.
+  const bool denoise = (o.denoise || scene.render.denoise) && !region;
+  if (o.denoise && region)
+    std::cerr << "glow render: note: a tile is not denoised; glow merge denoises the whole frame\n";
+  if (denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
   // The film first: its size is the setting most likely to exceed the memory budget.
-  forScene(o.preset, [&] { Film::requireMemoryFor(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height)); });
+  forScene(o.preset, [&] {
+    Film::requireMemoryFor(region ? region->width() : width, region ? region->height() : height);
+  });
 
   // The same stages the editor builds, then the one final-render path (pipeline/final_render.h).
   StageCache stages;
   std::shared_ptr<const SceneStages> built = forScene(o.preset, [&] { return stages.update(scene); });  // reads the meshes
   for (const std::string& m : built->strands->messages) std::cerr << "glow render: note: " << m << "\n";
   throwIfInterrupted();
-  FinalRenderSettings settings;
-  settings.samplesPerPixel = targetSpp;
-  settings.seconds = o.seconds;
-  settings.denoise = o.denoise || scene.render.denoise;
-  settings.denoiser = scene.render.denoiser;
 
-  Progress progress(isatty(STDERR_FILENO));
-  CancelToken interrupted;  // a signal ends the render within a tile (core/interrupt.h)
-  interrupted.interrupt = &interruptFlag();
-  const std::optional<FinalImage> image =
-      renderFinal(built->render, rendererOptions(scene.render), settings, interrupted, [&](const FinalRenderProgress& p) {
-        progress.update(p.fraction, p.samplesPerPixel, p.seconds, p.samplesPerSecond);
-      });
+  ProgressBar progress("glow render", isatty(STDERR_FILENO));
+  FinalRenderRequest request;
+  request.spp = targetSpp;
+  request.seconds = o.quality.seconds;
+  request.region = region;
+  request.denoise = denoise;
+  request.denoiser = scene.render.denoiser;
+  request.cancel.interrupt = &interruptFlag();  // a signal ends the render within a tile (core/interrupt.h)
+  request.progress = [&](const FinalRenderProgress& p) { progress.update(p); };
+  const FinalRender render = renderFinal(Renderer(built->render, rendererOptions(scene.render)), request);
   progress.finish();
   throwIfInterrupted();
-  if (!image) throw GlowError("the render was cancelled");
-  if (image->partialPass) {
-    const FilmBuffers& film = image->film;
+  if (render.cancelled) throw GlowError("the render was cancelled");
+  if (render.partialPass) {
+    const FilmBuffers& film = render.film;
     const uint64_t pixels = static_cast<uint64_t>(film.width) * static_cast<uint64_t>(film.height);
-    const uint64_t ahead = image->samples - static_cast<uint64_t>(image->samplesPerPixel) * pixels;
+    const uint64_t ahead = render.samples - static_cast<uint64_t>(render.spp) * pixels;
     std::fprintf(stderr, "glow render: note: --time ran out during pass %lld: %.1f%% of the pixels have %lld samples, "
                  "the rest %lld (the samplecount channel says which)\n",
-                 static_cast<long long>(image->samplesPerPixel + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
-                 static_cast<long long>(image->samplesPerPixel + 1), static_cast<long long>(image->samplesPerPixel));
+                 static_cast<long long>(render.spp + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
+                 static_cast<long long>(render.spp + 1), static_cast<long long>(render.spp));
   }
   const ToneCurve curve = o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted;
-  if (formatOf(o.out, "-o") == ImageFormat::Exr) writeFinalExr(o.out, *image, scene);
-  else writeFinalPng(o.out, *image, scene, curve);
-  if (!o.png.empty()) writeFinalPng(o.png, *image, scene, curve);
-  if (image->rejectedSamples > 0)
-    std::cerr << "glow render: note: " << image->rejectedSamples << " samples were NaN or infinite and counted as black\n";
-  const double seconds = image->renderSeconds;
-  std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
-              static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
-              static_cast<long long>(image->samplesPerPixel), seconds, image->samples / std::max(seconds, 1e-9) * 1e-6,
-              o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
-  if (!image->denoiseError.empty())
-    throw GlowError(image->denoiseError + "; " + o.out + " was written without the denoised image");
+  if (formatOf(o.out, "-o") == ImageFormat::Exr) writeFinalExr(o.out, render, scene);
+  else writeFinalPng(o.out, render, scene, curve);
+  if (!o.png.empty()) writeFinalPng(o.png, render, scene, curve);
+  if (render.rejected > 0)
+    std::cerr << "glow render: note: " << render.rejected << " samples were NaN or infinite and counted as black\n";
+  const PixelBounds& b = render.region;
+  const std::string where = region ? " pixels " + std::to_string(b.x0) + "," + std::to_string(b.y0) + "," +
+                                         std::to_string(b.x1) + "," + std::to_string(b.y1) + " of" : "";
+  std::printf("rendered%s %dx%d, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n", where.c_str(), width, height,
+              static_cast<long long>(render.spp), render.seconds,
+              render.samples / std::max(render.seconds, 1e-9) * 1e-6, o.out.c_str(), o.png.empty() ? "" : " and ",
+              o.png.c_str());
+  if (!render.denoiseError.empty())
+    throw GlowError(render.denoiseError + "; " + o.out + " was written without the denoised image");
 }
 
 }  // namespace
@@ -164,16 +145,16 @@ void addRenderCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render",
       "Path-trace a preset (MODEL.md section 4) to a multi-channel EXR: beauty, albedo, normal, depth, "
-      "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
+      "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG. --region or "
+      "--tile renders a part of the frame for glow merge.");
   cmd->add_option("preset", o->preset, "Preset file (.json)")->required();
-  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
-      ->transform(countIn(1, double(int64_t(1) << 20)));
-  cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
-      ->check(numberIn(0.0, 1e9, true));
-  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)")
-      ->check(app::sizeValidator(1, 16384));
+  addRenderQualityOptions(*cmd, o->quality);
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->transform(countIn(1, 1024));
   cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)")->check(app::seedValidator());
+  auto* region = cmd->add_option("--region", o->region,
+                                 "Render only pixels [X0, X1) x [Y0, Y1): X0,Y0,X1,Y1 (a tile for glow merge)");
+  cmd->add_option("--tile", o->tile, "Render tile I of N (0-based): a band of whole rows, for glow merge")
+      ->excludes(region);
   cmd->add_option("-o,--out", o->out,
                   "Output image: .exr (every buffer, the preset in its metadata) or .png (tone-mapped)")
       ->required();
@@ -185,6 +166,7 @@ void addRenderCommand(CLI::App& app) {
                   "builtin (the feature-guided a-trous filter) or oidn (Open Image Denoise, in builds with "
                   "GLOW_WITH_OIDN); default: the preset's render.denoiser")
       ->check(CLI::IsMember({"builtin", "oidn"}));
+  addPresetEditOption(*cmd, o->edits);
   cmd->callback([o] { run(*o); });
 }
 

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common/cli_values.h"
+#include "common_options.h"
 #include "core/interrupt.h"
 #include "io/atomic_file.h"
 #include "io/file_access.h"
@@ -24,20 +25,26 @@ struct StrandsOptions {
   std::optional<int64_t> count;
   std::optional<double> threshold, length, jitter;
   std::optional<uint64_t> seed;
+  PresetEditOptions edits;
 };
 
 // A mesh file becomes a one-mesh scene with 200 strands unless --count says otherwise.
-LoadedScene sceneFromInput(const std::string& input) {
+LoadedScene sceneFromInput(const std::string& input, const std::vector<PresetEdit>& edits) {
   const std::string ext = std::filesystem::path(input).extension().string();
-  if (ext == ".json") return loadScene(input);
+  if (ext == ".json") return loadScene(input, edits);
   LoadedScene loaded;
   SceneMesh mesh;
   mesh.name = std::filesystem::path(input).stem().string();
   mesh.source = MeshFile{absolutePath(input)};
   mesh.strands.count = 200;
   loaded.scene.meshes.push_back(mesh);
-  // Errors name the file the user gave, without a preset's JSON path.
-  loaded.geometry.meshes.push_back(std::make_shared<TriangleMesh>(loadMeshFile(input)));
+  loaded.scene = applyPresetEdits(loaded.scene, edits);
+  const auto* file = loaded.scene.meshes.size() == 1 ? std::get_if<MeshFile>(&loaded.scene.meshes[0].source) : nullptr;
+  if (file && MeshSource(*file) == mesh.source)
+    // Errors name the file the user gave, without a preset's JSON path.
+    loaded.geometry.meshes.push_back(std::make_shared<TriangleMesh>(loadMeshFile(input)));
+  else
+    loaded.geometry = loadSceneGeometry(loaded.scene);
   return loaded;
 }
 
@@ -52,7 +59,7 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
 void run(const StrandsOptions& o) {
   checkOutputWritable(o.out);
   if (!o.heatmap.empty()) checkOutputWritable(o.heatmap);
-  LoadedScene loaded = sceneFromInput(o.input);
+  LoadedScene loaded = sceneFromInput(o.input, o.edits.edits());
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
     if (m.strands.count > 0) applyOverrides(o, m.strands);
@@ -108,6 +115,7 @@ void addStrandsCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed")->check(app::seedValidator());
   cmd->add_option("--out", o->out, "Output strands.json")->required();
   cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
+  addPresetEditOption(*cmd, o->edits);
   cmd->callback([o] { run(*o); });
 }
 

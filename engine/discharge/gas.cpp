@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/json_reader.h"
+#include "core/resources.h"
 
 namespace glow {
 
@@ -70,7 +71,7 @@ GasLibrary GasLibrary::load(const std::string& path) {
 }
 
 const GasLibrary& GasLibrary::builtin() {
-  static const GasLibrary library = load(std::string(GLOW_RESOURCE_DIR) + "/gases.json");
+  static const GasLibrary library = load(resourcePath("gases.json"));
   return library;
 }
 

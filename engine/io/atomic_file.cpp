@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <fstream>
+#include <vector>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -218,6 +220,17 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
     out.flush();
   }
   temp.commit();
+}
+
+void copyFileAtomically(const std::string& from, const std::string& to) {
+  std::ifstream in(from, std::ios::binary);
+  if (!in) throw GlowError("cannot read " + from);
+  TemporaryFile out(to);
+  std::vector<char> chunk(1 << 20);
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0)
+    out.write(chunk.data(), static_cast<size_t>(in.gcount()));
+  if (in.bad()) throw GlowError("cannot read " + from);
+  out.commit();
 }
 
 std::string readTextFile(const std::string& path) { return readRegularFile(path, kMaxPresetBytes, "file"); }

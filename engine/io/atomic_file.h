@@ -57,6 +57,9 @@ class TemporaryFile {
 // temporary file is removed, `path` is untouched, and a GlowError names the path and the cause.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+// Copies the file `from` to `to` the same way: `to` is the whole copy or untouched.
+void copyFileAtomically(const std::string& from, const std::string& to);
+
 // Removes the unlocked ".NAME.tmp*" files that killed writers left beside `path`; returns how
 // many. Every TemporaryFile does this first; exposed for tests.
 int removeStaleTemporaries(const std::string& path);

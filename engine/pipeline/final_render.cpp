@@ -4,8 +4,7 @@
 #include <chrono>
 
 #include "io/preset.h"
-#include "render/denoiser.h"
-#include "render/image_output.h"
+#include "render/camera.h"
 
 namespace glow {
 
@@ -15,69 +14,83 @@ using Clock = std::chrono::steady_clock;
 const char* denoiserName(DenoiserKind kind) { return kind == DenoiserKind::OpenImageDenoise ? "oidn" : "builtin"; }
 }  // namespace
 
-std::optional<FinalImage> renderFinal(std::shared_ptr<const RenderScene> scene, const RendererOptions& options,
-                                      const FinalRenderSettings& settings, const CancelToken& cancel,
-                                      const std::function<void(const FinalRenderProgress&)>& progress) {
-  const Renderer renderer(std::move(scene), options);
-  Film film(renderer.scene().width, renderer.scene().height);
+FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& request) {
+  FinalRender out;
+  out.frameWidth = renderer.scene().width;
+  out.frameHeight = renderer.scene().height;
+  out.region = request.region.value_or(renderer.frame());
+  Film film(out.region.width(), out.region.height());
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  FinalImage image;
-  CancelToken pass = cancel;  // the caller's cancel, and the time limit tile by tile
-  if (settings.seconds) {
-    const auto limit = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*settings.seconds));
-    pass.deadline = cancel.deadline ? std::min(*cancel.deadline, limit) : limit;
+  CancelToken pass = request.cancel;  // the caller's cancel, and the time limit tile by tile
+  if (request.seconds) {
+    const auto limit = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*request.seconds));
+    pass.deadline = request.cancel.deadline ? std::min(*request.cancel.deadline, limit) : limit;
   }
-  while (image.samplesPerPixel < settings.samplesPerPixel && !(settings.seconds && elapsed() >= *settings.seconds)) {
-    const PassResult r = renderer.renderPass(film, 1, pass);
-    if (cancel.cancelled()) return std::nullopt;
-    image.samples += r.samples;
-    if (!r.completed) {
-      image.partialPass = true;
+  while (out.spp < request.spp && !(request.seconds && elapsed() >= *request.seconds)) {
+    const PassResult r = renderer.renderPass(film, out.region, 1, pass);
+    out.samples += r.samples;
+    if (request.cancel.cancelled()) {
+      out.cancelled = true;
       break;
     }
-    ++image.samplesPerPixel;
-    if (progress) {
+    if (!r.completed) {  // the time ran out within the pass: keep its finished tiles
+      out.partialPass = true;
+      break;
+    }
+    ++out.spp;
+    if (request.progress) {
       const double t = elapsed();
-      const double bySamples = static_cast<double>(image.samplesPerPixel) / settings.samplesPerPixel;
-      const double byTime = settings.seconds ? t / *settings.seconds : 0.0;
-      progress({std::min(1.0, std::max(bySamples, byTime)), image.samplesPerPixel, t, image.samples / std::max(t, 1e-9)});
+      // Whichever limit is nearer decides how far along the render is.
+      const double bySamples = static_cast<double>(out.spp) / request.spp;
+      const double byTime = request.seconds ? t / *request.seconds : 0.0;
+      request.progress({out.spp, std::min(1.0, std::max(bySamples, byTime)), t, out.samples});
     }
   }
-  image.renderSeconds = elapsed();
-  image.rejectedSamples = film.rejectedSamples();
-  image.film = film.resolve();
-  if (settings.denoise) denoiseFinal(image, settings.denoiser);
-  return image;
+  out.seconds = elapsed();
+  out.rejected = film.rejectedSamples();
+  out.film = film.resolve();
+  if (request.denoise && !out.cancelled && !out.isTile()) denoiseFinal(out, request.denoiser);
+  return out;
 }
 
-void denoiseFinal(FinalImage& image, DenoiserKind kind) {
+void denoiseFinal(FinalRender& render, DenoiserKind kind) {
   try {
-    image.denoised = denoise(denoiserInput(image.film), kind).rgb;
-    image.denoisedWith = kind;
-    image.denoiseError.clear();
+    render.denoised = denoise(denoiserInput(render.film), kind).rgb;
+    render.denoisedWith = kind;
+    render.denoiseError.clear();
   } catch (const GlowError& e) {
-    image.denoised.clear();
-    image.denoisedWith.reset();
-    image.denoiseError = e.what();
+    render.denoised.clear();
+    render.denoisedWith.reset();
+    render.denoiseError = e.what();
   }
 }
 
-void writeFinalExr(const std::string& path, const FinalImage& image, const Scene& scene) {
+ExrOptions finalRenderExrOptions(const Scene& scene, const FinalRender& render, bool withSeconds) {
   ExrOptions exr;
-  exr.exposureScale = exposureScale(scene.camera);
+  const bool tile = render.isTile();
+  exr.exposureScale = tile ? 1.0 : exposureScale(scene.camera);
   exr.presetJson = presetToText(scene);
-  exr.attributes = {{"glow:spp", std::to_string(image.samplesPerPixel)},
-                    {"glow:render_seconds", std::to_string(image.renderSeconds)},
-                    {"glow:rejected_samples", std::to_string(image.rejectedSamples)},
-                    {"glow:denoiser", image.denoisedWith ? denoiserName(*image.denoisedWith) : "none"}};
-  if (!image.denoiseError.empty()) exr.attributes.push_back({"glow:denoise_error", image.denoiseError});
-  exr.denoised = image.denoised;
-  writeExr(path, image.film, exr);
+  exr.attributes = {{"glow:spp", std::to_string(render.spp)},
+                    {"glow:rejected_samples", std::to_string(render.rejected)},
+                    {"glow:denoiser", render.denoisedWith ? denoiserName(*render.denoisedWith) : "none"}};
+  if (withSeconds) exr.attributes.emplace_back("glow:render_seconds", std::to_string(render.seconds));
+  if (!render.denoiseError.empty()) exr.attributes.emplace_back("glow:denoise_error", render.denoiseError);
+  exr.stampDate = withSeconds;
+  exr.denoised = render.denoised;
+  if (tile) {
+    exr.attributes.emplace_back(kTileAttribute, "1");
+    exr.window = {render.region.x0, render.region.y0, render.frameWidth, render.frameHeight};
+  }
+  return exr;
 }
 
-void writeFinalPng(const std::string& path, const FinalImage& image, const Scene& scene, ToneCurve curve) {
-  writePng(path, image.film, {exposureScale(scene.camera), curve, image.denoised});
+void writeFinalExr(const std::string& path, const FinalRender& render, const Scene& scene, bool withSeconds) {
+  writeExr(path, render.film, finalRenderExrOptions(scene, render, withSeconds));
+}
+
+void writeFinalPng(const std::string& path, const FinalRender& render, const Scene& scene, ToneCurve curve) {
+  writePng(path, render.film, {exposureScale(scene.camera), curve, render.denoised});
 }
 
 }  // namespace glow

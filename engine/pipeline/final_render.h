@@ -1,69 +1,81 @@
 #pragma once
 // The one final render of Glow (DESIGN.md data flow: Renderer -> Film -> Denoiser -> EXR), shared
-// by `glow render`, the editor's Export EXR and the editor's Save Viewport Film: progressive
-// passes to a sample count or a time limit, the film resolved, the denoiser run, and one function
-// that writes the EXR through render/image_output.h with the same channels and metadata
-// everywhere. A denoiser that fails at run time never loses the render: the EXR is written
-// without denoised.R/G/B, and the failure is returned to say so.
+// by `glow render` (whole frame or a --region tile), each point of `glow wedge`, the Python
+// module, the editor's Export EXR and its Save Viewport Film: progressive passes to a sample count
+// or a time limit, the film resolved, the denoiser run, and one description of the EXR (channels
+// and metadata) for every writer. A denoiser that fails at run time never loses the render: the
+// EXR is written without denoised.R/G/B, and the failure is returned to say so.
+#include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "render/film.h"
-#include "render/render_scene.h"
+#include "render/denoiser.h"
+#include "render/image_output.h"
 #include "render/renderer.h"
 #include "render/tonemap.h"
 #include "scene/scene.h"
 
 namespace glow {
 
-struct FinalRenderSettings {
-  int64_t samplesPerPixel = 64;
-  std::optional<double> seconds;  // stop once this much time has passed (whichever comes first)
-  bool denoise = false;
-  DenoiserKind denoiser = DenoiserKind::Builtin;
+struct FinalRenderProgress {
+  int64_t spp = 0;        // complete passes (samples per pixel)
+  double fraction = 0.0;  // of the nearer limit (samples or time), 0..1
+  double seconds = 0.0;
+  uint64_t samples = 0;   // camera samples traced
 };
 
-struct FinalRenderProgress {
-  double fraction = 0.0;  // whichever limit is nearer
-  int64_t samplesPerPixel = 0;
-  double seconds = 0.0;
-  double samplesPerSecond = 0.0;
+struct FinalRenderRequest {
+  int64_t spp = 64;                   // target samples per pixel
+  std::optional<double> seconds;      // also stop once this many seconds have passed
+  std::optional<PixelBounds> region;  // default: the whole frame
+  bool denoise = false;               // a region is never denoised (the filter reaches across it)
+  DenoiserKind denoiser = DenoiserKind::Builtin;
+  CancelToken cancel;                 // an edit or a signal: checked before every tile
+  std::function<void(const FinalRenderProgress&)> progress;  // after every pass
 };
 
 // What a final render produced: the buffers and everything the EXR's metadata says about them.
-struct FinalImage {
-  FilmBuffers film;
+struct FinalRender {
+  FilmBuffers film;     // the region's buffers
+  PixelBounds region;   // where they sit in the frame
+  int frameWidth = 0, frameHeight = 0;
+  int64_t spp = 0;      // complete passes (samples per pixel)
+  double seconds = 0.0;
+  uint64_t samples = 0;   // camera samples traced
+  uint64_t rejected = 0;  // NaN or infinite samples counted as black
+  // The time limit ran out inside the last pass: its finished tiles are kept, so some pixels have
+  // spp + 1 samples (the samplecount channel says which).
+  bool partialPass = false;
+  bool cancelled = false;  // request.cancel stopped it: the film is incomplete, write nothing
   std::vector<float> denoised;  // RGB; empty when not asked for, or when the denoiser failed
   std::optional<DenoiserKind> denoisedWith;
   std::string denoiseError;     // why the denoiser failed ("" when it did not)
-  int64_t samplesPerPixel = 0;
-  double renderSeconds = 0.0;
-  uint64_t samples = 0;          // camera samples traced
-  uint64_t rejectedSamples = 0;  // NaN or infinite samples counted as black
-  // The time limit ran out inside the last pass: its finished tiles are kept, so some pixels have
-  // samplesPerPixel + 1 samples (the samplecount channel says which).
-  bool partialPass = false;
+  bool isTile() const { return !(region == PixelBounds{0, 0, frameWidth, frameHeight}); }
 };
 
-// Renders `scene` pass by pass (one sample per pixel each), calling progress after every pass.
-// The time limit is checked before every tile, not only between passes. Returns nullopt when
-// `cancel` cancels (an edit or a signal): nothing is half-written.
-std::optional<FinalImage> renderFinal(std::shared_ptr<const RenderScene> scene, const RendererOptions& options,
-                                      const FinalRenderSettings& settings, const CancelToken& cancel = {},
-                                      const std::function<void(const FinalRenderProgress&)>& progress = {});
+// Renders pass by pass (one sample per pixel each), calling progress after every pass. The time
+// limit is checked before every tile, not only between passes.
+FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& request);
 
-// Runs `kind` on the image's film into image.denoised; a failure is recorded in denoiseError.
-void denoiseFinal(FinalImage& image, DenoiserKind kind);
+// Runs `kind` on the render's film into render.denoised; a failure is recorded in denoiseError.
+void denoiseFinal(FinalRender& render, DenoiserKind kind);
 
-// The EXR of `image` rendered from `scene`: every film buffer, denoised.R/G/B when denoised, the
+// The EXR of a final render of `scene`: every film buffer, denoised.R/G/B when denoised, the
 // camera's exposure applied, and the metadata: the preset (glow:preset), glow:spp,
-// glow:render_seconds, glow:rejected_samples, glow:denoiser, and glow:denoise_error when the
-// denoiser failed. Atomic: a failed write leaves nothing under `path`.
-void writeFinalExr(const std::string& path, const FinalImage& image, const Scene& scene);
+// glow:rejected_samples, glow:denoiser, glow:denoise_error when the denoiser failed, and with
+// `withSeconds` glow:render_seconds and the date (a wedge leaves both out, so its files are the
+// same bit for bit on any run). A region keeps its place in the frame (data window inside the
+// display window) and leaves the exposure out, so `glow merge` rebuilds the whole frame's file
+// exactly (it applies the exposure once).
+ExrOptions finalRenderExrOptions(const Scene& scene, const FinalRender& render, bool withSeconds);
+// Writes it, atomically: a failed write leaves nothing under `path`.
+void writeFinalExr(const std::string& path, const FinalRender& render, const Scene& scene, bool withSeconds = true);
 // A tone-mapped look at the same image (the denoised one when there is one).
-void writeFinalPng(const std::string& path, const FinalImage& image, const Scene& scene, ToneCurve curve);
+void writeFinalPng(const std::string& path, const FinalRender& render, const Scene& scene, ToneCurve curve);
+
+// The attribute that marks a tile: "1" when the file's values are not yet exposure-scaled.
+inline constexpr const char* kTileAttribute = "glow:tile";
 
 }  // namespace glow

@@ -1,36 +1,50 @@
 #pragma once
 // One stage of DESIGN.md's data flow: the output of a pure function of a key (the stage's
-// inputs, compared with ==), kept until the key changes. Every rebuild gets the next version, so
+// inputs, compared with ==), kept until the key changes. Every build gets the next version, so
 // later stages and the live session can tell "the same output" from "an equal-looking new one"
-// by a number. A build that throws leaves the stage as it was.
+// by a number. A build that throws leaves the stage as it was. A stage may remember its last
+// `History` outputs: going back to earlier inputs (an undo, the next camera of a wedge) then
+// returns the output built for them, with the version it had.
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <optional>
+#include <vector>
 
 namespace glow {
 
-template <class Key, class Value>
+template <class Key, class Value, size_t History = 1>
 class Stage {
+  static_assert(History >= 1);
+
  public:
-  // The output for `key`: the kept one when the key is unchanged, else build() (which returns a
-  // std::shared_ptr<const Value>, possibly null) and a new version.
+  // The output for `key`: a remembered one when the key is among the remembered keys, else
+  // build() (which returns a std::shared_ptr<const Value>, possibly null) with a new version.
   template <class Build>
   std::shared_ptr<const Value> get(const Key& key, Build&& build) {
-    if (!key_ || !(*key_ == key)) {
+    auto kept = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
+    if (kept == entries_.end()) {
       std::shared_ptr<const Value> value = build();
-      value_ = std::move(value);
-      key_ = key;
-      ++version_;
+      if (entries_.size() == History) entries_.pop_back();
+      entries_.insert(entries_.begin(), Entry{key, std::move(value), ++builds_});
+    } else {
+      std::rotate(entries_.begin(), kept, kept + 1);  // the most recent first
     }
-    return value_;
+    return entries_.front().value;
   }
-  uint64_t version() const { return version_; }  // also how many times it has been built
-  const std::shared_ptr<const Value>& value() const { return value_; }
+  // The current output's version (0 before the first build).
+  uint64_t version() const { return entries_.empty() ? 0 : entries_.front().version; }
+  uint64_t builds() const { return builds_; }  // how many times it has been built
+  std::shared_ptr<const Value> value() const { return entries_.empty() ? nullptr : entries_.front().value; }
 
  private:
-  std::optional<Key> key_;
-  std::shared_ptr<const Value> value_;
-  uint64_t version_ = 0;
+  struct Entry {
+    Key key;
+    std::shared_ptr<const Value> value;
+    uint64_t version = 0;
+  };
+  std::vector<Entry> entries_;  // the most recent first
+  uint64_t builds_ = 0;
 };
 
 }  // namespace glow

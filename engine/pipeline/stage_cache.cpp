@@ -41,14 +41,14 @@ std::shared_ptr<const TriangleMesh> StageCache::meshFor(const Scene& scene, cons
 StageCounters StageCache::counters() const {
   StageCounters c;
   c.meshLoads = meshLoads_;
-  c.surfaceBuilds = surfaces_.version();
-  c.materialBuilds = materials_.version();
-  c.viewBuilds = view_.version();
-  c.environmentBuilds = environment_.version();
-  c.strandBuilds = strands_.version();
-  c.glowSolves = glow_.version();
-  c.glowLightBuilds = glowLight_.version();
-  c.renderBuilds = render_.version();
+  c.surfaceBuilds = surfaces_.builds();
+  c.materialBuilds = materials_.builds();
+  c.viewBuilds = view_.builds();
+  c.environmentBuilds = environment_.builds();
+  c.strandBuilds = strands_.builds();
+  c.glowSolves = glow_.builds();
+  c.glowLightBuilds = glowLight_.builds();
+  c.renderBuilds = render_.builds();
   return c;
 }
 

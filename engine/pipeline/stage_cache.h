@@ -13,7 +13,8 @@
 //   render       (RenderScene)            <- surfaces, materials, view, environment, glow light
 //
 // update() compares every stage's inputs with those it last ran on and re-runs only the stages
-// whose inputs changed: a camera edit never rebuilds the triangle BVH, a material edit rebuilds
+// whose inputs changed (the glow and its light remember their last kGlowHistory solves, so going
+// back to earlier physics, an undo or the next camera of a wedge, solves nothing): a camera edit never rebuilds the triangle BVH, a material edit rebuilds
 // no geometry, a discharge edit re-solves without re-sampling strands, and an edit no stage reads
 // (a mesh's name, the exposure, the final render's sample count) rebuilds nothing, so the render
 // scene is the very same object and the live render keeps accumulating.
@@ -120,9 +121,10 @@ class StageCache {
   Stage<ViewKey, View> view_;
   Stage<EnvironmentKey, Environment> environment_;
   Stage<StrandsKey, StrandSet> strands_;
-  Stage<GlowKey, GlowField> glow_;
+  static constexpr size_t kGlowHistory = 8;
+  Stage<GlowKey, GlowField, kGlowHistory> glow_;
   uint64_t glowSolvedOnStrands_ = 0;  // the strands version the kept GlowField was solved on
-  Stage<uint64_t, GlowLight> glowLight_;
+  Stage<uint64_t, GlowLight, kGlowHistory> glowLight_;
   Stage<RenderKey, RenderScene> render_;
   std::shared_ptr<const SceneStages> current_;
   StageTimings timings_;

@@ -45,6 +45,15 @@ struct CancelToken {
   }
 };
 
+// Pixel bounds [x0, x1) x [y0, y1) of the image (pbrt-v4's --pixelbounds): a tile of a frame
+// that several processes render apart and `glow merge` puts together.
+struct PixelBounds {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+  bool operator==(const PixelBounds&) const = default;
+};
+
 struct PassResult {
   bool completed = true;      // false: cancelled, some tiles did not get this pass's samples
   uint64_t samples = 0;       // camera samples traced in this pass
@@ -58,10 +67,15 @@ class Renderer {
   // Adds samplesPerPixel samples to every pixel of `film` (which must match the scene's
   // resolution), continuing each pixel's sample sequence where it stopped.
   PassResult renderPass(Film& film, int samplesPerPixel, const CancelToken& cancel = {}) const;
+  // The same for the pixels inside `bounds` only: `film` is the size of the bounds and its pixel
+  // (x, y) is the image's pixel (bounds.x0 + x, bounds.y0 + y). A pixel's samples depend on its
+  // image position alone, so tiles rendered apart equal the whole frame bit for bit.
+  PassResult renderPass(Film& film, const PixelBounds& bounds, int samplesPerPixel, const CancelToken& cancel = {}) const;
   // Brings every pixel of `film` to `samplesPerPixel` samples, skipping pixels that have them:
   // after a cancelled pass, the same call finishes it, and the film is bit for bit the one an
   // uninterrupted pass makes (a pixel's samples are keyed by their index, added in order).
   PassResult renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel = {}) const;
+  PixelBounds frame() const { return {0, 0, scene_->width, scene_->height}; }
 
   const RenderScene& scene() const { return *scene_; }
   const std::shared_ptr<const RenderScene>& scenePointer() const { return scene_; }
@@ -70,7 +84,9 @@ class Renderer {
  private:
   // samplesFor(count) is how many samples a pixel holding `count` gets.
   template <class SamplesFor>
-  PassResult run(Film& film, const CancelToken& cancel, SamplesFor samplesFor) const;
+  PassResult run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, SamplesFor samplesFor) const;
+  template <class SamplesFor>
+  uint64_t renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, SamplesFor samplesFor) const;
 
   std::shared_ptr<const RenderScene> scene_;
   RendererOptions options_;

@@ -13,11 +13,13 @@
 #include <iostream>
 
 #include "core/interrupt.h"
+#include "core/resources.h"
 #include "io/atomic_file.h"
 #include "io/file_access.h"
 #include "io/preset.h"
 #include "render/image_output.h"
 #include "panels/panels.h"
+#include "panels/wedge_panel.h"
 #include "script/script_runner.h"
 #include "viewport/viewport.h"
 
@@ -117,7 +119,7 @@ void syncSession(EditorContext& ctx, uint64_t& handledError) {
 int runEditor(const EditorOptions& options) {
   installInterruptHandlers();
   // Everything that can fail before a window exists fails here, on the command line.
-  const std::string presetPath = options.preset.empty() ? std::string(GLOW_RESOURCE_DIR) + "/default.json" : options.preset;
+  const std::string presetPath = options.preset.empty() ? resourcePath("default.json") : options.preset;
   LoadedScene loaded;
   try {
     loaded = loadScene(presetPath);
@@ -179,6 +181,7 @@ int runEditor(const EditorOptions& options) {
       ctx.recent.save();
     }
     Viewport viewport;
+    WedgeWindows wedgeWindows;
     uint64_t handledError = 0;
     std::string lastTitle;
 
@@ -219,6 +222,7 @@ int runEditor(const EditorOptions& options) {
         drawOutliner(ctx, layout);
         drawProperties(ctx, layout);
         viewport.draw(ctx, layout);
+        wedgeWindows.draw(ctx);
         drawStatusBar(ctx, layout);
         drawDialogs(ctx);
         handleShortcuts(ctx);
@@ -261,6 +265,7 @@ int runEditor(const EditorOptions& options) {
       glfwSwapBuffers(window);
     }
     ctx.exportJob.cancel();
+    ctx.wedgeJob.cancel();
     if (interruptRequested()) {
       // SIGINT/SIGTERM (a logout, a farm's kill): the unsaved changes go to the recovery file
       // and are offered at the next start; nothing the user saved is touched.

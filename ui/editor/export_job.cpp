@@ -11,9 +11,9 @@ namespace glow::ui {
 namespace {
 
 // What the user reads when an export ends; a denoiser failure is said, the file still written.
-ExportOutcome exported(const std::string& path, const FinalImage& image) {
+ExportOutcome exported(const std::string& path, const FinalRender& image) {
   std::string m = "exported " + path + " (" + std::to_string(image.film.width) + "x" + std::to_string(image.film.height) +
-                  ", " + std::to_string(image.samplesPerPixel) + " spp, " + std::to_string(image.renderSeconds) + " s)";
+                  ", " + std::to_string(image.spp) + " spp, " + std::to_string(image.seconds) + " s)";
   if (image.denoiseError.empty()) return {ExportOutcome::Kind::Written, m};
   return {ExportOutcome::Kind::WrittenWithWarning, m + " without the denoised image: " + image.denoiseError};
 }
@@ -78,16 +78,16 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
     const RenderScene& view = *stages->render;
     const auto sized = assembleRenderScene(scene.camera, request.width, request.height, view.surfaces, view.materials,
                                            view.environment, view.glow);
-    FinalRenderSettings settings;
-    settings.samplesPerPixel = request.samplesPerPixel;
+    FinalRenderRequest settings;
+    settings.spp = request.samplesPerPixel;
     settings.denoise = request.denoise;
     settings.denoiser = scene.render.denoiser;
-    const std::optional<FinalImage> image =
-        renderFinal(sized, rendererOptions(scene.render), settings, cancel,
-                    [this](const FinalRenderProgress& p) { progress_ = p.fraction; });
-    if (!image) return {ExportOutcome::Kind::Cancelled, "export cancelled; nothing was written"};
-    writeFinalExr(request.path, *image, scene);
-    return exported(request.path, *image);
+    settings.cancel = cancel;
+    settings.progress = [this](const FinalRenderProgress& p) { progress_ = p.fraction; };
+    const FinalRender image = renderFinal(Renderer(sized, rendererOptions(scene.render)), settings);
+    if (image.cancelled) return {ExportOutcome::Kind::Cancelled, "export cancelled; nothing was written"};
+    writeFinalExr(request.path, image, scene);
+    return exported(request.path, image);
   });
 }
 
@@ -95,15 +95,18 @@ bool ExportJob::startFilm(std::shared_ptr<const LiveFrame> frame, const std::str
   if (!frame || frame->preview || !frame->film || !frame->stages) return false;
   checkExportPath(path);
   return launch([frame, path](const CancelToken&) -> ExportOutcome {
-    FinalImage image;
+    FinalRender image;
     image.film = *frame->film;
+    image.frameWidth = image.film.width;
+    image.frameHeight = image.film.height;
+    image.region = {0, 0, image.film.width, image.film.height};
     if (frame->denoised) {
       image.denoised = *frame->denoised;
       image.denoisedWith = frame->stages->scene.render.denoiser;
     }
-    image.samplesPerPixel = frame->samplesPerPixel;
-    image.renderSeconds = frame->elapsedSeconds;
-    image.rejectedSamples = frame->rejectedSamples;
+    image.spp = frame->samplesPerPixel;
+    image.seconds = frame->elapsedSeconds;
+    image.rejected = frame->rejectedSamples;
     writeFinalExr(path, image, frame->stages->scene);
     return exported(path, image);
   });

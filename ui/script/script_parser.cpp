@@ -16,6 +16,7 @@ enum class Arg { Text, Count, Number, Size, OnOff, Kind, Gizmo, Json };
 struct Signature {
   const char* name;
   std::vector<Arg> args;
+  size_t optional = 0;  // how many of the last args may be left out
 };
 
 const std::vector<Signature>& signatures() {
@@ -45,6 +46,17 @@ const std::vector<Signature>& signatures() {
       {"max_samples", {Arg::Count}},
       {"autosave", {}},
       {"recovery", {Arg::Text}},
+      {"snapshot", {}},
+      {"compare", {Arg::Text, Arg::Text, Arg::Text, Arg::Number}, 3},  // off|split|difference [A B [GAIN]]
+      {"divider", {Arg::Number}},
+      {"restore_snapshot", {Arg::Count}},
+      {"wedge_axis", {Arg::Text, Arg::Text}},
+      {"wedge_quality", {Arg::Size, Arg::Count}},
+      {"wedge_start", {}},
+      {"wait_wedge", {}},
+      {"wedge_adopt", {Arg::Count}},
+      {"wedge_export_png", {Arg::Text}},
+      {"wedge_export_command", {Arg::Text}},
       {"quit", {}},
   };
   return s;
@@ -116,10 +128,12 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
       const size_t at = content.find(c.words[1]) + c.words[1].size();
       c.words = {"set", c.words[1], content.substr(at)};
     }
-    if (c.words.size() - 1 != sig->args.size())
-      throw GlowError(where + "\"" + c.name() + "\" takes " + std::to_string(sig->args.size()) + " argument" +
-                      (sig->args.size() == 1 ? "" : "s") + ", got " + std::to_string(c.words.size() - 1));
-    for (size_t i = 0; i < sig->args.size(); ++i)
+    const size_t given = c.words.size() - 1, most = sig->args.size(), least = most - sig->optional;
+    if (given < least || given > most)
+      throw GlowError(where + "\"" + c.name() + "\" takes " +
+                      (least == most ? std::to_string(most) : std::to_string(least) + " to " + std::to_string(most)) +
+                      " argument" + (most == 1 ? "" : "s") + ", got " + std::to_string(given));
+    for (size_t i = 0; i < given; ++i)
       if (!matches(sig->args[i], c.words[i + 1]))
         throw GlowError(where + "\"" + c.name() + "\" argument " + std::to_string(i + 1) + ": expected " +
                         expected(sig->args[i]) + ", got \"" + c.words[i + 1] + "\"");

@@ -12,6 +12,7 @@
 #include "io/file_access.h"
 #include "io/preset.h"
 #include "document/look_dev_defaults.h"
+#include "io/preset_edit.h"
 #include "panels/panels.h"
 
 namespace glow::ui {
@@ -76,11 +77,10 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
   }
   const std::string& cmd = w[0];
   if (cmd == "set") {
-    Json preset = presetToJson(ctx.document.scene());
-    const Json::json_pointer pointer(arg(1));
-    if (!preset.contains(pointer)) throw GlowError("no value at " + arg(1) + " in the preset");
-    preset[pointer] = Json::parse(arg(2));
-    ctx.document.apply(parsePreset(toJsonText(preset), file_ + ":" + std::to_string(c.line), ctx.document.scene().base_dir));
+    // The same edit as `glow ... --set POINTER=VALUE` (io/preset_edit.h).
+    const std::string label = file_ + ":" + std::to_string(c.line);
+    const PresetEdit edit{arg(1), parseEditValue(arg(2), label)};
+    ctx.document.apply(applyPresetEdit(ctx.document.scene(), edit, label));
     return true;
   }
   if (cmd == "display") {
@@ -206,7 +206,6 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
                     {"recovery_offered", ctx.recoveryOffer.size()},
                     {"recovery_file", ctx.recovery ? ctx.recovery->path() : std::string()},
                     {"document", ctx.document.path()},
-                    {"message", ctx.lastMessage},
                     {"counters",
                      {{"mesh_loads", status.counters.meshLoads},
                       {"surface_builds", status.counters.surfaceBuilds},
@@ -255,6 +254,81 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     ctx.frameTimesMs.clear();
     ctx.proxyFrameMs.clear();
     ctx.proxyCpuMs.clear();
+    return true;
+  }
+  if (cmd == "snapshot") {
+    takeSnapshot(ctx);
+    return true;
+  }
+  if (cmd == "compare") {
+    // compare off|split|difference [A B]: A and B are snapshot numbers as labelled (#1, #2, ...)
+    // or "live".
+    SnapshotCompare& c = ctx.snapshots.compare;
+    const std::string& mode = arg(1);
+    if (mode == "off") c.mode = SnapshotCompare::Mode::Off;
+    else if (mode == "split") c.mode = SnapshotCompare::Mode::Split;
+    else if (mode == "difference") c.mode = SnapshotCompare::Mode::Difference;
+    else throw GlowError("compare: \"" + mode + "\" is not off, split or difference");
+    auto side = [&](const std::string& word) {
+      if (word == "live") return -1;
+      const auto& list = ctx.snapshots.list();
+      for (size_t i = 0; i < list.size(); ++i)
+        if (std::to_string(list[i].id) == word) return static_cast<int>(i);
+      throw GlowError("compare: there is no snapshot #" + word);
+    };
+    if (w.size() > 2) c.a = side(arg(2));
+    if (w.size() > 3) c.b = side(arg(3));
+    if (w.size() > 4) c.gain = std::stod(arg(4));
+    return true;
+  }
+  if (cmd == "divider") {
+    ctx.snapshots.compare.divider = std::clamp(std::stod(arg(1)), 0.0, 1.0);
+    return true;
+  }
+  if (cmd == "restore_snapshot") {
+    const auto& list = ctx.snapshots.list();
+    for (size_t i = 0; i < list.size(); ++i)
+      if (std::to_string(list[i].id) == arg(1)) {
+        restoreSnapshot(ctx, i);
+        return true;
+      }
+    throw GlowError("restore_snapshot: there is no snapshot #" + arg(1));
+  }
+  if (cmd == "wedge_axis") {  // what "Wedge this" does, with the values given
+    wedgeThis(ctx, WedgeAxisField::fromSpec(arg(1), arg(2)));
+    return true;
+  }
+  if (cmd == "wedge_quality") {
+    const std::string size = arg(1);
+    ctx.wedge.width = std::stoi(size.substr(0, size.find('x')));
+    ctx.wedge.height = std::stoi(size.substr(size.find('x') + 1));
+    ctx.wedge.spp = std::stoi(arg(2));
+    return true;
+  }
+  if (cmd == "wedge_start") {
+    if (!startWedge(ctx)) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "wait_wedge") {
+    const auto sheet = ctx.wedgeJob.latest();
+    if (sheet && !sheet->error.empty()) throw GlowError(sheet->error);
+    if (sheet && !ctx.wedgeJob.running() && !sheet->running) {
+      if (sheet->finished != sheet->points.size()) throw GlowError("the wedge stopped after " + std::to_string(sheet->finished) + " points");
+      return true;
+    }
+    if (now > waitUntil_) throw GlowError("timed out waiting for the wedge");
+    return false;
+  }
+  if (cmd == "wedge_adopt") {  // a click on cell N
+    if (!adoptWedgeCell(ctx, std::stoul(arg(1)))) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "wedge_export_png") {
+    if (!exportWedgeSheet(ctx, arg(1))) throw GlowError(ctx.errors.back());
+    return true;
+  }
+  if (cmd == "wedge_export_command") {
+    if (!exportWedgeCommand(ctx, arg(1))) throw GlowError(ctx.errors.back());
     return true;
   }
   if (cmd == "quit") {

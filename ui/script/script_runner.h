@@ -2,7 +2,8 @@
 // Scripted mode (`glow-editor --script FILE`): drives the real window the way a user would, for
 // the GUI test and for reproducible screenshots. One command a line, '#' starts a comment:
 //
-//   set /json/pointer VALUE    edit the scene through its preset JSON (validated like a load)
+//   set /json/pointer VALUE    edit the scene through its preset JSON, exactly as glow's --set
+//                              (io/preset_edit.h: validated like a load; a bare word is a string)
 //   display BUFFER             beauty | denoised | albedo | normal | depth | sharpness
 //   overlay on|off             the strand overlay
 //   select mesh|strand N       select in the outliner
@@ -28,6 +29,15 @@
 //   frame_times FILE.json      median and 99th percentile of the UI frame times so far, and of
 //                              the drag proxy's draw times
 //   reset_frame_times | max_samples N
+//   snapshot                   what K and the Snapshot button do: keep the viewport's image and preset
+//   compare off|split|difference [A B [GAIN]]   A/B: snapshot numbers as labelled (1, 2, ...) or live
+//   divider X                  the split's divider at X (0..1 of the width), as a drag would put it
+//   restore_snapshot N         snapshot #N's preset back as the scene (one undoable edit)
+//   wedge_axis POINTER VALUES  what "Wedge this" does, with values as --vary takes them (10,30 or log:1:100:5)
+//   wedge_quality WxH SPP      the Wedge panel's preview quality
+//   wedge_start | wait_wedge   the panel's Render button; wait until every cell is filled
+//   wedge_adopt N              a click on cell N of the contact sheet (one undoable edit)
+//   wedge_export_png FILE | wedge_export_command FILE   the sheet's two exports
 //   quit
 //
 // A failing command (bad pointer, invalid value, timeout) ends the script with exit code 1.
