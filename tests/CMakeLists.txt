@@ -15,10 +15,8 @@ if(GLOW_TSAN)
   return()
 endif()
 file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-# The GUI test drives the real editor window; it exists when the editor is built.
-if(NOT GLOW_BUILD_EDITOR)
-  list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/gui/")
-endif()
+# The GUI tests drive the real editor window: glow_gui_tests below.
+list(FILTER GLOW_TEST_SOURCES EXCLUDE REGEX "/gui/")
 # The editor's background export is one of the threaded parts (tests/threads), and autosave and
 # recovery are tested without a window (tests/document); none of the three needs GL. The tests of
 # the panels on headless ImGui (tests/ui/headless) link the whole editor library: their own binary.
@@ -40,6 +38,23 @@ if(GLOW_BUILD_EDITOR)
   add_dependencies(glow_tests glow-editor)
 endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The tests of the real editor window under Xvfb (tests/gui) run one at a time: the editor
+# renders at nice 19 (pipeline/background_priority.h), so beside another test it would get almost
+# no CPU and a 40 s test would take minutes.
+if(GLOW_BUILD_EDITOR)
+  file(GLOB GLOW_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp)
+  add_executable(glow_gui_tests ${GLOW_GUI_TEST_SOURCES})
+  target_include_directories(glow_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(glow_gui_tests PRIVATE
+    GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+    GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GLOW_CLI_PATH="$<TARGET_FILE:glow>"
+    GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
+  target_link_libraries(glow_gui_tests PRIVATE glow_engine GTest::gtest_main)
+  add_dependencies(glow_gui_tests glow glow-editor)
+  gtest_discover_tests(glow_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()
 
 if(GLOW_BUILD_EDITOR)
   file(GLOB GLOW_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/headless/*_test.cpp)
