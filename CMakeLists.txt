@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(glow VERSION 0.1 LANGUAGES C CXX)
+project(glow VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -33,6 +33,13 @@ find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# OpenColorIO through pkg-config: Debian 12's CMake config (in /usr/share/cmake) names "/include".
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+# Debian's OpenVDB ships its Find module (and those of its own dependencies) here.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+include(GNUInstallDirs)
 
 enable_testing()
 add_subdirectory(engine)
@@ -46,3 +53,18 @@ endif()
 if(GLOW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installed layout (core/resources.h): bin/glow, bin/glow-editor, share/glow/ (default scene,
+# gas data), share/doc/glow/ (README and docs/). `cpack -G DEB` in the build directory makes
+# glow_<version>_<arch>.deb from the same rules.
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME glow)
+set(CPACK_PACKAGE_VENDOR "Glow")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Look development of glow discharge (glow, glow-editor)")
+set(CPACK_PACKAGE_CONTACT "Glow engineers <glow@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+include(CPack)

@@ -8,3 +8,8 @@ if(GLOW_BUILD_EDITOR)
   target_link_libraries(glow-editor PRIVATE glow_ui CLI11::CLI11)
   set_target_properties(glow-editor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+install(TARGETS glow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(GLOW_BUILD_EDITOR)
+  install(TARGETS glow-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

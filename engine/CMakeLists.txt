@@ -1,13 +1,25 @@
 # glow_engine: every algorithm of the product. Links no GL, GLFW or ImGui (the brief).
 file(GLOB_RECURSE GLOW_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(glow_engine STATIC ${GLOW_ENGINE_SOURCES})
-target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(glow_engine PUBLIC
-  GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
-  _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
+
+# Generated sources: what this build is (core/build_config.h) and the gas data compiled in
+# (discharge/builtin_gases.cpp), so no run-time path points into the source tree.
+set(GLOW_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+if(GLOW_SANITIZE)
+  set(GLOW_SANITIZE_VALUE 1)
+else()
+  set(GLOW_SANITIZE_VALUE 0)
+endif()
+configure_file(core/build_config.h.in ${GLOW_GENERATED_DIR}/core/build_config.h @ONLY)
+file(READ ${PROJECT_SOURCE_DIR}/resources/gases.json GLOW_GASES_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/gases.json)
+configure_file(discharge/builtin_gases.cpp.in ${GLOW_GENERATED_DIR}/discharge/builtin_gases.cpp @ONLY)
+
+add_library(glow_engine STATIC ${GLOW_ENGINE_SOURCES} ${GLOW_GENERATED_DIR}/discharge/builtin_gases.cpp)
+target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${GLOW_GENERATED_DIR})
+target_compile_definitions(glow_engine PUBLIC _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_link_libraries(glow_engine PUBLIC
   glm::glm TBB::tbb embree OpenImageIO::OpenImageIO OpenMeshCore nlohmann_json::nlohmann_json
-  Threads::Threads)
+  PkgConfig::OCIO OpenVDB::openvdb Threads::Threads)
 
 # Optional Intel Open Image Denoise (render/oidn_denoiser.h): off by default, and a warning, not
 # an error, when asked for and absent (Debian 12 does not package it).
@@ -21,3 +33,16 @@ if(GLOW_WITH_OIDN)
     message(WARNING "GLOW_WITH_OIDN=ON but Open Image Denoise was not found: building with the built-in denoiser only")
   endif()
 endif()
+
+# The build tree mirrors the installed layout (core/resources.h): build/<config>/share/glow/.
+set(GLOW_RESOURCE_FILES default.json gases.json)
+set(GLOW_BUILD_RESOURCES)
+foreach(f ${GLOW_RESOURCE_FILES})
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/share/glow/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/resources/${f} ${PROJECT_BINARY_DIR}/share/glow/${f}
+    DEPENDS ${PROJECT_SOURCE_DIR}/resources/${f})
+  list(APPEND GLOW_BUILD_RESOURCES ${PROJECT_BINARY_DIR}/share/glow/${f})
+endforeach()
+add_custom_target(glow_resources ALL DEPENDS ${GLOW_BUILD_RESOURCES})
+add_dependencies(glow_engine glow_resources)
+install(FILES ${GLOW_BUILD_RESOURCES} DESTINATION ${CMAKE_INSTALL_DATADIR}/glow)

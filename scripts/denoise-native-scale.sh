@@ -28,8 +28,10 @@ render() {
 }
 for seed in 1001 1002; do [[ -f "$out/ref$seed.exr" ]] || render --spp 4096 --seed "$seed" -o "$out/ref$seed.exr"; done
 for spp in 16 256; do render --spp "$spp" --seed 5 --denoise -o "$out/spp$spp.exr"; done
-rmse() { oiiotool "$1" --ch "$2" --chnames R,G,B "$out/ref1001.exr" --ch R,G,B --diff 2>&1 | awk '/RMS error/ {print $4}'; }
-echo "reference 1002 vs 1001: $(rmse "$out/ref1002.exr" R,G,B)"
+# Channel names: docs/renderer.md "EXR layers" (with --denoise, Combined is the denoised image).
+c=ViewLayer.Combined n="ViewLayer.Noisy Image"
+rmse() { oiiotool "$1" --ch "$2" --chnames R,G,B "$out/ref1001.exr" --ch "$c.R,$c.G,$c.B" --chnames R,G,B --diff 2>&1 | awk '/RMS error/ {print $4}'; }
+echo "reference 1002 vs 1001: $(rmse "$out/ref1002.exr" "$c.R,$c.G,$c.B")"
 for spp in 16 256; do
-  echo "$spp spp raw: $(rmse "$out/spp$spp.exr" R,G,B)  denoised: $(rmse "$out/spp$spp.exr" denoised.R,denoised.G,denoised.B)"
+  echo "$spp spp raw: $(rmse "$out/spp$spp.exr" "$n.R,$n.G,$n.B")  denoised: $(rmse "$out/spp$spp.exr" "$c.R,$c.G,$c.B")"
 done

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package Glow needs to build, test and run (DESIGN.md "Dependencies").
-# Idempotent; uses sudo when not root.
+# Idempotent; uses sudo when not root. OpenColorIO (colour management) and OpenVDB (glow export-vdb;
+# its CMake module needs Boost.Iostreams) are issue 14's. Debian's blender is used by the checks in
+# scripts/blender/ only, never by the build or CI, so it is not installed here.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -8,6 +10,7 @@ packages=(
   libopenmesh-dev libimgui-dev libglfw3-dev libglm-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core
+  libopencolorio-dev libopenvdb-dev libboost-iostreams-dev python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do

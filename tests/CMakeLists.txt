@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# CONFIG: OpenVDB's module path (CMakeLists.txt) has a FindOpenEXR.cmake of its own.
+find_package(OpenEXR 3 CONFIG REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE GLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # The GUI test drives the real editor window; it exists when the editor is built.
@@ -10,11 +12,18 @@ target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
-target_link_libraries(glow_tests PRIVATE glow_engine GTest::gtest_main)
+target_link_libraries(glow_tests PRIVATE glow_engine OpenEXR::OpenEXR GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
   add_dependencies(glow_tests glow-editor)
 endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Issue 14: install into a staging prefix, build the .deb, and render from each with the build
+# and the source hidden (tests/install/installed_render_test.sh; needs root, else skipped).
+add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -1,10 +1,12 @@
 // glow-editor [PRESET] [--script FILE]: the look-development editor (the product's main job).
 #include <CLI/CLI.hpp>
 
+#include "core/build_info.h"
 #include "editor/editor_app.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"glow-editor: interactive look development of glow discharge"};
+  app.set_version_flag("--version", glow::buildDescription("glow-editor"), "Print the version and build options");
   glow::ui::EditorOptions options;
   app.add_option("preset", options.preset, "Preset to open (default: the default scene)");
   app.add_option("--script", options.script, "Run a script of editor commands (see docs/editor.md), then quit");

@@ -2,15 +2,19 @@
 #include <iostream>
 
 #include "commands.h"
+#include "core/build_info.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"glow: look development of glow discharge (headless)"};
+  app.set_version_flag("--version", glow::buildDescription("glow"), "Print the version and build options");
   app.require_subcommand(1);
   glow::cli::addStrandsCommand(app);
   glow::cli::addPresetReferenceCommand(app);
+  glow::cli::addPresetSchemaCommand(app);
   glow::cli::addSolveCommand(app);
   glow::cli::addRenderCommand(app);
+  glow::cli::addExportVdbCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

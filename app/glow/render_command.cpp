@@ -11,8 +11,10 @@
 #include <sstream>
 
 #include "commands.h"
+#include "common_options.h"
 #include "core/error.h"
 #include "io/preset.h"
+#include "render/colour_config.h"
 #include "render/denoiser.h"
 #include "render/oidn_denoiser.h"
 #include "render/glow_scene.h"
@@ -32,6 +34,8 @@ struct RenderOptions {
   std::optional<uint64_t> seed;
   bool linearPng = false;
   bool denoise = false;
+  bool half = false;
+  std::string display, view;  // OCIO display and view of the PNG; empty: the config's defaults
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
 };
 
@@ -74,25 +78,37 @@ class Progress {
   int lastDecile_ = -1;
 };
 
-void run(const RenderOptions& o) {
+void run(const RenderOptions& o, Report& report) {
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
+  auto stageStart = Clock::now();
+  auto stageDone = [&](const char* what) {
+    report.detail(std::string(what) + ": " + std::to_string(std::chrono::duration<double>(Clock::now() - stageStart).count()) + " s");
+    stageStart = Clock::now();
+  };
   LoadedScene loaded = loadScene(o.preset);
+  stageDone("load");
   Scene& scene = loaded.scene;
   if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
   if (o.denoise || scene.render.denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
+  if (!o.png.empty()) ColourConfig::active()->displayTransform(o.display, o.linearPng ? "Standard" : o.view);
   // --time alone renders until the time is up (up to the preset's maximum sample count).
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
 
   std::vector<std::string> messages;
   auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
-  for (const std::string& m : messages) std::cerr << "glow render: note: " << m << "\n";
+  for (const std::string& m : messages) report.note(m);
+  stageDone("strands and discharge");
+  StrandDiagnostics solver;
+  for (size_t i = 0; i < glow->strandCount(); ++i) solver.merge(glow->strand(i).diagnostics);
+  report.detail(std::to_string(glow->strandCount()) + " strands, solver flags: " + describeFlags(solver));
   const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
+  stageDone("render scene (BVH, lights)");
   Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
 
   Progress progress(isatty(STDERR_FILENO));
@@ -106,10 +122,11 @@ void run(const RenderOptions& o) {
     const double t = elapsed();
     // Whichever limit is nearer decides how far along the render is.
     const double bySamples = static_cast<double>(done) / targetSpp, byTime = o.seconds ? t / *o.seconds : 0.0;
-    progress.update(std::max(bySamples, byTime), done, t, samples / t);
+    if (report.showProgress()) progress.update(std::max(bySamples, byTime), done, t, samples / t);
   }
-  progress.finish();
+  if (report.showProgress()) progress.finish();
   const double seconds = elapsed();
+  stageStart = Clock::now();
 
   const FilmBuffers buffers = film.resolve();
   DenoisedImage denoised;
@@ -129,15 +146,35 @@ void run(const RenderOptions& o) {
                     {"glow:render_seconds", std::to_string(seconds)},
                     {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
   exr.denoised = denoised.rgb;
+  exr.halfColour = o.half || scene.render.half_float;
   writeExr(o.out, buffers, exr);
-  if (!o.png.empty())
-    writePng(o.png, buffers, {exposure, o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted, denoised.rgb});
+  report.wrote(o.out, "exr");
+  if (!o.png.empty()) {
+    writePng(o.png, buffers, {exposure, o.display, o.linearPng ? std::string("Standard") : o.view, denoised.rgb});
+    report.wrote(o.png, "png");
+  }
+  stageDone("denoise and write");
   if (film.rejectedSamples() > 0)
-    std::cerr << "glow render: note: " << film.rejectedSamples() << " samples were NaN or infinite and counted as black\n";
-  std::printf("rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n",
-              static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
-              static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
-              o.png.empty() ? "" : " and ", o.png.c_str());
+    report.note(std::to_string(film.rejectedSamples()) + " samples were NaN or infinite and counted as black");
+  char line[4096];
+  std::snprintf(line, sizeof line, "rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s",
+                static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
+                static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
+                o.png.empty() ? "" : " and ", o.png.c_str());
+  report.summaryLine(line);
+  Json& summary = report.summary();
+  summary["width"] = scene.render.width;
+  summary["height"] = scene.render.height;
+  summary["samples_per_pixel"] = done;
+  summary["samples"] = samples;
+  summary["render_seconds"] = seconds;
+  summary["samples_per_second"] = samples / std::max(seconds, 1e-9);
+  summary["rejected_samples"] = film.rejectedSamples();
+  summary["seed"] = scene.render.seed;
+  summary["denoised"] = !denoised.rgb.empty();
+  summary["half_float"] = exr.halfColour;
+  summary["strands"] = glow->strandCount();
+  summary["solver"] = solverFlagsJson(solver);
   if (!denoiseError.empty())
     throw GlowError(denoiseError + "; " + o.out + " was written without the denoised image");
 }
@@ -159,15 +196,24 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
   cmd->add_option("-o,--out", o->out, "Output EXR")->required();
-  cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
-  cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
+  cmd->add_option("--png", o->png,
+                  "Also write a PNG for people: exposure, then the OpenColorIO display/view (default: the config's, "
+                  "built-in: sRGB / ACES 1.0 - SDR Video)");
+  cmd->add_option("--display", o->display, "OCIO display of the PNG (default: the config's default display)");
+  cmd->add_option("--view", o->view, "OCIO view of the PNG (default: the display's default view)");
+  cmd->add_flag("--linear-png", o->linearPng, "The PNG without a tone curve: the view \"Standard\" (sRGB curve, clipped)")
+      ->excludes("--view");
   cmd->add_flag("--denoise", o->denoise,
                 "Denoise (also when the preset's render.denoise is set): denoised.R/G/B in the EXR, the PNG shows it");
   cmd->add_option("--denoiser", o->denoiser,
                   "builtin (the feature-guided a-trous filter) or oidn (Open Image Denoise, in builds with "
                   "GLOW_WITH_OIDN); default: the preset's render.denoiser")
       ->check(CLI::IsMember({"builtin", "oidn"}));
-  cmd->callback([o] { run(*o); });
+  cmd->add_flag("--half", o->half,
+                "Write the EXR's colour passes as 16-bit half floats (depth, normals, variances and sample counts stay "
+                "32-bit; also when the preset's render.half_float is set)");
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("render", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

@@ -6,8 +6,10 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "commands.h"
+#include "common_options.h"
 #include "discharge/glow_field.h"
 #include "io/atomic_file.h"
 #include "io/preset.h"
@@ -62,7 +64,7 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
   }
 }
 
-void run(const SolveOptions& o) {
+void run(const SolveOptions& o, Report& report) {
   const LoadedScene loaded = loadScene(o.preset);
   const StrandSet set = generateSceneStrands(loaded.scene, loaded.geometry);
   std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
@@ -70,6 +72,7 @@ void run(const SolveOptions& o) {
   const GlowField field(inputs);
 
   writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
+  report.wrote(o.out, "csv");
 
   StrandDiagnostics all;
   int64_t flagged = 0, skipped = 0;
@@ -79,12 +82,19 @@ void run(const SolveOptions& o) {
     flagged += d.clamped || d.unstable || d.stepLimit;
     skipped += field.strand(i).degenerate();
   }
-  for (const auto& msg : set.messages) std::cerr << "glow solve: note: " << msg << "\n";
-  if (skipped > 0) std::cerr << "glow solve: note: " << skipped << " zero-length strands skipped\n";
-  std::cout << "solved " << field.strandCount() - skipped << " strands, " << all.substeps << " steps taken; total power "
-            << field.totalPower() << "; max h|k| " << all.maxStepRate << "; flags: " << describeFlags(all) << " ("
-            << flagged << " strands clamped, unstable or out of budget)\n"
-            << "wrote " << o.out << "\n";
+  for (const auto& msg : set.messages) report.note(msg);
+  if (skipped > 0) report.note(std::to_string(skipped) + " zero-length strands skipped");
+  std::ostringstream line;
+  line << "solved " << field.strandCount() - skipped << " strands, " << all.substeps << " steps taken; total power "
+       << field.totalPower() << "; max h|k| " << all.maxStepRate << "; flags: " << describeFlags(all) << " ("
+       << flagged << " strands clamped, unstable or out of budget)\nwrote " << o.out;
+  report.summaryLine(line.str());
+  Json& summary = report.summary();
+  summary["strands"] = field.strandCount() - skipped;
+  summary["skipped_strands"] = skipped;
+  summary["flagged_strands"] = flagged;
+  summary["total_power"] = field.totalPower();
+  summary["solver"] = solverFlagsJson(all);
 }
 
 }  // namespace
@@ -112,8 +122,9 @@ void addSolveCommand(CLI::App& app) {
                   "default: sub-step explicit integrators back inside their stability and accuracy bounds; raw: "
                   "exactly the asked steps, results clamped to finite non-negative values and flagged")
       ->check(CLI::IsMember({"default", "raw"}));
-  cmd->add_option("--out", o->out, "Output CSV (written atomically)")->required();
-  cmd->callback([o] { run(*o); });
+  cmd->add_option("-o,--out", o->out, "Output CSV (written atomically)")->required();
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("solve", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

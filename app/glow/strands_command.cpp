@@ -1,9 +1,12 @@
 // glow strands MESH_OR_PRESET: sharpness, root sampling and Bezier strands (MODEL.md section 1).
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "common_options.h"
+#include "core/error.h"
 #include "io/preset.h"
 #include "io/strand_export.h"
 #include "strands/root_distribution.h"
@@ -14,7 +17,8 @@ namespace glow::cli {
 namespace {
 
 struct StrandsOptions {
-  std::string input, out, heatmap;
+  std::string input, out, heatmap, format;
+  int segments = 16;
   std::optional<int64_t> count;
   std::optional<double> threshold, length, jitter;
   std::optional<uint64_t> seed;
@@ -42,7 +46,16 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
   if (o.seed) s.seed = *o.seed;
 }
 
-void run(const StrandsOptions& o) {
+// --format, or the output's extension (.obj, .ply), or JSON.
+StrandFormat chosenFormat(const StrandsOptions& o) {
+  if (!o.format.empty()) return *parseStrandFormat(o.format);
+  std::string ext = std::filesystem::path(o.out).extension().string();
+  if (!ext.empty()) ext = ext.substr(1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return parseStrandFormat(ext).value_or(StrandFormat::Json);
+}
+
+void run(const StrandsOptions& o, Report& report) {
   LoadedScene loaded = sceneFromInput(o.input);
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
@@ -65,15 +78,29 @@ void run(const StrandsOptions& o) {
   }
   for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
 
-  writeStrandsJson(o.out, set);
-  for (const auto& msg : set.messages) std::cerr << "glow strands: note: " << msg << "\n";
-  std::cout << "wrote " << set.strands.size() << " strands to " << o.out << "\n";
+  const StrandFormat format = chosenFormat(o);
+  const char* formatName = format == StrandFormat::Obj ? "obj" : format == StrandFormat::Ply ? "ply" : "json";
+  switch (format) {
+    case StrandFormat::Json: writeStrandsJson(o.out, set); break;
+    case StrandFormat::Obj: writeStrandsObj(o.out, set, o.segments); break;
+    case StrandFormat::Ply: writeStrandsPly(o.out, set, o.segments); break;
+  }
+  report.wrote(o.out, formatName);
+  for (const auto& msg : set.messages) report.note(msg);
+  for (size_t m = 0; m < scene.meshes.size(); ++m)
+    report.detail("mesh " + std::to_string(m) + " (" + scene.meshes[m].name + "): " + std::to_string(roots[m].size()) +
+                  " strands");
+  report.summaryLine("wrote " + std::to_string(set.strands.size()) + " strands to " + o.out + " (" + formatName + ")");
   if (!o.heatmap.empty()) {
     std::vector<SharpnessHeatmapPart> parts;
     for (size_t m = 0; m < worlds.size(); ++m) parts.push_back({&worlds[m], &sharpness[m]});
     writeSharpnessHeatmap(o.heatmap, parts, roots);
-    std::cout << "wrote sharpness heat map to " << o.heatmap << "\n";
+    report.wrote(o.heatmap, "ply");
+    report.summaryLine("wrote sharpness heat map to " + o.heatmap);
   }
+  report.summary()["strands"] = set.strands.size();
+  report.summary()["format"] = formatName;
+  report.summary()["messages"] = set.messages;
 }
 
 }  // namespace
@@ -93,9 +120,16 @@ void addStrandsCommand(CLI::App& app) {
   cmd->add_option("--length", o->length, "Strand length L in world units")->check(CLI::Range(1e-9, 1e6));
   cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--seed", o->seed, "Random seed");
-  cmd->add_option("--out", o->out, "Output strands.json")->required();
+  cmd->add_option("-o,--out", o->out, "Output strands file (.json, .obj or .ply)")->required();
+  cmd->add_option("--format", o->format,
+                  "json (exact Bezier control points), obj (polylines, grouped by mesh) or ply (polylines with "
+                  "per-point strand, mesh, root and u attributes); default: from --out's extension, else json")
+      ->check(CLI::IsMember({"json", "obj", "ply"}));
+  cmd->add_option("--segments", o->segments, "Polyline segments per strand for obj and ply (default 16)")
+      ->check(CLI::Range(1, 1024));
   cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
-  cmd->callback([o] { run(*o); });
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("strands", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "discharge/builtin_gases.h"
 #include "io/json_reader.h"
 
 namespace glow {
@@ -49,8 +50,12 @@ GasLibrary GasLibrary::load(const std::string& path) {
   if (!in) throw GlowError(path + ": cannot open the gas data file");
   std::stringstream text;
   text << in.rdbuf();
-  const JsonSource source{path};
-  const Json root = parseJsonText(text.str(), source);
+  return parse(text.str(), path);
+}
+
+GasLibrary GasLibrary::parse(const std::string& text, const std::string& sourceName) {
+  const JsonSource source{sourceName};
+  const Json root = parseJsonText(text, source);
   ObjectReader reader(root, "$", source);
   if (reader.string("format", "") != "glow-gases")
     reader.fail("format", "expected \"glow-gases\"");
@@ -70,7 +75,7 @@ GasLibrary GasLibrary::load(const std::string& path) {
 }
 
 const GasLibrary& GasLibrary::builtin() {
-  static const GasLibrary library = load(std::string(GLOW_RESOURCE_DIR) + "/gases.json");
+  static const GasLibrary library = parse(builtinGasesJson(), "gases.json (built in)");
   return library;
 }
 

@@ -27,7 +27,9 @@ class GasLibrary {
   // Reads a gases.json file. Strict: unknown keys, missing values, non-positive wavelengths
   // and so on are GlowErrors naming the file and the JSON path.
   static GasLibrary load(const std::string& path);
-  // resources/gases.json of this build (GLOW_RESOURCE_DIR), loaded once.
+  // The same from text; `sourceName` starts every error message.
+  static GasLibrary parse(const std::string& text, const std::string& sourceName);
+  // resources/gases.json as it was when this build was made (compiled in), parsed once.
   static const GasLibrary& builtin();
 
   // Throws a GlowError listing the known names when `name` is not one of them.

@@ -151,6 +151,7 @@ Scene parsePreset(const std::string& text, const std::string& file, const std::s
   const JsonSource src{file};
   const Json root = parseJsonText(text, src);
   ObjectReader r(root, "$", src);
+  r.string("$schema", "");  // names the JSON Schema for editors (io/preset_schema.h); glow ignores it
   const std::string format = r.string("format", "");
   if (format != kPresetFormat) r.fail("format", "expected \"" + std::string(kPresetFormat) + "\", got \"" + format + "\"");
   const int64_t version = r.integer("version", 0, Range{1, 1e9});

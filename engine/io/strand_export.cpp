@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/colormap.h"
+#include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "io/mesh_file.h"
@@ -22,6 +23,74 @@ void writeStrandsJson(const std::string& path, const StrandSet& set) {
   }
   const Json root{{"strands", strands}, {"messages", set.messages}};
   writeFileAtomically(path, [&](std::ostream& out) { out << root.dump() << "\n"; });
+}
+
+std::optional<StrandFormat> parseStrandFormat(const std::string& name) {
+  if (name == "json") return StrandFormat::Json;
+  if (name == "obj") return StrandFormat::Obj;
+  if (name == "ply") return StrandFormat::Ply;
+  return std::nullopt;
+}
+
+namespace {
+
+void requireSegments(int segments) {
+  if (segments < 1 || segments > 1024)
+    throw GlowError("strand export: segments per strand must be in [1, 1024], got " + std::to_string(segments));
+}
+
+}  // namespace
+
+void writeStrandsObj(const std::string& path, const StrandSet& set, int segments) {
+  requireSegments(segments);
+  writeFileAtomically(path, [&](std::ostream& out) {
+    out.precision(9);
+    out << "# glow strands: " << set.strands.size() << " cubic Bezier strands as polylines of " << segments
+        << " segments, world space\no glow_strands\n";
+    for (const Strand& s : set.strands)
+      for (int k = 0; k <= segments; ++k) {
+        const Vec3 p = s.curve.position(double(k) / segments);
+        out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+      }
+    int32_t group = -2;
+    for (size_t i = 0; i < set.strands.size(); ++i) {
+      if (set.strands[i].mesh != group) {
+        group = set.strands[i].mesh;
+        out << (group >= 0 ? "g mesh_" + std::to_string(group) : std::string("g drawn")) << '\n';
+      }
+      out << 'l';
+      const size_t first = i * (segments + 1) + 1;  // OBJ counts from 1
+      for (int k = 0; k <= segments; ++k) out << ' ' << first + k;
+      out << '\n';
+    }
+  });
+}
+
+void writeStrandsPly(const std::string& path, const StrandSet& set, int segments) {
+  requireSegments(segments);
+  writeFileAtomically(path, [&](std::ostream& out) {
+    out.precision(9);
+    out << "ply\nformat ascii 1.0\ncomment glow strands: cubic Bezier strands as polylines, world space\n"
+        << "element vertex " << set.strands.size() * (segments + 1) << "\n"
+        << "property float x\nproperty float y\nproperty float z\n"
+        << "property int strand\nproperty int mesh\nproperty int root\nproperty float u\n"
+        << "element edge " << set.strands.size() * segments << "\n"
+        << "property int vertex1\nproperty int vertex2\nend_header\n";
+    for (size_t i = 0; i < set.strands.size(); ++i) {
+      const Strand& s = set.strands[i];
+      const long long root = s.mesh >= 0 ? static_cast<long long>(s.root) : -1;
+      for (int k = 0; k <= segments; ++k) {
+        const double t = double(k) / segments;
+        const Vec3 p = s.curve.position(t);
+        out << p.x << ' ' << p.y << ' ' << p.z << ' ' << i << ' ' << s.mesh << ' ' << root << ' ' << t << '\n';
+      }
+    }
+    for (size_t i = 0; i < set.strands.size(); ++i)
+      for (int k = 0; k < segments; ++k) {
+        const size_t a = i * (segments + 1) + k;
+        out << a << ' ' << a + 1 << '\n';
+      }
+  });
 }
 
 void writeSharpnessHeatmap(const std::string& path, const std::vector<SharpnessHeatmapPart>& parts,

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/colour_config.h"
 #include "render/sampling.h"
 
 namespace glow {
@@ -59,6 +60,23 @@ ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> ra
   return e;
 }
 
+namespace {
+
+// The image's input colour space: the preset's key, else the file's metadata (OpenImageIO's
+// oiio:ColorSpace), else what its pixel type implies.
+std::string inputColourSpace(const OIIO::ImageSpec& spec, const EnvironmentSettings& s, const ColourConfig& config) {
+  if (!s.colour_space.empty()) return s.colour_space;
+  const std::string tagged = spec.get_string_attribute("oiio:ColorSpace");
+  if (tagged == "sRGB" || tagged == "srgb") return config.srgbSpace();
+  if (tagged == "Linear" || tagged == "linear" || tagged == "lin_srgb") return config.workingSpace();
+  const std::vector<std::string> spaces = config.colourSpaces();
+  if (!tagged.empty() && std::find(spaces.begin(), spaces.end(), tagged) != spaces.end()) return tagged;
+  // Untagged: integer images are display-encoded (sRGB), float ones scene-linear.
+  return spec.format.is_floating_point() ? config.workingSpace() : config.srgbSpace();
+}
+
+}  // namespace
+
 Environment makeEnvironment(const EnvironmentSettings& s, const std::string& imagePath) {
   if (imagePath.empty()) return ConstantEnvironment{s.color * s.intensity};
   auto in = OIIO::ImageInput::open(imagePath);
@@ -69,10 +87,21 @@ Environment makeEnvironment(const EnvironmentSettings& s, const std::string& ima
   std::vector<float> data(static_cast<size_t>(w) * h * nc);
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
     throw GlowError("environment image " + imagePath + ": " + in->geterror());
+  // To glow's working space (linear Rec.709) through OCIO, from the image's input colour space.
+  const std::shared_ptr<const ColourConfig> config = ColourConfig::active();
+  const std::string space = inputColourSpace(spec, s, *config);
+  std::vector<float> rgb(static_cast<size_t>(w) * h * 3);
+  for (size_t i = 0; i < rgb.size() / 3; ++i)
+    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = data[i * nc + (nc >= 3 ? k : 0)];
+  try {
+    config->toWorkingSpace(space, rgb);
+  } catch (const GlowError& e) {
+    throw GlowError("environment image " + imagePath + ": " + e.what());
+  }
   std::vector<Rgb> radiance(static_cast<size_t>(w) * h);
   for (size_t i = 0; i < radiance.size(); ++i) {
-    const float* p = &data[i * nc];
-    Rgb c = nc >= 3 ? Rgb(p[0], p[1], p[2]) : Rgb(p[0]);
+    const float* p = &rgb[i * 3];
+    Rgb c(p[0], p[1], p[2]);
     // Non-finite or negative texels would poison every path that sees them.
     for (int k = 0; k < 3; ++k) c[k] = std::isfinite(c[k]) ? std::max(c[k], 0.0) : 0.0;
     radiance[i] = c * s.intensity;

@@ -2,12 +2,21 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <Imath/half.h>
+
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <limits>
+#include <optional>
 
+#include "core/build_info.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "render/colour_config.h"
 
 namespace glow {
 
@@ -16,7 +25,8 @@ namespace {
 // Writes `pixels` (interleaved, spec.nchannels per pixel, in spec.format) to a temporary file
 // with the plugin `format`, then renames it to `path`. The temporary file's name does not end in
 // the format's extension, so the plugin is chosen by name rather than inferred.
-void writeAtomically(const std::string& path, const char* format, const OIIO::ImageSpec& spec, const void* pixels) {
+void writeAtomically(const std::string& path, const char* format, const OIIO::ImageSpec& spec, OIIO::TypeDesc pixelType,
+                     const void* pixels) {
   const std::string temp = temporaryPathFor(path);
   auto fail = [&](const std::string& why) {
     std::error_code ec;
@@ -26,7 +36,7 @@ void writeAtomically(const std::string& path, const char* format, const OIIO::Im
   auto out = OIIO::ImageOutput::create(format);
   if (!out) fail(std::string("no ") + format + " writer: " + OIIO::geterror());
   if (!out->open(temp, spec)) fail(out->geterror());
-  const bool wrote = out->write_image(spec.format, pixels);
+  const bool wrote = out->write_image(pixelType, pixels);
   const std::string writeError = wrote ? std::string() : out->geterror();
   const bool closed = out->close();
   if (!wrote) fail(writeError.empty() ? "write failed (disk full?)" : writeError);
@@ -43,41 +53,90 @@ void requireSize(std::span<const float> image, const FilmBuffers& film, const ch
                     std::to_string(image.size()));
 }
 
-// How the film's float buffers map to EXR channels, in file order after R G B A: the one table
-// the writer and the reader share. `exposurePower` says how the camera's exposure scale applies
-// (radiance once, variance squared, features not at all).
-struct ChannelGroup {
+// How the film's float buffers map to EXR channels: the one table the writer and the reader
+// share (docs/renderer.md "EXR layers"). Every channel is `ViewLayer.<Pass>.<channel>`, the way
+// Cycles names its multilayer passes, so Blender's compositor reads each as a pass of the view
+// layer and Nuke as the layer ViewLayer_<Pass>. `exposurePower` says how the camera's exposure
+// applies (radiance once, variance squared, features not at all); `colour` passes become half
+// floats with --half; `legacy` are the names glow wrote before issue 14, still read.
+struct ExrPass {
   std::vector<float> FilmBuffers::*buffer;
-  std::vector<std::string> names;  // one per value of a pixel
+  const char* pass;
+  std::vector<std::string> channels;  // one per value of a pixel
   int exposurePower;
+  bool colour;
+  std::vector<std::string> legacy;
+  bool isDepth = false;
 };
 
-const std::vector<ChannelGroup>& featureChannels() {
-  static const std::vector<ChannelGroup> groups = {
-      {&FilmBuffers::albedo, {"albedo.R", "albedo.G", "albedo.B"}, 0},
-      {&FilmBuffers::normal, {"normal.X", "normal.Y", "normal.Z"}, 0},
-      {&FilmBuffers::depth, {"depth.Z"}, 0},
-      {&FilmBuffers::variance, {"variance"}, 2},
-      {&FilmBuffers::emission, {"emission.R", "emission.G", "emission.B"}, 1},
-      {&FilmBuffers::emissionVariance, {"emission.variance"}, 2},
-      {&FilmBuffers::scatteredVariance, {"scattered.variance"}, 2},
-      {&FilmBuffers::surfaceAlbedo, {"surface.albedo.R", "surface.albedo.G", "surface.albedo.B"}, 0},
-      {&FilmBuffers::surfaceNormal, {"surface.normal.X", "surface.normal.Y", "surface.normal.Z"}, 0},
-      {&FilmBuffers::surfaceDepth, {"surface.depth.Z"}, 0},
+const std::vector<ExrPass>& featurePasses() {
+  static const std::vector<ExrPass> passes = {
+      {&FilmBuffers::depth, "Depth", {"Z"}, 0, false, {"depth.Z"}, true},
+      {&FilmBuffers::normal, "Normal", {"X", "Y", "Z"}, 0, false, {"normal.X", "normal.Y", "normal.Z"}},
+      {&FilmBuffers::albedo, "Denoising Albedo", {"R", "G", "B"}, 0, true, {"albedo.R", "albedo.G", "albedo.B"}},
+      {&FilmBuffers::variance, "Variance", {"X"}, 2, false, {"variance"}},
+      {&FilmBuffers::emission, "Emit", {"R", "G", "B"}, 1, true, {"emission.R", "emission.G", "emission.B"}},
+      {&FilmBuffers::emissionVariance, "Emit Variance", {"X"}, 2, false, {"emission.variance"}},
+      {&FilmBuffers::scatteredVariance, "Scattered Variance", {"X"}, 2, false, {"scattered.variance"}},
+      {&FilmBuffers::surfaceAlbedo, "Surface Albedo", {"R", "G", "B"}, 0, true,
+       {"surface.albedo.R", "surface.albedo.G", "surface.albedo.B"}},
+      {&FilmBuffers::surfaceNormal, "Surface Normal", {"X", "Y", "Z"}, 0, false,
+       {"surface.normal.X", "surface.normal.Y", "surface.normal.Z"}},
+      {&FilmBuffers::surfaceDepth, "Surface Depth", {"Z"}, 0, false, {"surface.depth.Z"}, true},
   };
-  return groups;
+  return passes;
+}
+
+std::string channelName(const char* pass, const std::string& channel) {
+  return std::string(kExrLayer) + "." + pass + "." + channel;
 }
 
 double exposureFactor(double scale, int power) { return power == 0 ? 1.0 : (power == 1 ? scale : scale * scale); }
 
-}  // namespace
-
-namespace {
 void requireBufferSize(size_t actual, size_t expected, const std::string& what) {
   if (actual != expected)
     throw GlowError("writeExr: film buffer '" + what + "' has " + std::to_string(actual) + " values, expected " +
                     std::to_string(expected));
 }
+
+// One pixel's channels in the file's per-channel formats (OIIO's "native" layout).
+class NativePixels {
+ public:
+  NativePixels(size_t pixels, const std::vector<OIIO::TypeDesc>& formats) : formats_(formats) {
+    for (const OIIO::TypeDesc& f : formats) stride_ += f.size();
+    bytes_.resize(pixels * stride_);
+  }
+  // Sets channel `c` of pixel `i`; a value beyond the channel's range saturates, NaN becomes 0.
+  void set(size_t i, size_t c, double value) {
+    unsigned char* at = &bytes_[i * stride_ + offset(c)];
+    if (!std::isfinite(value)) value = std::isnan(value) ? 0.0 : std::copysign(1e300, value);
+    if (formats_[c] == OIIO::TypeDesc::HALF) {
+      const Imath::half h(static_cast<float>(std::clamp(value, -65504.0, 65504.0)));
+      std::memcpy(at, &h, sizeof h);
+    } else {
+      const float f = static_cast<float>(std::clamp(value, double(-FLT_MAX), double(FLT_MAX)));
+      std::memcpy(at, &f, sizeof f);
+    }
+  }
+  const void* data() const { return bytes_.data(); }
+
+ private:
+  size_t offset(size_t c) {
+    if (offsets_.empty()) {
+      size_t o = 0;
+      for (const OIIO::TypeDesc& f : formats_) {
+        offsets_.push_back(o);
+        o += f.size();
+      }
+    }
+    return offsets_[c];
+  }
+  std::vector<OIIO::TypeDesc> formats_;
+  std::vector<size_t> offsets_;
+  size_t stride_ = 0;
+  std::vector<unsigned char> bytes_;
+};
+
 }  // namespace
 
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options) {
@@ -85,42 +144,67 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
   const size_t n = pixelCount(film);
   requireBufferSize(film.beauty.size(), 3 * n, "R G B");
   requireBufferSize(film.sampleCount.size(), n, "samplecount");
-  std::vector<std::string> names = {"R", "G", "B", "A"};
-  int depthChannel = -1;
-  for (const ChannelGroup& g : featureChannels()) {
-    requireBufferSize((film.*g.buffer).size(), g.names.size() * n, g.names.front());
-    if (g.buffer == &FilmBuffers::depth) depthChannel = static_cast<int>(names.size());
-    names.insert(names.end(), g.names.begin(), g.names.end());
-  }
-  names.push_back("samplecount");
+  for (const ExrPass& p : featurePasses()) requireBufferSize((film.*p.buffer).size(), p.channels.size() * n, p.pass);
   const bool denoised = !options.denoised.empty();
-  if (denoised) names.insert(names.end(), {"denoised.R", "denoised.G", "denoised.B"});
+  const OIIO::TypeDesc colour = options.halfColour ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+
+  // Combined is the final image (denoised when there is one) and Noisy Image the raw beauty, as
+  // in Cycles; both RGBA.
+  std::vector<std::string> names;
+  std::vector<OIIO::TypeDesc> formats;
+  auto addPass = [&](const char* pass, const std::vector<std::string>& channels, OIIO::TypeDesc format) {
+    for (const std::string& c : channels) {
+      names.push_back(channelName(pass, c));
+      formats.push_back(format);
+    }
+  };
+  addPass("Combined", {"R", "G", "B", "A"}, colour);
+  if (denoised) addPass("Noisy Image", {"R", "G", "B", "A"}, colour);
+  int depthChannel = -1;
+  for (const ExrPass& p : featurePasses()) {
+    if (p.isDepth && depthChannel < 0) depthChannel = static_cast<int>(names.size());
+    addPass(p.pass, p.channels, p.colour ? colour : OIIO::TypeDesc::FLOAT);
+  }
+  addPass("Sample Count", {"X"}, OIIO::TypeDesc::FLOAT);
   const int nc = static_cast<int>(names.size());
 
-  OIIO::ImageSpec spec(film.width, film.height, nc, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageSpec spec(film.width, film.height, nc, colour);
   spec.channelnames = names;
+  spec.channelformats = formats;
   spec.alpha_channel = 3;
   spec.z_channel = depthChannel;
   spec.attribute("compression", "zip");
+  // Linear Rec.709 / sRGB primaries with a D65 white: what every colour pass holds.
+  static const float kRec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+  spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), kRec709);
+  spec.attribute("Software", softwareName());
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute(kMissDepthAttribute, static_cast<float>(kMissDepth));
   spec.attribute(kPresetAttribute, options.presetJson);
   for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
 
   const double s = options.exposureScale;
-  std::vector<float> pixels(n * nc);
+  const std::span<const float> combined = denoised ? options.denoised : std::span<const float>(film.beauty);
+  NativePixels pixels(n, formats);
   for (size_t i = 0; i < n; ++i) {
-    float* p = &pixels[i * nc];
-    for (int c = 0; c < 3; ++c) *p++ = static_cast<float>(film.beauty[3 * i + c] * s);
-    *p++ = 1.0f;
-    for (const ChannelGroup& g : featureChannels()) {
-      const size_t stride = g.names.size();
-      const double factor = exposureFactor(s, g.exposurePower);
-      for (size_t c = 0; c < stride; ++c) *p++ = static_cast<float>((film.*g.buffer)[stride * i + c] * factor);
+    size_t c = 0;
+    for (int k = 0; k < 3; ++k) pixels.set(i, c++, combined[3 * i + k] * s);
+    pixels.set(i, c++, 1.0);
+    if (denoised) {
+      for (int k = 0; k < 3; ++k) pixels.set(i, c++, film.beauty[3 * i + k] * s);
+      pixels.set(i, c++, 1.0);
     }
-    *p++ = static_cast<float>(film.sampleCount[i]);
-    if (denoised)
-      for (int c = 0; c < 3; ++c) *p++ = static_cast<float>(options.denoised[3 * i + c] * s);
+    for (const ExrPass& p : featurePasses()) {
+      const size_t stride = p.channels.size();
+      const double factor = exposureFactor(s, p.exposurePower);
+      for (size_t k = 0; k < stride; ++k) {
+        const double v = (film.*p.buffer)[stride * i + k];
+        pixels.set(i, c++, p.isDepth && !(v < kMissDepth) ? kMissDepth : v * factor);
+      }
+    }
+    pixels.set(i, c++, film.sampleCount[i]);
   }
-  writeAtomically(path, "openexr", spec, pixels.data());
+  writeAtomically(path, "openexr", spec, OIIO::TypeDesc::UNKNOWN, pixels.data());
 }
 
 ExrFilm readExr(const std::string& path) {
@@ -131,26 +215,40 @@ ExrFilm readExr(const std::string& path) {
   std::vector<float> data(n * nc);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
     throw GlowError("cannot read the pixels of " + path + ": " + in->geterror());
-  // OpenEXR stores channels sorted by name: find each by its name.
-  auto channel = [&](const std::string& name) {
+  // OpenEXR stores channels sorted by name: find each by its name (or the name before issue 14).
+  auto find = [&](const std::string& name) -> std::optional<size_t> {
     for (size_t c = 0; c < nc; ++c)
       if (spec.channelnames[c] == name) return c;
+    return std::nullopt;
+  };
+  auto channel = [&](const std::string& name, const std::string& legacy) {
+    if (auto c = find(name)) return *c;
+    if (auto c = find(legacy)) return *c;
     throw GlowError(path + " has no channel '" + name + "' (not written by this version of glow render?)");
   };
-  auto read = [&](const std::vector<std::string>& names, std::vector<float>& out) {
-    out.resize(n * names.size());
-    for (size_t k = 0; k < names.size(); ++k) {
-      const size_t c = channel(names[k]);
-      for (size_t i = 0; i < n; ++i) out[names.size() * i + k] = data[i * nc + c];
+  auto read = [&](const char* pass, const std::vector<std::string>& channels, const std::vector<std::string>& legacy,
+                  std::vector<float>& out) {
+    out.resize(n * channels.size());
+    for (size_t k = 0; k < channels.size(); ++k) {
+      const size_t c = channel(channelName(pass, channels[k]), legacy[k]);
+      for (size_t i = 0; i < n; ++i) out[channels.size() * i + k] = data[i * nc + c];
     }
   };
   ExrFilm out;
   out.film.width = spec.width;
   out.film.height = spec.height;
-  read({"R", "G", "B"}, out.film.beauty);
-  for (const ChannelGroup& g : featureChannels()) read(g.names, out.film.*g.buffer);
+  // The raw beauty: Noisy Image when the file was denoised, else Combined.
+  const bool denoised = find(channelName("Noisy Image", "R")).has_value();
+  read(denoised ? "Noisy Image" : "Combined", {"R", "G", "B"}, {"R", "G", "B"}, out.film.beauty);
+  for (const ExrPass& p : featurePasses()) {
+    std::vector<float>& buffer = out.film.*p.buffer;
+    read(p.pass, p.channels, p.legacy, buffer);
+    if (p.isDepth)  // the file's finite stand-in for a miss is +inf in memory again
+      for (float& z : buffer)
+        if (z >= static_cast<float>(kMissDepth)) z = std::numeric_limits<float>::infinity();
+  }
   std::vector<float> count;
-  read({"samplecount"}, count);
+  read("Sample Count", {"X"}, {"samplecount"}, count);
   out.film.sampleCount.resize(n);
   for (size_t i = 0; i < n; ++i) {
     if (!(count[i] >= 0.0f && count[i] <= 4294967295.0f && count[i] == std::floor(count[i])))
@@ -165,16 +263,18 @@ ExrFilm readExr(const std::string& path) {
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options) {
   requireSize(options.image, film, "writePng: image");
+  const DisplayTransform display = ColourConfig::active()->displayTransform(options.display, options.view);
   const std::span<const float> rgb = options.image.empty() ? std::span<const float>(film.beauty) : options.image;
   const size_t n = pixelCount(film);
+  std::vector<float> shown(3 * n);
+  for (size_t i = 0; i < 3 * n; ++i) shown[i] = static_cast<float>(rgb[i] * options.exposureScale);
+  display.apply(shown);
   std::vector<unsigned char> pixels(3 * n);
-  for (size_t i = 0; i < n; ++i) {
-    const Rgb radiance = Rgb(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]) * options.exposureScale;
-    const Rgb display = toneMap(isFinite(radiance) ? radiance : Rgb(0.0), options.curve);
-    for (int c = 0; c < 3; ++c) pixels[3 * i + c] = static_cast<unsigned char>(std::lround(display[c] * 255.0));
-  }
+  for (size_t i = 0; i < 3 * n; ++i) pixels[i] = static_cast<unsigned char>(std::lround(shown[i] * 255.0f));
   OIIO::ImageSpec spec(film.width, film.height, 3, OIIO::TypeDesc::UINT8);
-  writeAtomically(path, "png", spec, pixels.data());
+  spec.attribute("oiio:ColorSpace", display.display());  // display-referred, for viewers that read it
+  spec.attribute("Software", softwareName());
+  writeAtomically(path, "png", spec, spec.format, pixels.data());
 }
 
 }  // namespace glow

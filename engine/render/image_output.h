@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "render/film.h"
-#include "render/tonemap.h"
 
 namespace glow {
 
@@ -19,32 +18,47 @@ struct ExrOptions {
   std::string presetJson;      // stored as the "glow:preset" string attribute
   // Extra string attributes ("glow:..." keys), e.g. render statistics.
   std::vector<std::pair<std::string, std::string>> attributes;
-  // Denoised RGB (3 floats per pixel), written as denoised.R/G/B when not empty.
+  // Denoised RGB (3 floats per pixel). When not empty it is the Combined pass and the raw beauty
+  // becomes Noisy Image, as in Cycles.
   std::span<const float> denoised;
+  // 16-bit half floats for the colour passes (Combined, Noisy Image, Denoising Albedo, Emit,
+  // Surface Albedo); depth, normals, variances and sample counts stay 32-bit float.
+  bool halfColour = false;
 };
 
-// Channels, in order: R G B A, albedo.R/G/B, normal.X/Y/Z, depth.Z, variance (MODEL.md section
-// 4's buffers), then the light-path split: emission.R/G/B, emission.variance, scattered.variance,
-// surface.albedo.R/G/B, surface.normal.X/Y/Z, surface.depth.Z; then samplecount
-// [, denoised.R/G/B]. All 32-bit float, ZIP-compressed.
+// One multilayer OpenEXR, every channel in the view layer `ViewLayer` as Cycles names its passes
+// (docs/renderer.md "EXR layers"): ViewLayer.Combined.RGBA [, ViewLayer.Noisy Image.RGBA],
+// then MODEL.md section 4's buffers Depth.Z, Normal.XYZ, Denoising Albedo.RGB, Variance.X, the
+// light-path split Emit.RGB, Emit Variance.X, Scattered Variance.X, Surface Albedo.RGB,
+// Surface Normal.XYZ, Surface Depth.Z, and Sample Count.X. ZIP-compressed, Rec.709 chromaticities,
+// the software name, and a miss's depth kMissDepth (finite: compositing filters turn inf into NaN).
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options);
 
 // An EXR written by writeExr, read back: the film's buffers in the file's units (the exposure
-// stays applied) and the preset it stores. Throws GlowError naming the file and a missing channel.
+// stays applied; the raw beauty, from Noisy Image when the file was denoised; a miss's depth
+// +inf again) and the preset it stores. Also reads the flat channel names glow wrote before
+// issue 14 (R G B, depth.Z, ...). Throws GlowError naming the file and a missing channel.
 struct ExrFilm {
   FilmBuffers film;
   std::string presetJson;
 };
 ExrFilm readExr(const std::string& path);
 
+// The quick-look PNG: exposure, then an OpenColorIO display/view of the active config
+// (render/colour_config.h; the built-in config's defaults are sRGB and "ACES 1.0 - SDR Video").
 struct PngOptions {
   double exposureScale = 1.0;
-  ToneCurve curve = ToneCurve::AcesFitted;
+  std::string display;  // empty: the config's default display
+  std::string view;     // empty: the display's default view
   std::span<const float> image;  // RGB to show instead of the beauty (e.g. the denoised image)
 };
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options);
 
 inline constexpr const char* kPresetAttribute = "glow:preset";
+inline constexpr const char* kExrLayer = "ViewLayer";
+// The depth written where the camera ray hits nothing: Cycles' 1e10, large and finite.
+inline constexpr double kMissDepth = 1e10;
+inline constexpr const char* kMissDepthAttribute = "glow:miss_depth";
 
 }  // namespace glow

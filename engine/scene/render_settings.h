@@ -13,11 +13,16 @@ namespace glow {
 struct EnvironmentSettings {
   Vec3 color{0.0};
   std::string image;  // empty: constant colour
+  std::string colour_space;  // the image's input colour space; empty: from the file
   double intensity = 1.0;
   double rotation_deg = 0.0;
   template <class V> void visitFields(V&& v) {
     v("color", color, Range{0.0, 1e6}, "linear RGB radiance (used when image is empty)");
     v("image", image, "lat-long HDR image, path relative to the preset (empty: constant colour)");
+    v("colour_space", colour_space,
+      "the image's input colour space, a colour space of the OCIO config (built-in: \"sRGB\", \"Linear Rec.709 "
+      "(sRGB)\", \"ACEScg\", \"ACES2065-1\", \"Raw\"); empty: the file's metadata, else sRGB for 8- and 16-bit "
+      "images and linear Rec.709 for float ones");
     v("intensity", intensity, Range{0.0, 1e6}, "scale of the colour or image");
     v("rotation_deg", rotation_deg, Range{-360.0, 360.0}, "degrees about the up axis");
   }
@@ -36,6 +41,7 @@ struct RenderSettings {
   uint64_t seed = 0;
   bool denoise = false;
   DenoiserKind denoiser = DenoiserKind::Builtin;
+  bool half_float = false;  // EXR colour passes as 16-bit half floats
   template <class V> void visitFields(V&& v) {
     v("width", width, Range{1, 16384}, "pixels");
     v("height", height, Range{1, 16384}, "pixels");
@@ -47,6 +53,9 @@ struct RenderSettings {
       Choices<DenoiserKind>{{{"builtin", DenoiserKind::Builtin}, {"oidn", DenoiserKind::OpenImageDenoise}}},
       "the denoiser of the viewport and of render/export: the built-in filter, or Open Image Denoise "
       "(only in builds configured with GLOW_WITH_OIDN=ON that found it)");
+    v("half_float", half_float,
+      "EXR colour passes (Combined, Noisy Image, albedos, Emit) as 16-bit half floats; depth, normals, variances "
+      "and sample counts stay 32-bit float");
   }
   bool operator==(const RenderSettings&) const = default;
 };

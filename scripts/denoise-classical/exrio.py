@@ -21,9 +21,26 @@ def read(path):
         if any(blk[i:i+80].startswith(b'END ') or blk[i:i+80]==b'END'+b' '*77 for i in range(0,2880,80)): break
     a = np.frombuffer(b[off:off+n], dtype='>f4').astype(np.float64).reshape(H, W, len(chans))
     a = a[::-1]  # FITS is bottom-up
-    d = {c: a[:,:,i].copy() for i,c in enumerate(chans)}
+    d = flat_names({c: a[:,:,i].copy() for i,c in enumerate(chans)})
     np.savez(cache, **d)
     return d
+# glow render's layered names (docs/renderer.md "EXR layers") as the flat names these scripts use;
+# a miss's depth (1e10 in the file) becomes inf again, as readExr does.
+PASSES = {'Depth': 'depth.', 'Normal': 'normal.', 'Denoising Albedo': 'albedo.', 'Emit': 'emission.',
+          'Surface Albedo': 'surface.albedo.', 'Surface Normal': 'surface.normal.', 'Surface Depth': 'surface.depth.'}
+SCALARS = {'Variance': 'variance', 'Emit Variance': 'emission.variance', 'Scattered Variance': 'scattered.variance',
+           'Sample Count': 'samplecount'}
+def flat_names(d):
+    if not any(k.startswith('ViewLayer.') for k in d): return d
+    denoised = 'ViewLayer.Noisy Image.R' in d
+    out = {}
+    for k, v in d.items():
+        _, p, c = k.split('.')
+        if p == 'Combined': out[('denoised.' if denoised else '') + c] = v
+        elif p == 'Noisy Image': out[c] = v
+        elif p in SCALARS: out[SCALARS[p]] = v
+        else: out[PASSES[p] + c] = np.where(v >= 1e10, np.inf, v) if p.endswith('Depth') else v
+    return out
 def rgb(d, pre=''):
     return np.stack([d[pre+'R'], d[pre+'G'], d[pre+'B']], -1)
 def rmse(a, b, mask=None):

@@ -146,3 +146,53 @@ TEST(EnvironmentImage, ReadsAnHdrFileThroughOpenImageIO) {
 
 }  // namespace
 }  // namespace glow
+
+namespace glow {
+namespace {
+
+// Issue 14: an environment image carries an input colour space. An 8-bit PNG sky of code value
+// 124 (0.486 as a fraction) is sRGB-encoded: it must light the scene as its linear equivalent,
+// ((124/255 + 0.055) / 1.055)^2.4 = 0.2016 (IEC 61966-2-1), not 0.486. Float images are linear.
+TEST(EnvironmentColourSpace, SrgbImagesAreLinearisedAndFloatImagesAreNot) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("glow_env_cs_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, OIIO::TypeDesc type, const void* pixels) {
+    auto out = OIIO::ImageOutput::create(name);
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open((dir / name).string(), OIIO::ImageSpec(8, 4, 3, type)));
+    ASSERT_TRUE(out->write_image(type, pixels));
+    out->close();
+  };
+  const std::vector<unsigned char> bytes(8 * 4 * 3, 124);
+  const std::vector<float> floats(8 * 4 * 3, 0.2f);
+  write("sky.png", OIIO::TypeDesc::UINT8, bytes.data());
+  write("sky.exr", OIIO::TypeDesc::FLOAT, floats.data());
+  const double linear = std::pow((124.0 / 255.0 + 0.055) / 1.055, 2.4);
+  const Vec3 up(0.0, 1.0, 0.0);
+  EnvironmentSettings s;
+  const Rgb png = evalEnvironment(makeEnvironment(s, (dir / "sky.png").string()), up);
+  const Rgb exr = evalEnvironment(makeEnvironment(s, (dir / "sky.exr").string()), up);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(png[c], linear, 2e-3) << "the sRGB curve undone";
+    EXPECT_NEAR(exr[c], 0.2, 1e-4) << "float: already linear";
+  }
+  // The preset's key overrides the file: "Raw" reads the code values as they are.
+  s.colour_space = "Raw";
+  EXPECT_NEAR(evalEnvironment(makeEnvironment(s, (dir / "sky.png").string()), up).x, 124.0 / 255.0, 1e-4);
+  s.colour_space = "ACEScg";  // a wider gamut: a grey stays grey
+  const Rgb acescg = evalEnvironment(makeEnvironment(s, (dir / "sky.exr").string()), up);
+  EXPECT_NEAR(acescg.x, 0.2, 2e-3);
+  EXPECT_NEAR(acescg.y, 0.2, 2e-3);
+  s.colour_space = "Rec.2020-ish";
+  try {
+    makeEnvironment(s, (dir / "sky.png").string());
+    ADD_FAILURE() << "an unknown colour space was accepted";
+  } catch (const GlowError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"Rec.2020-ish\" is not a colour space"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"sRGB\""), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace glow

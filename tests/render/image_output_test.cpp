@@ -15,6 +15,7 @@
 #include "render/oidn_denoiser.h"
 #include "glow_scenes.h"
 #include "render/renderer.h"
+#include "render/tonemap.h"
 #include "test_scenes.h"
 
 namespace glow {
@@ -62,7 +63,7 @@ TEST(ExrOutput, RoundTripKeepsEveryChannelAndThePreset) {
   const OIIO::ImageSpec& spec = in->spec();
   ASSERT_EQ(spec.width, 12);
   ASSERT_EQ(spec.height, 8);
-  ASSERT_EQ(spec.nchannels, 28);  // 13 MODEL.md buffers, 12 of the light-path split, denoised.R/G/B
+  ASSERT_EQ(spec.nchannels, 29);  // Combined and Noisy Image RGBA, 13 - 4 MODEL.md buffers, 12 of the light-path split
   std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
   ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()));
   // OpenEXR stores channels sorted by name; find each by name.
@@ -73,28 +74,30 @@ TEST(ExrOutput, RoundTripKeepsEveryChannelAndThePreset) {
     return 0;
   };
   const int n = spec.width * spec.height;
-  auto at = [&](const std::string& name, int pixel) { return data[static_cast<size_t>(pixel) * spec.nchannels + channel(name)]; };
+  auto at = [&](const std::string& pass, const std::string& ch, int pixel) {
+    return data[static_cast<size_t>(pixel) * spec.nchannels + channel("ViewLayer." + pass + "." + ch)];
+  };
   const char* rgb[3] = {"R", "G", "B"};
   const char* xyz[3] = {"X", "Y", "Z"};
+  auto depthOf = [](float v) { return std::isinf(v) ? float(kMissDepth) : v; };
   for (int p = 0; p < n; ++p) {
     for (int c = 0; c < 3; ++c) {
-      EXPECT_FLOAT_EQ(at(rgb[c], p), 2.0f * film.beauty[3 * p + c]);
-      EXPECT_FLOAT_EQ(at(std::string("albedo.") + rgb[c], p), film.albedo[3 * p + c]);
-      EXPECT_FLOAT_EQ(at(std::string("normal.") + xyz[c], p), film.normal[3 * p + c]);
-      EXPECT_FLOAT_EQ(at(std::string("denoised.") + rgb[c], p), 2.0f * denoised[3 * p + c]);
-      EXPECT_FLOAT_EQ(at(std::string("emission.") + rgb[c], p), 2.0f * film.emission[3 * p + c]);
-      EXPECT_FLOAT_EQ(at(std::string("surface.albedo.") + rgb[c], p), film.surfaceAlbedo[3 * p + c]);
-      EXPECT_FLOAT_EQ(at(std::string("surface.normal.") + xyz[c], p), film.surfaceNormal[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Noisy Image", rgb[c], p), 2.0f * film.beauty[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Combined", rgb[c], p), 2.0f * denoised[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Denoising Albedo", rgb[c], p), film.albedo[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Normal", xyz[c], p), film.normal[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Emit", rgb[c], p), 2.0f * film.emission[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Surface Albedo", rgb[c], p), film.surfaceAlbedo[3 * p + c]);
+      EXPECT_FLOAT_EQ(at("Surface Normal", xyz[c], p), film.surfaceNormal[3 * p + c]);
     }
-    const float surfaceZ = at("surface.depth.Z", p);
-    EXPECT_TRUE(surfaceZ == film.surfaceDepth[p] || (std::isinf(surfaceZ) && std::isinf(film.surfaceDepth[p])));
-    EXPECT_FLOAT_EQ(at("emission.variance", p), 4.0f * film.emissionVariance[p]);
-    EXPECT_FLOAT_EQ(at("scattered.variance", p), 4.0f * film.scatteredVariance[p]);
-    EXPECT_FLOAT_EQ(at("A", p), 1.0f);
-    const float z = at("depth.Z", p);
-    EXPECT_TRUE(z == film.depth[p] || (std::isinf(z) && std::isinf(film.depth[p])));
-    EXPECT_FLOAT_EQ(at("variance", p), 4.0f * film.variance[p]);
-    EXPECT_EQ(at("samplecount", p), 4.0f);
+    EXPECT_EQ(at("Surface Depth", "Z", p), depthOf(film.surfaceDepth[p]));
+    EXPECT_FLOAT_EQ(at("Emit Variance", "X", p), 4.0f * film.emissionVariance[p]);
+    EXPECT_FLOAT_EQ(at("Scattered Variance", "X", p), 4.0f * film.scatteredVariance[p]);
+    EXPECT_FLOAT_EQ(at("Combined", "A", p), 1.0f);
+    EXPECT_FLOAT_EQ(at("Noisy Image", "A", p), 1.0f);
+    EXPECT_EQ(at("Depth", "Z", p), depthOf(film.depth[p]));
+    EXPECT_FLOAT_EQ(at("Variance", "X", p), 4.0f * film.variance[p]);
+    EXPECT_EQ(at("Sample Count", "X", p), 4.0f);
   }
   EXPECT_EQ(spec.get_string_attribute(kPresetAttribute), presetToText(scene));
   EXPECT_EQ(spec.get_string_attribute("glow:spp"), "4");
@@ -160,13 +163,13 @@ TEST(ExrOutput, ReadExrGivesBackEveryBufferOfTheFilm) {
     out->close();
   };
   int countChannel = 0;
-  while (spec.channelnames[countChannel] != "samplecount") ++countChannel;
+  while (spec.channelnames[countChannel] != "ViewLayer.Sample Count.X") ++countChannel;
   std::vector<float> badCount = data;
   badCount[static_cast<size_t>(spec.nchannels) * (2 * 16 + 3) + countChannel] = -1.0f;  // pixel (3, 2)
   rewrite("badcount.exr", spec, badCount);
   OIIO::ImageSpec renamed = spec;
   for (std::string& name : renamed.channelnames)
-    if (name == "surface.depth.Z") name = "other.Z";
+    if (name == "ViewLayer.Surface Depth.Z") name = "ViewLayer.Other.Z";
   rewrite("missing.exr", renamed, data);
   auto errorOf = [&](const std::string& name) {
     try {
@@ -177,7 +180,7 @@ TEST(ExrOutput, ReadExrGivesBackEveryBufferOfTheFilm) {
     return std::string("no error");
   };
   EXPECT_NE(errorOf("badcount.exr").find("samplecount of pixel (3, 2) is -1"), std::string::npos) << errorOf("badcount.exr");
-  EXPECT_NE(errorOf("missing.exr").find("no channel 'surface.depth.Z'"), std::string::npos) << errorOf("missing.exr");
+  EXPECT_NE(errorOf("missing.exr").find("no channel 'ViewLayer.Surface Depth.Z'"), std::string::npos) << errorOf("missing.exr");
   EXPECT_NE(errorOf("absent.exr").find("cannot read"), std::string::npos);
   fs::remove_all(dir);
 }
@@ -192,17 +195,25 @@ TEST(PngOutput, IsToneMappedSrgb) {
   film.albedo = film.normal = std::vector<float>(9, 0.0f);
   film.depth = film.variance = std::vector<float>(3, 0.0f);
   film.sampleCount = std::vector<uint32_t>(3, 1);
-  writePng(path, film, {1.0, ToneCurve::Linear, {}});
-  auto in = OIIO::ImageInput::open(path);
-  ASSERT_TRUE(in);
-  std::vector<unsigned char> px(9);
-  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
-  EXPECT_EQ(px[0], 0);
-  EXPECT_EQ(px[3], static_cast<unsigned char>(std::lround(255.0 * srgbEncode(0.18))));  // 118
-  EXPECT_EQ(px[6], 255);
-  // ACES maps middle grey darker than linear and saturates highlights smoothly below 1.
-  EXPECT_LT(toneMap(Rgb(0.18), ToneCurve::AcesFitted).x, srgbEncode(0.18));
-  EXPECT_NEAR(toneMap(Rgb(1e3), ToneCurve::AcesFitted).x, 1.0, 0.01);
+  auto pixels = [&](const std::string& view) {
+    writePng(path, film, {1.0, "", view, {}});
+    auto in = OIIO::ImageInput::open(path);
+    std::vector<unsigned char> px(9);
+    EXPECT_TRUE(in && in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+    return px;
+  };
+  // The built-in config's "Standard" view is the sRGB curve (IEC 61966-2-1), through OCIO's
+  // Rec.709 -> ACES -> XYZ -> sRGB chain.
+  const std::vector<unsigned char> standard = pixels("Standard");
+  EXPECT_EQ(standard[0], 0);
+  EXPECT_NEAR(standard[3], std::lround(255.0 * srgbEncode(0.18)), 1);  // 118
+  EXPECT_EQ(standard[6], 255);
+  // The default view, ACES 1.0 SDR video, maps middle grey darker and rolls highlights off to 1.
+  const std::vector<unsigned char> aces = pixels("");
+  EXPECT_EQ(aces[0], 0);
+  EXPECT_LT(aces[3], standard[3] - 10);
+  EXPECT_GE(aces[6], 250);
+  EXPECT_THROW(pixels("No Such View"), GlowError);
   fs::remove_all(dir);
 }
 
@@ -275,7 +286,7 @@ TEST(RenderCommand, ExitCodesTellAMalformedCommandLineFromAFailedRun) {
   fs::remove_all(dir);
 }
 
-// --denoise writes denoised.R/G/B; Open Image Denoise is refused before rendering in builds
+// --denoise writes the denoised Combined and the raw Noisy Image; Open Image Denoise is refused before rendering in builds
 // without it (and used, giving the same channels, in builds with it).
 TEST(RenderCommand, DenoisesWithTheChosenDenoiser) {
   const fs::path dir = scratchDir("denoiser");
@@ -285,7 +296,7 @@ TEST(RenderCommand, DenoisesWithTheChosenDenoiser) {
       << readAll(dir / "log.txt");
   auto in = OIIO::ImageInput::open((dir / "builtin.exr").string());
   ASSERT_TRUE(in);
-  EXPECT_EQ(in->spec().nchannels, 28);  // 25 + denoised.R/G/B
+  EXPECT_EQ(in->spec().nchannels, 29);  // 25 + Noisy Image.R/G/B/A
   in->close();
   const int status = run(base + "--denoise --denoiser oidn -o " + (dir / "oidn.exr").string(), dir / "log.txt");
   const std::string log = readAll(dir / "log.txt");

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/resources.h"
 #include "io/atomic_file.h"
 #include "io/preset.h"
 #include "panels/panels.h"
@@ -103,9 +104,9 @@ void syncSession(EditorContext& ctx, uint64_t& handledError) {
 
 int runEditor(const EditorOptions& options) {
   // Everything that can fail before a window exists fails here, on the command line.
-  const std::string presetPath = options.preset.empty() ? std::string(GLOW_RESOURCE_DIR) + "/default.json" : options.preset;
   LoadedScene loaded;
   try {
+    const std::string presetPath = options.preset.empty() ? resourcePath("default.json") : options.preset;
     loaded = loadScene(presetPath);
   } catch (const std::exception& e) {
     std::cerr << "glow-editor: error: " << e.what() << "\n";

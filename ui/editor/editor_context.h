@@ -9,7 +9,6 @@
 #include "document/scene_document.h"
 #include "editor/export_job.h"
 #include "pipeline/live_session.h"
-#include "render/tonemap.h"
 
 struct GLFWwindow;
 
@@ -26,7 +25,9 @@ struct Selection {
 
 struct ViewportDisplay {
   DisplayBuffer buffer = DisplayBuffer::Denoised;
-  ToneCurve curve = ToneCurve::AcesFitted;
+  // The OpenColorIO display and view of the beauty (render/colour_config.h); empty: the
+  // config's defaults ($OCIO, else the built-in sRGB / ACES 1.0 - SDR Video).
+  std::string display, view;
   bool showStrands = true;
   bool showRoots = true;
 };

@@ -2,6 +2,7 @@
 #include <imgui.h>
 
 #include "panels/panels.h"
+#include "render/colour_config.h"
 
 namespace glow::ui {
 
@@ -84,8 +85,13 @@ void drawMenuBar(EditorContext& ctx) {
     ImGui::MenuItem("Strand Overlay", "O", &ctx.display.showStrands);
     ImGui::MenuItem("Root Samples", nullptr, &ctx.display.showRoots);
     ImGui::Separator();
-    if (ImGui::MenuItem("Filmic (ACES)", nullptr, ctx.display.curve == ToneCurve::AcesFitted)) ctx.display.curve = ToneCurve::AcesFitted;
-    if (ImGui::MenuItem("Linear", nullptr, ctx.display.curve == ToneCurve::Linear)) ctx.display.curve = ToneCurve::Linear;
+    {  // the OCIO views of the shown display
+      const auto config = ColourConfig::active();
+      const std::string display = ctx.display.display.empty() ? config->defaultDisplay() : ctx.display.display;
+      const std::string view = ctx.display.view.empty() ? config->defaultView(display) : ctx.display.view;
+      for (const std::string& v : config->views(display))
+        if (ImGui::MenuItem(v.c_str(), nullptr, v == view)) ctx.display.view = v;
+    }
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -6,6 +6,7 @@
 #include "panels/discharge_panel.h"
 #include "panels/field_widgets.h"
 #include "panels/panels.h"
+#include "render/colour_config.h"
 
 namespace glow::ui {
 
@@ -94,6 +95,29 @@ bool editStrand(ExplicitStrand& strand) {
 
 }  // namespace
 
+// The OCIO config's displays and views (render/colour_config.h): any studio config's when $OCIO
+// is set, else the built-in sRGB display's.
+static void drawViewChooser(EditorContext& ctx) {
+  const auto config = ColourConfig::active();
+  const std::string display = ctx.display.display.empty() ? config->defaultDisplay() : ctx.display.display;
+  const std::vector<std::string> displays = config->displays();
+  if (displays.size() > 1 && ImGui::BeginCombo("Display device", display.c_str())) {
+    for (const std::string& d : displays)
+      if (ImGui::Selectable(d.c_str(), d == display)) {
+        ctx.display.display = d;
+        ctx.display.view.clear();
+      }
+    ImGui::EndCombo();
+  }
+  const std::string view = ctx.display.view.empty() ? config->defaultView(display) : ctx.display.view;
+  if (ImGui::BeginCombo("View", view.c_str())) {
+    for (const std::string& v : config->views(display))
+      if (ImGui::Selectable(v.c_str(), v == view)) ctx.display.view = v;
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("OpenColorIO config: %s", config->origin().c_str());
+}
+
 void drawProperties(EditorContext& ctx, const WindowLayout& layout) {
   ImGui::SetNextWindowPos(ImVec2(layout.width - layout.rightWidth, layout.menuHeight));
   ImGui::SetNextWindowSize(ImVec2(layout.rightWidth, layout.height - layout.menuHeight - layout.statusHeight));
@@ -126,9 +150,7 @@ void drawProperties(EditorContext& ctx, const WindowLayout& layout) {
   if (ImGui::CollapsingHeader("Viewport", ImGuiTreeNodeFlags_DefaultOpen)) {
     int buffer = static_cast<int>(ctx.display.buffer);
     if (ImGui::Combo("Display", &buffer, kDisplayNames, 6)) ctx.display.buffer = DisplayBuffer(buffer);
-    int curve = ctx.display.curve == ToneCurve::AcesFitted ? 0 : 1;
-    const char* curves[] = {"Filmic (ACES fitted)", "Linear"};
-    if (ImGui::Combo("Tone curve", &curve, curves, 2)) ctx.display.curve = curve == 0 ? ToneCurve::AcesFitted : ToneCurve::Linear;
+    drawViewChooser(ctx);
     const double lo = -20.0, hi = 20.0;
     changed |= ImGui::SliderScalar("Exposure (ev)", ImGuiDataType_Double, &working.camera.exposure_ev, &lo, &hi, "%.2f");
     ImGui::Checkbox("Strand overlay", &ctx.display.showStrands);

@@ -9,6 +9,7 @@
 #include <array>
 
 #include "render/camera.h"
+#include "render/tonemap.h"
 #include "render/film_projection.h"
 #include "scene/camera_moves.h"
 
@@ -33,12 +34,19 @@ uint8_t byte(double display) { return static_cast<uint8_t>(std::lround(255.0 * s
 
 }  // namespace
 
-std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, ToneCurve curve, double exposure) {
+std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, const DisplayTransform& display,
+                                   double exposure) {
   const FilmBuffers& f = frame.film;
   const size_t n = static_cast<size_t>(f.width) * f.height;
   std::vector<uint8_t> rgba(n * 4, 255);
   const std::vector<float>* rgb = &f.beauty;
   if (buffer == DisplayBuffer::Denoised && frame.denoised.size() == n * 3) rgb = &frame.denoised;
+  std::vector<float> shown;
+  if (buffer == DisplayBuffer::Beauty || buffer == DisplayBuffer::Denoised) {
+    shown.resize(3 * n);
+    for (size_t i = 0; i < 3 * n; ++i) shown[i] = static_cast<float>((*rgb)[i] * exposure);
+    display.apply(shown);
+  }
   double maxDepth = 0.0;
   if (buffer == DisplayBuffer::Depth)
     for (float d : f.depth)
@@ -47,16 +55,9 @@ std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer,
     uint8_t* out = &rgba[i * 4];
     switch (buffer) {
       case DisplayBuffer::Beauty:
-      case DisplayBuffer::Denoised: {
-        const Rgb c((*rgb)[3 * i] * exposure, (*rgb)[3 * i + 1] * exposure, (*rgb)[3 * i + 2] * exposure);
-        if (curve == ToneCurve::Linear) {
-          for (int k = 0; k < 3; ++k) out[k] = kSrgb(c[k]);
-        } else {
-          const Rgb d = toneMap(c, curve);
-          for (int k = 0; k < 3; ++k) out[k] = byte(d[k]);
-        }
+      case DisplayBuffer::Denoised:
+        for (int k = 0; k < 3; ++k) out[k] = byte(shown[3 * i + k]);
         break;
-      }
       case DisplayBuffer::Albedo:
         for (int k = 0; k < 3; ++k) out[k] = kSrgb(f.albedo[3 * i + k]);
         break;
@@ -85,7 +86,7 @@ void Viewport::upload(EditorContext& ctx) {
   const auto sharpness = ctx.display.buffer == DisplayBuffer::Sharpness ? ctx.session->latestSharpnessView() : nullptr;
   const double exposure = exposureScale(ctx.document.scene().camera);
   if (frame.get() == shownFrame_ && sharpness.get() == shownSharpness_ && ctx.display.buffer == shownBuffer_ &&
-      ctx.display.curve == shownCurve_ && exposure == shownExposure_)
+      ctx.display.display == shownDisplay_ && ctx.display.view == shownView_ && exposure == shownExposure_)
     return;
   int width = 0, height = 0;
   std::vector<uint8_t> rgba;
@@ -100,7 +101,16 @@ void Viewport::upload(EditorContext& ctx) {
     if (!frame) return;
     width = frame->film.width;
     height = frame->film.height;
-    rgba = displayPixels(*frame, ctx.display.buffer, ctx.display.curve, exposure);
+    DisplayTransform display;
+    try {
+      display = ColourConfig::active()->displayTransform(ctx.display.display, ctx.display.view);
+    } catch (const std::exception& e) {  // a view the config does not have: back to its default
+      ctx.reportError(e.what());
+      ctx.display.display.clear();
+      ctx.display.view.clear();
+      display = ColourConfig::active()->displayTransform("", "");
+    }
+    rgba = displayPixels(*frame, ctx.display.buffer, display, exposure);
   }
   if (!texture_) {
     glGenTextures(1, &texture_);
@@ -119,7 +129,8 @@ void Viewport::upload(EditorContext& ctx) {
   shownFrame_ = frame.get();
   shownSharpness_ = sharpness.get();
   shownBuffer_ = ctx.display.buffer;
-  shownCurve_ = ctx.display.curve;
+  shownDisplay_ = ctx.display.display;
+  shownView_ = ctx.display.view;
   shownExposure_ = exposure;
 }
 

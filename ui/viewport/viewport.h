@@ -10,11 +10,14 @@
 
 #include "editor/editor_context.h"
 #include "panels/panels.h"
+#include "render/colour_config.h"
 
 namespace glow::ui {
 
 // Display-referred RGBA8 of one buffer of a frame (or the sharpness view), for the texture.
-std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, ToneCurve curve, double exposure);
+// The beauty goes through `display` (an OCIO display/view), the feature buffers through fixed maps.
+std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, const DisplayTransform& display,
+                                   double exposure);
 
 class Viewport {
  public:
@@ -33,7 +36,7 @@ class Viewport {
   const void* shownFrame_ = nullptr;
   const void* shownSharpness_ = nullptr;
   DisplayBuffer shownBuffer_ = DisplayBuffer::Beauty;
-  ToneCurve shownCurve_ = ToneCurve::Linear;
+  std::string shownDisplay_, shownView_;
   double shownExposure_ = 0.0;
   std::shared_ptr<const LiveFrame> frame_;  // keeps the shown frame alive
 

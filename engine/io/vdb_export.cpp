@@ -1,0 +1,138 @@
+#include "io/vdb_export.h"
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Prune.h>
+#include <openvdb/tree/LeafManager.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/build_info.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+
+namespace glow {
+
+namespace {
+
+// integral pi R(s)^2 ds over one strand, from its table's nodes (trapezoids).
+double activeVolume(const GlowField& field, size_t strand) {
+  const GlowStrand& g = field.strand(strand);
+  double volume = 0.0, previousArea = 0.0, previousS = 0.0;
+  for (int64_t n = 0; n <= g.table.intervals(); ++n) {
+    const double s = g.table.nodePosition(n);
+    const double r = field.profile(strand, s).activeRadius;
+    const double area = kPi * r * r;
+    if (n > 0) volume += 0.5 * (area + previousArea) * (s - previousS);
+    previousArea = area;
+    previousS = s;
+  }
+  return volume;
+}
+
+bool emits(const GlowStrand& g) { return !g.degenerate() && g.power() > 0.0; }
+
+}  // namespace
+
+VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& options) {
+  VdbExportResult r;
+  double narrowest = kInfinity, volume = 0.0;
+  for (size_t i = 0; i < field.strandCount(); ++i) {
+    if (!emits(field.strand(i))) continue;
+    narrowest = std::min(narrowest, std::sqrt(field.profile(i, 0.0).widthSq));
+    volume += activeVolume(field, i);
+  }
+  if (!std::isfinite(narrowest) || narrowest <= 0.0) throw GlowError("export-vdb: the glow emits nothing (no strand has power)");
+  r.voxelSize = options.voxelSize > 0.0 ? options.voxelSize : 0.5 * narrowest;
+  r.estimatedVoxels = volume / std::pow(r.voxelSize, 3);
+  if (options.voxelSize <= 0.0)
+    while (r.estimatedVoxels > options.maxActiveVoxels) {
+      r.voxelSize *= 2.0;
+      r.estimatedVoxels /= 8.0;
+      r.coarsened = true;
+    }
+  return r;
+}
+
+VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, const VdbExportOptions& options) {
+  if (options.voxelSize < 0.0 || !std::isfinite(options.voxelSize))
+    throw GlowError("export-vdb: the voxel size must be a positive number of world units");
+  VdbExportResult result = chooseVoxelSize(field, options);
+  openvdb::initialize();
+  const double h = result.voxelSize;
+  const auto transform = openvdb::math::Transform::createLinearTransform(h);
+
+  // Topology: every voxel whose centre may lie in an active region, from each strand segment's
+  // conservative bounds (the curve's hull grown by the largest R over the segment).
+  openvdb::MaskGrid mask(false);
+  for (size_t i = 0; i < field.strandCount(); ++i) {
+    const GlowStrand& g = field.strand(i);
+    if (!emits(g)) continue;
+    for (int k = 0; k < GlowStrand::kBoundSegments; ++k) {
+      const Bounds3 b = g.segmentBounds(k);
+      const openvdb::Coord lo(static_cast<int>(std::floor(b.lo.x / h)), static_cast<int>(std::floor(b.lo.y / h)),
+                              static_cast<int>(std::floor(b.lo.z / h)));
+      const openvdb::Coord hi(static_cast<int>(std::ceil(b.hi.x / h)), static_cast<int>(std::ceil(b.hi.y / h)),
+                              static_cast<int>(std::ceil(b.hi.z / h)));
+      mask.tree().denseFill(openvdb::CoordBBox(lo, hi), true, true);
+    }
+  }
+  auto emission = openvdb::Vec3SGrid::create(openvdb::Vec3f(0.0f));
+  auto density = openvdb::FloatGrid::create(0.0f);
+  emission->tree().topologyUnion(mask.tree());
+  density->tree().topologyUnion(mask.tree());
+  emission->tree().voxelizeActiveTiles();
+  density->tree().voxelizeActiveTiles();
+
+  // Values at voxel centres, leaf by leaf in parallel (each leaf's voxels are independent);
+  // voxels outside every active region go inactive and are pruned away.
+  std::vector<openvdb::FloatTree::LeafNodeType*> densityLeaves;
+  density->tree().getNodes(densityLeaves);
+  tbb::parallel_for(size_t(0), densityLeaves.size(), [&](size_t l) {
+    openvdb::FloatTree::LeafNodeType& leaf = *densityLeaves[l];
+    openvdb::Vec3STree::LeafNodeType* colour = emission->tree().probeLeaf(leaf.origin());
+    for (openvdb::Index offset = 0; offset < leaf.SIZE; ++offset) {
+      if (!leaf.isValueOn(offset)) continue;
+      const openvdb::Coord c = leaf.offsetToGlobalCoord(offset);
+      const Vec3 e = field.emission(Vec3(c.x() * h, c.y() * h, c.z() * h));
+      const double y = 0.2126 * e.x + 0.7152 * e.y + 0.0722 * e.z;
+      if (y > 0.0 && std::isfinite(y)) {
+        leaf.setValueOn(offset, static_cast<float>(y));
+        colour->setValueOn(offset, openvdb::Vec3f(float(e.x), float(e.y), float(e.z)));
+      } else {
+        leaf.setValueOff(offset, 0.0f);
+        colour->setValueOff(offset, openvdb::Vec3f(0.0f));
+      }
+    }
+  });
+  openvdb::tools::pruneInactive(density->tree());
+  openvdb::tools::pruneInactive(emission->tree());
+  result.activeVoxels = density->activeVoxelCount();
+
+  for (openvdb::GridBase* grid : {static_cast<openvdb::GridBase*>(emission.get()), static_cast<openvdb::GridBase*>(density.get())}) {
+    grid->setTransform(transform);
+    grid->setGridClass(openvdb::GRID_FOG_VOLUME);
+    grid->insertMeta("glow:voxel_size", openvdb::DoubleMetadata(h));
+  }
+  emission->setName(kVdbEmissionGrid);
+  emission->setVectorType(openvdb::VEC_INVARIANT);
+  density->setName(kVdbDensityGrid);
+
+  const std::string temp = temporaryPathFor(path);
+  try {
+    openvdb::io::File file(temp);
+    openvdb::MetaMap meta;
+    meta.insertMeta("software", openvdb::StringMetadata(softwareName()));
+    const openvdb::GridPtrVec grids{emission, density};
+    file.write(grids, meta);
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    std::remove(temp.c_str());
+    throw GlowError("cannot write " + path + ": " + e.what());
+  }
+  commitTemporaryFile(temp, path);
+  return result;
+}
+
+}  // namespace glow

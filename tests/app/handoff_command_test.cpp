@@ -1,0 +1,210 @@
+// Issue 14's command line, run as a user or a pipeline would: --version; --quiet, --verbose and
+// --json on every subcommand; strands as OBJ and PLY curves; the preset's JSON Schema checked by
+// an independent validator (Debian's python3-jsonschema) against the default preset and against
+// presets that the reader rejects; "$schema" in a preset; export-vdb.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace glow {
+namespace {
+
+const std::string kDefaultPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+
+// Runs a command with stdout and stderr apart.
+struct Split {
+  int exit_code;
+  std::string out, err;
+};
+Split runSplit(const std::string& command, const test::TempDir& dir) {
+  const auto r = test::runCommand(command + " > " + dir.file("stdout.txt") + " 2> " + dir.file("stderr.txt"));
+  return {r.exit_code, readTextFile(dir.file("stdout.txt")), readTextFile(dir.file("stderr.txt"))};
+}
+
+// A small preset: the default scene at a thumbnail size with few strands.
+std::string smallPreset(const test::TempDir& dir) {
+  nlohmann::json j = nlohmann::json::parse(readTextFile(kDefaultPreset));
+  j["render"]["width"] = 32;
+  j["render"]["height"] = 18;
+  j["render"]["spp"] = 2;
+  for (auto& m : j["meshes"])
+    if (m["strands"]["count"].get<int>() > 0) m["strands"]["count"] = 20;
+  std::ofstream(dir.file("small.json")) << j.dump(2);
+  return dir.file("small.json");
+}
+
+TEST(HandoffCommands, VersionNamesTheBuild) {
+  const auto glow = test::runCommand(test::cli() + " --version");
+  EXPECT_EQ(glow.exit_code, 0) << glow.output;
+  EXPECT_EQ(glow.output.rfind("glow 0.1.0\n", 0), 0u) << glow.output;
+  EXPECT_NE(glow.output.find("Open Image Denoise: "), std::string::npos) << glow.output;
+  EXPECT_NE(glow.output.find("OpenColorIO 2."), std::string::npos) << glow.output;
+#ifdef GLOW_EDITOR_PATH
+  const auto editor = test::runCommand(std::string(GLOW_EDITOR_PATH) + " --version");
+  EXPECT_EQ(editor.exit_code, 0) << editor.output;
+  EXPECT_EQ(editor.output.rfind("glow-editor 0.1.0\n", 0), 0u) << editor.output;
+#endif
+}
+
+TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
+  test::TempDir dir;
+  const std::string preset = smallPreset(dir);
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"strands", " strands " + preset + " -o " + dir.file("s.json")},
+      {"solve", " solve " + preset + " -o " + dir.file("p.csv")},
+      {"render", " render " + preset + " -o " + dir.file("r.exr") + " --png " + dir.file("r.png")},
+      {"export-vdb", " export-vdb " + preset + " -o " + dir.file("g.vdb") + " --voxel 0.01"},
+      {"preset-reference", " preset-reference"},
+      {"preset-schema", " preset-schema"},
+  };
+  for (const auto& [name, args] : commands) {
+    SCOPED_TRACE(name);
+    const Split json = runSplit(test::cli() + args + " --json", dir);
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    const nlohmann::json summary = nlohmann::json::parse(json.out);  // stdout is one JSON object
+    EXPECT_EQ(summary["command"], name);
+    EXPECT_EQ(summary["ok"], true);
+    EXPECT_GE(summary["seconds"].get<double>(), 0.0);
+    ASSERT_TRUE(summary["files"].is_array());
+    for (const auto& f : summary["files"]) EXPECT_TRUE(std::filesystem::exists(f["path"].get<std::string>())) << f;
+    const Split quiet = runSplit(test::cli() + args + " --quiet", dir);
+    ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+    EXPECT_EQ(quiet.err, "");
+    if (name.rfind("preset-", 0) != 0) EXPECT_EQ(quiet.out, "");  // the reference commands print their output
+    EXPECT_NE(runSplit(test::cli() + args + " --quiet --verbose", dir).exit_code, 0) << "they exclude each other";
+  }
+  const Split render = runSplit(test::cli() + " render " + preset + " -o " + dir.file("r.exr") + " --json --verbose", dir);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const nlohmann::json summary = nlohmann::json::parse(render.out);
+  EXPECT_EQ(summary["samples_per_pixel"], 2);
+  EXPECT_EQ(summary["samples"], 32 * 18 * 2);
+  EXPECT_EQ(summary["files"][0]["kind"], "exr");
+  EXPECT_TRUE(summary["solver"]["flags"].is_string());
+  EXPECT_EQ(summary["strands"], 60);
+  EXPECT_NE(render.err.find("glow render: strands and discharge: "), std::string::npos) << render.err;
+  const Split solve = runSplit(test::cli() + " solve " + preset + " -o " + dir.file("p.csv") + " --json", dir);
+  EXPECT_EQ(nlohmann::json::parse(solve.out)["solver"]["clamped"], false);
+  // A failure still ends in one JSON object, and the error on stderr.
+  const Split failed = runSplit(test::cli() + " render " + dir.file("none.json") + " -o " + dir.file("x.exr") + " --json", dir);
+  EXPECT_EQ(failed.exit_code, 2);  // none.json does not exist: the parser's check
+  const Split bad = runSplit(test::cli() + " render " + preset + " --resolution 0x3 -o " + dir.file("x.exr") + " --json", dir);
+  EXPECT_EQ(bad.exit_code, 1);
+  const nlohmann::json error = nlohmann::json::parse(bad.out);
+  EXPECT_EQ(error["ok"], false);
+  EXPECT_NE(error["error"].get<std::string>().find("--resolution"), std::string::npos);
+  EXPECT_NE(bad.err.find("glow: error:"), std::string::npos);
+}
+
+TEST(HandoffCommands, StrandsAsObjAndPlyCurves) {
+  test::TempDir dir;
+  const std::string preset = smallPreset(dir);
+  ASSERT_EQ(test::runCommand(test::cli() + " strands " + preset + " -o " + dir.file("s.json")).exit_code, 0);
+  const auto json = nlohmann::json::parse(readTextFile(dir.file("s.json")))["strands"];
+  const auto obj = test::runCommand(test::cli() + " strands " + preset + " -o " + dir.file("s.obj") + " --segments 8");
+  ASSERT_EQ(obj.exit_code, 0) << obj.output;
+  // OBJ: 9 points and one `l` polyline per strand, the first point the root, the last the tip.
+  std::istringstream in(readTextFile(dir.file("s.obj")));
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::vector<size_t>> lines;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream l(line);
+    std::string tag;
+    l >> tag;
+    if (tag == "v") {
+      std::array<double, 3> p{};
+      l >> p[0] >> p[1] >> p[2];
+      v.push_back(p);
+    } else if (tag == "l") {
+      lines.emplace_back();
+      for (size_t k; l >> k;) lines.back().push_back(k);
+    }
+  }
+  ASSERT_EQ(lines.size(), json.size());
+  for (size_t i = 0; i < lines.size(); ++i) {
+    ASSERT_EQ(lines[i].size(), 9u);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(v[lines[i].front() - 1][c], json[i]["points"][0][c].get<double>(), 1e-6);
+      EXPECT_NEAR(v[lines[i].back() - 1][c], json[i]["points"][3][c].get<double>(), 1e-6);
+    }
+  }
+  // PLY (by --format, whatever the name): per-vertex strand, mesh, root and u; an edge per segment.
+  ASSERT_EQ(test::runCommand(test::cli() + " strands " + preset + " -o " + dir.file("s.txt") + " --format ply --segments 4").exit_code, 0);
+  std::istringstream ply(readTextFile(dir.file("s.txt")));
+  std::string line;
+  size_t vertices = 0, edges = 0;
+  std::vector<std::string> properties;
+  while (std::getline(ply, line) && line != "end_header") {
+    std::istringstream l(line);
+    std::string a, b, c;
+    l >> a >> b >> c;
+    if (a == "element" && b == "vertex") vertices = std::stoul(c);
+    if (a == "element" && b == "edge") edges = std::stoul(c);
+    if (a == "property" && vertices && !edges) properties.push_back(c);
+  }
+  EXPECT_EQ(vertices, 5 * json.size());
+  EXPECT_EQ(edges, 4 * json.size());
+  EXPECT_EQ(properties, (std::vector<std::string>{"x", "y", "z", "strand", "mesh", "root", "u"}));
+  for (size_t i = 0; i < vertices; ++i) {
+    double x, y, z, u;
+    long strand, mesh, root;
+    ply >> x >> y >> z >> strand >> mesh >> root >> u;
+    ASSERT_EQ(strand, long(i / 5));
+    EXPECT_EQ(mesh, json[strand]["mesh"].get<long>());
+    EXPECT_EQ(root, mesh >= 0 ? json[strand]["root"].get<long>() : -1);
+    EXPECT_DOUBLE_EQ(u, double(i % 5) / 4.0);
+  }
+}
+
+// The schema is checked by python3-jsonschema, independent of glow's reader: the default preset
+// passes; an out-of-range value, an unknown key, a wrong enum and a wrong type each fail, as they
+// do in the reader.
+TEST(HandoffCommands, PresetSchemaValidatesWhatTheReaderAccepts) {
+  test::TempDir dir;
+  ASSERT_EQ(test::runCommand(test::cli() + " preset-schema > " + dir.file("schema.json")).exit_code, 0);
+  const std::string validator =
+      "/usr/bin/python3 -c 'import json, sys, jsonschema; "
+      "jsonschema.Draft202012Validator.check_schema(json.load(open(sys.argv[1]))); "
+      "jsonschema.validate(json.load(open(sys.argv[2])), json.load(open(sys.argv[1])), "
+      "cls=jsonschema.Draft202012Validator)' " + dir.file("schema.json") + " ";
+  const auto good = test::runCommand(validator + kDefaultPreset);
+  ASSERT_EQ(good.exit_code, 0) << good.output;
+  nlohmann::json preset = nlohmann::json::parse(readTextFile(kDefaultPreset));
+  preset["$schema"] = "glow-preset-1.schema.json";
+  auto check = [&](const nlohmann::json& p, const std::string& name) {
+    std::ofstream(dir.file(name)) << p.dump();
+    const auto schema = test::runCommand(validator + dir.file(name));
+    const auto reader = test::runCommand(test::cli() + " strands " + dir.file(name) + " --count 1 -o " + dir.file("s.json"));
+    EXPECT_EQ(schema.exit_code == 0, reader.exit_code == 0) << name << ": schema " << schema.output << " reader " << reader.output;
+    return schema.exit_code == 0;
+  };
+  EXPECT_TRUE(check(preset, "with_schema_key.json")) << "\"$schema\" is accepted by both";
+  nlohmann::json p = preset;
+  p["render"]["spp"] = 0;
+  EXPECT_FALSE(check(p, "range.json"));
+  p = preset;
+  p["camera"]["fov"] = 40;
+  EXPECT_FALSE(check(p, "unknown.json"));
+  p = preset;
+  p["discharge"]["gas"] = "unobtainium";
+  EXPECT_FALSE(check(p, "gas.json"));
+  p = preset;
+  p["meshes"][0]["material"] = {{"type", "conductor"}, {"metal", "brass"}};
+  EXPECT_FALSE(check(p, "metal.json"));
+  p = preset;
+  p["meshes"][0]["source"] = {{"procedural", "gear"}, {"teeth", "many"}};
+  EXPECT_FALSE(check(p, "type.json"));
+  p = preset;
+  p["meshes"][0]["source"] = {{"procedural", "gear"}, {"teeth", 9}};
+  EXPECT_TRUE(check(p, "kind.json"));
+}
+
+}  // namespace
+}  // namespace glow
