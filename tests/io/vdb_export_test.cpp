@@ -11,7 +11,7 @@
 #include "io/vdb_export.h"
 #include "render/glow_scenes.h"
 #include "render/path_tracer.h"
-#include "test_paths.h"
+#include "support/test_paths.h"
 
 namespace glow {
 namespace {

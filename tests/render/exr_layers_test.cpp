@@ -21,7 +21,7 @@
 
 #include "core/build_info.h"
 #include "render/image_output.h"
-#include "test_paths.h"
+#include "support/test_paths.h"
 
 namespace glow {
 namespace {
