@@ -5,6 +5,7 @@
 #include <openvdb/tree/LeafManager.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -52,6 +53,19 @@ VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& 
       r.estimatedVoxels /= 8.0;
       r.coarsened = true;
     }
+  // An explicit size is kept whatever the budget, up to what memory could hold at all; and every
+  // voxel coordinate must fit OpenVDB's 32-bit index space.
+  const Bounds3& b = field.bounds();
+  const double extent = std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z), std::abs(b.hi.x),
+                                  std::abs(b.hi.y), std::abs(b.hi.z)});
+  if (r.estimatedVoxels > kMaxVdbVoxels || extent / r.voxelSize > 1e9) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "export-vdb: a voxel size of %g world units would make about %.3g active voxels (16 bytes each); "
+                  "the limit is %.3g: choose a larger --voxel",
+                  r.voxelSize, r.estimatedVoxels, kMaxVdbVoxels);
+    throw GlowError(why);
+  }
   return r;
 }
 
@@ -78,6 +92,21 @@ VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, co
       mask.tree().denseFill(openvdb::CoordBBox(lo, hi), true, true);
     }
   }
+  // Leaves (8^3 voxels) that no active region reaches are dropped before any voxel is evaluated:
+  // the segments' boxes hold about twice the voxels the leaves near the tubes do (default scene:
+  // 38.8M, 20.9M kept). GlowField::activeRegionDistance is a lower bound of the distance to the
+  // active regions; every voxel centre of a leaf lies within leafRadius of the leaf's centre, so
+  // a bound above leafRadius there means no voxel of the leaf emits.
+  mask.tree().voxelizeActiveTiles();
+  std::vector<openvdb::MaskTree::LeafNodeType*> maskLeaves;
+  mask.tree().getNodes(maskLeaves);
+  const double leafRadius = 0.5 * std::sqrt(3.0) * (openvdb::MaskTree::LeafNodeType::DIM - 1) * h;
+  tbb::parallel_for(size_t(0), maskLeaves.size(), [&](size_t l) {
+    const openvdb::Vec3d centre = (maskLeaves[l]->origin().asVec3d() + 0.5 * (openvdb::MaskTree::LeafNodeType::DIM - 1)) * h;
+    if (field.activeRegionDistance(Vec3(centre.x(), centre.y(), centre.z())) > leafRadius) maskLeaves[l]->setValuesOff();
+  });
+  openvdb::tools::pruneInactive(mask.tree());
+
   auto emission = openvdb::Vec3SGrid::create(openvdb::Vec3f(0.0f));
   auto density = openvdb::FloatGrid::create(0.0f);
   emission->tree().topologyUnion(mask.tree());

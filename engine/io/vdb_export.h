@@ -27,12 +27,17 @@ struct VdbExportResult {
 
 // Half the narrowest channel width w0 of any emitting strand (so a Gaussian cross-section spans
 // about five voxels inside its active region), enlarged by factors of 2 while the estimated count
-// of active voxels, sum over strands of integral pi R(s)^2 ds / voxel^3, exceeds the budget.
+// of active voxels, sum over strands of integral pi R(s)^2 ds / voxel^3, exceeds the budget. An
+// explicit options.voxelSize is kept. Throws GlowError when the glow emits nothing or the size
+// would make more than kMaxVdbVoxels voxels.
 VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& options);
 
 // Writes the grids to `path` atomically. Throws GlowError when the glow emits nothing or the
 // voxel size is not positive.
 VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, const VdbExportOptions& options);
+
+// No export makes more voxels than this (16 GB of grids), whatever --voxel asks for.
+inline constexpr double kMaxVdbVoxels = 1e9;
 
 inline constexpr const char* kVdbEmissionGrid = "emission";
 inline constexpr const char* kVdbDensityGrid = "density";

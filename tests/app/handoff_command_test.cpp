@@ -19,13 +19,15 @@ namespace {
 
 const std::string kDefaultPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
 
-// Runs a command with stdout and stderr apart.
+// Runs a command with stdout and stderr apart (grouped, so runCommand's own 2>&1 does not send
+// the command's stderr into stdout.txt).
 struct Split {
   int exit_code;
   std::string out, err;
 };
 Split runSplit(const std::string& command, const test::TempDir& dir) {
-  const auto r = test::runCommand(command + " > " + dir.file("stdout.txt") + " 2> " + dir.file("stderr.txt"));
+  const auto r =
+      test::runCommand("{ " + command + " > " + dir.file("stdout.txt") + " 2> " + dir.file("stderr.txt") + "; }");
   return {r.exit_code, readTextFile(dir.file("stdout.txt")), readTextFile(dir.file("stderr.txt"))};
 }
 
@@ -36,7 +38,7 @@ std::string smallPreset(const test::TempDir& dir) {
   j["render"]["height"] = 18;
   j["render"]["spp"] = 2;
   for (auto& m : j["meshes"])
-    if (m["strands"]["count"].get<int>() > 0) m["strands"]["count"] = 20;
+    if (m.contains("strands") && m["strands"].value("count", 0) > 0) m["strands"]["count"] = 20;
   std::ofstream(dir.file("small.json")) << j.dump(2);
   return dir.file("small.json");
 }
@@ -78,7 +80,9 @@ TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
     const Split quiet = runSplit(test::cli() + args + " --quiet", dir);
     ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
     EXPECT_EQ(quiet.err, "");
-    if (name.rfind("preset-", 0) != 0) EXPECT_EQ(quiet.out, "");  // the reference commands print their output
+    if (name.rfind("preset-", 0) != 0) {
+      EXPECT_EQ(quiet.out, "");  // the reference commands print their output
+    }
     EXPECT_NE(runSplit(test::cli() + args + " --quiet --verbose", dir).exit_code, 0) << "they exclude each other";
   }
   const Split render = runSplit(test::cli() + " render " + preset + " -o " + dir.file("r.exr") + " --json --verbose", dir);
@@ -88,7 +92,10 @@ TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
   EXPECT_EQ(summary["samples"], 32 * 18 * 2);
   EXPECT_EQ(summary["files"][0]["kind"], "exr");
   EXPECT_TRUE(summary["solver"]["flags"].is_string());
-  EXPECT_EQ(summary["strands"], 60);
+  // 20 grown on each of the three meshes with strands, and the preset's one hand-drawn neon column.
+  const nlohmann::json small = nlohmann::json::parse(readTextFile(preset));
+  EXPECT_EQ(small["strands"].size(), 1u);
+  EXPECT_EQ(summary["strands"], 3 * 20 + 1);
   EXPECT_NE(render.err.find("glow render: strands and discharge: "), std::string::npos) << render.err;
   const Split solve = runSplit(test::cli() + " solve " + preset + " -o " + dir.file("p.csv") + " --json", dir);
   EXPECT_EQ(nlohmann::json::parse(solve.out)["solver"]["clamped"], false);
