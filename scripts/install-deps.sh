@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core
   libopencolorio-dev libopenvdb-dev libboost-iostreams-dev python3-jsonschema
+  file  # CPack's .deb generator (dpkg-shlibdeps) finds the executables with it
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -23,7 +23,12 @@ endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Issue 14: install into a staging prefix, build the .deb, and render from each with the build
-# and the source hidden (tests/install/installed_render_test.sh; needs root, else skipped).
-add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# and the source hidden (tests/install/installed_render_test.sh). It needs root for a private
+# mount namespace, as CI runs it; elsewhere it exits 77, which ctest reports as skipped (the
+# reason is in its output). Release only: it checks the install rules and relocation, which do
+# not depend on the sanitizers, and the render it does is covered under ASan by the rest.
+if(NOT GLOW_SANITIZE)
+  add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

@@ -22,8 +22,6 @@ void run(const ExportVdbOptions& o, Report& report) {
   std::vector<std::string> messages;
   const GlowField field = makeGlowField(loaded.scene, loaded.geometry, &messages);
   for (const std::string& m : messages) report.note(m);
-  StrandDiagnostics solver;
-  for (size_t i = 0; i < field.strandCount(); ++i) solver.merge(field.strand(i).diagnostics);
   VdbExportOptions options;
   options.voxelSize = o.voxel;
   const VdbExportResult r = writeGlowVdb(o.out, field, options);
@@ -38,7 +36,7 @@ void run(const ExportVdbOptions& o, Report& report) {
   s["voxel_size"] = r.voxelSize;
   s["active_voxels"] = r.activeVoxels;
   s["strands"] = field.strandCount();
-  s["solver"] = solverFlagsJson(solver);
+  s["solver"] = solverFlagsJson(field.diagnostics());
 }
 
 }  // namespace

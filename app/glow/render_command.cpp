@@ -104,8 +104,7 @@ void run(const RenderOptions& o, Report& report) {
   auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
   for (const std::string& m : messages) report.note(m);
   stageDone("strands and discharge");
-  StrandDiagnostics solver;
-  for (size_t i = 0; i < glow->strandCount(); ++i) solver.merge(glow->strand(i).diagnostics);
+  const StrandDiagnostics solver = glow->diagnostics();
   report.detail(std::to_string(glow->strandCount()) + " strands, solver flags: " + describeFlags(solver));
   const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
   stageDone("render scene (BVH, lights)");

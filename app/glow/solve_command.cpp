@@ -74,11 +74,10 @@ void run(const SolveOptions& o, Report& report) {
   writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
   report.wrote(o.out, "csv");
 
-  StrandDiagnostics all;
+  const StrandDiagnostics all = field.diagnostics();
   int64_t flagged = 0, skipped = 0;
   for (size_t i = 0; i < field.strandCount(); ++i) {
     const StrandDiagnostics& d = field.strand(i).diagnostics;
-    all.merge(d);
     flagged += d.clamped || d.unstable || d.stepLimit;
     skipped += field.strand(i).degenerate();
   }

@@ -150,6 +150,12 @@ GlowField::EmissionAndPdf GlowField::strandEmissionAndPdf(size_t strand, const V
   return {emissionAt(strand, p), pdfAt(strand, p, x)};
 }
 
+StrandDiagnostics GlowField::diagnostics() const {
+  StrandDiagnostics all;
+  for (const GlowStrand& g : strands_) all.merge(g.diagnostics);
+  return all;
+}
+
 Vec3 GlowField::emission(const Vec3& x) const {
   Vec3 sum(0.0);
   bvh_.forEachContaining(x, [&](uint32_t i) { sum += strandEmission(i, x); });

@@ -83,6 +83,8 @@ class GlowField {
   const GlowStrand& strand(size_t i) const { return strands_[i]; }
   const Bounds3& bounds() const { return bounds_; }
   double totalPower() const { return strandCdf_.empty() ? 0.0 : strandCdf_.back(); }
+  // What the solver did over the whole field: every strand's diagnostics merged.
+  StrandDiagnostics diagnostics() const;
 
   // --- Point queries ---------------------------------------------------------------------
   // RGB emission at x, summed over the strands whose active region holds it.

@@ -48,7 +48,8 @@ echo "installed prefix: rendered the default scene with $build and $source hidde
 (cd "$work" && cpack -G DEB -B "$work/pkg" --config "$build/CPackConfig.cmake" > "$work/cpack.log") ||
   { cat "$work/cpack.log"; exit 1; }
 deb=$(ls "$work"/pkg/*.deb)
-dpkg-deb -c "$deb" | grep -q '\./usr/bin/glow$' || { echo "FAIL: $deb has no /usr/bin/glow"; exit 1; }
+dpkg-deb -c "$deb" > "$work/contents.txt"  # listed first: grep -q would stop dpkg-deb with SIGPIPE
+grep -q '\./usr/bin/glow$' "$work/contents.txt" || { echo "FAIL: $deb has no /usr/bin/glow"; cat "$work/contents.txt"; exit 1; }
 depends=$(dpkg-deb -f "$deb" Depends)
 [[ "$depends" == *libopenimageio* ]] || { echo "FAIL: $deb depends on '$depends', not on OpenImageIO"; exit 1; }
 dpkg-deb -x "$deb" "$work/deb"

@@ -15,7 +15,7 @@
 #include "render/oidn_denoiser.h"
 #include "glow_scenes.h"
 #include "render/renderer.h"
-#include "render/tonemap.h"
+#include "render/srgb.h"
 #include "test_scenes.h"
 
 namespace glow {

@@ -17,6 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/preset.h"
 #include "panels/panels.h"
+#include "render/colour_config.h"
 #include "script/script_runner.h"
 #include "viewport/viewport.h"
 
@@ -108,6 +109,8 @@ int runEditor(const EditorOptions& options) {
   try {
     const std::string presetPath = options.preset.empty() ? resourcePath("default.json") : options.preset;
     loaded = loadScene(presetPath);
+    // $OCIO's config and its default display/view: the panels and the viewport use them every frame.
+    ColourConfig::active()->displayTransform("", "");
   } catch (const std::exception& e) {
     std::cerr << "glow-editor: error: " << e.what() << "\n";
     return 1;

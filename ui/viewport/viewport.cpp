@@ -9,7 +9,7 @@
 #include <array>
 
 #include "render/camera.h"
-#include "render/tonemap.h"
+#include "render/srgb.h"
 #include "render/film_projection.h"
 #include "scene/camera_moves.h"
 
