@@ -16,7 +16,7 @@
 #include <string>
 
 #include "discharge/diagnostics.h"
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 namespace glow::cli {
 

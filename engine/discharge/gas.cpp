@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json_reader.h"
 #include "discharge/builtin_gases.h"
-#include "io/json_reader.h"
 
 namespace glow {
 

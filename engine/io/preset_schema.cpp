@@ -2,8 +2,8 @@
 
 #include <limits>
 
+#include "core/field_visitors.h"
 #include "discharge/gas.h"
-#include "io/field_visitors.h"
 #include "io/preset.h"
 #include "scene/scene.h"
 

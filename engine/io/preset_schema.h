@@ -4,7 +4,7 @@
 // editors use it for completion and checking; a preset may name it with a "$schema" key. The
 // reader stays the authority: a few rules it checks are beyond the schema (position != target,
 // a non-zero scale, strictly increasing profile knots).
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 namespace glow {
 
