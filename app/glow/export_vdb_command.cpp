@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "common_options.h"
+#include "io/output_path.h"
 #include "io/preset.h"
 #include "io/vdb_export.h"
 #include "render/glow_scene.h"
@@ -18,6 +19,7 @@ struct ExportVdbOptions {
 };
 
 void run(const ExportVdbOptions& o, Report& report) {
+  requireOutputPath(o.out, {".vdb"});  // before solving (io/output_path.h)
   const LoadedScene loaded = loadScene(o.preset);
   std::vector<std::string> messages;
   const GlowField field = makeGlowField(loaded.scene, loaded.geometry, &messages);

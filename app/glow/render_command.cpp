@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "common_options.h"
 #include "core/error.h"
+#include "io/output_path.h"
 #include "io/preset.h"
 #include "render/colour_config.h"
 #include "render/denoiser.h"
@@ -79,6 +80,9 @@ class Progress {
 };
 
 void run(const RenderOptions& o, Report& report) {
+  // The outputs first (io/output_path.h): a bad name or an unwritable folder costs no render.
+  requireOutputPath(o.out, {".exr"});
+  if (!o.png.empty()) requireOutputPath(o.png, {".png"});
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
@@ -194,7 +198,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
-  cmd->add_option("-o,--out", o->out, "Output EXR")->required();
+  cmd->add_option("-o,--out", o->out, "Output EXR (.exr: a new name or a regular file)")->required();
   cmd->add_option("--png", o->png,
                   "Also write a PNG for people: exposure, then the OpenColorIO display/view (default: the config's, "
                   "built-in: sRGB / ACES 1.0 - SDR Video)");

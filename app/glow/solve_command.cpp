@@ -12,6 +12,7 @@
 #include "common_options.h"
 #include "discharge/glow_field.h"
 #include "io/atomic_file.h"
+#include "io/output_path.h"
 #include "io/preset.h"
 #include "pipeline/scene_glow.h"
 #include "strands/strand_set.h"
@@ -65,6 +66,7 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
 }
 
 void run(const SolveOptions& o, Report& report) {
+  requireOutputPath(o.out, {".csv"});  // before solving (io/output_path.h)
   const LoadedScene loaded = loadScene(o.preset);
   const StrandSet set = generateSceneStrands(loaded.scene, loaded.geometry);
   std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));

@@ -1,12 +1,13 @@
 // glow strands MESH_OR_PRESET: sharpness, root sampling and Bezier strands (MODEL.md section 1).
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "common_options.h"
 #include "core/error.h"
+#include "io/output_path.h"
 #include "io/preset.h"
 #include "io/strand_export.h"
 #include "strands/root_distribution.h"
@@ -46,16 +47,28 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
   if (o.seed) s.seed = *o.seed;
 }
 
-// --format, or the output's extension (.obj, .ply), or JSON.
+// The output's extension (.json, .obj, .ply) or --format; when both name a format they agree
+// (issue 14: no file of one format under another's name).
 StrandFormat chosenFormat(const StrandsOptions& o) {
-  if (!o.format.empty()) return *parseStrandFormat(o.format);
-  std::string ext = std::filesystem::path(o.out).extension().string();
-  if (!ext.empty()) ext = ext.substr(1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return parseStrandFormat(ext).value_or(StrandFormat::Json);
+  const std::string ext = lowerExtension(o.out);
+  const std::optional<StrandFormat> byName = parseStrandFormat(ext.empty() ? ext : ext.substr(1));
+  if (o.format.empty()) {
+    if (!byName)
+      throw GlowError("cannot write " + o.out + ": the name must end in .json, .obj or .ply, or --format must say "
+                      "the format");
+    return *byName;
+  }
+  const StrandFormat asked = *parseStrandFormat(o.format);
+  if (byName && *byName != asked)
+    throw GlowError("cannot write " + o.out + ": the name says " + ext.substr(1) + " but --format says " + o.format);
+  return asked;
 }
 
 void run(const StrandsOptions& o, Report& report) {
+  // The outputs first (io/output_path.h).
+  const StrandFormat format = chosenFormat(o);
+  requireOutputPath(o.out);
+  if (!o.heatmap.empty()) requireOutputPath(o.heatmap, {".ply"});
   LoadedScene loaded = sceneFromInput(o.input);
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
@@ -78,7 +91,6 @@ void run(const StrandsOptions& o, Report& report) {
   }
   for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
 
-  const StrandFormat format = chosenFormat(o);
   const char* formatName = format == StrandFormat::Obj ? "obj" : format == StrandFormat::Ply ? "ply" : "json";
   switch (format) {
     case StrandFormat::Json: writeStrandsJson(o.out, set); break;
@@ -123,11 +135,11 @@ void addStrandsCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Output strands file (.json, .obj or .ply)")->required();
   cmd->add_option("--format", o->format,
                   "json (exact Bezier control points), obj (polylines, grouped by mesh) or ply (polylines with "
-                  "per-point strand, mesh, root and u attributes); default: from --out's extension, else json")
+                  "per-point strand, mesh, root and u attributes); default: from --out's extension")
       ->check(CLI::IsMember({"json", "obj", "ply"}));
   cmd->add_option("--segments", o->segments, "Polyline segments per strand for obj and ply (default 16)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
+  cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (.ply), roots in white");
   auto common = addCommonOptions(*cmd);
   cmd->callback([o, common] { runReported("strands", *common, [&](Report& r) { run(*o, r); }); });
 }

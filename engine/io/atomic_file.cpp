@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/output_path.h"
 
 namespace glow {
 
@@ -30,6 +31,12 @@ void commitTemporaryFile(const std::string& tempPath, const std::string& path) {
     ::fsync(fd);
     ::close(fd);
   }
+  try {
+    requireReplaceable(path);  // rename would replace a symlink (/dev/stdout) or a device node itself
+  } catch (...) {
+    std::remove(tempPath.c_str());
+    throw;
+  }
   if (std::rename(tempPath.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tempPath.c_str());
@@ -38,6 +45,7 @@ void commitTemporaryFile(const std::string& tempPath, const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  requireReplaceable(path);  // before writing anything; again at the rename
   const std::string temp = temporaryPathFor(path);
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);

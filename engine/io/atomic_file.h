@@ -9,6 +9,7 @@ namespace glow {
 
 // Calls `write` with a stream on a temporary file, then renames it to `path`. On any failure the
 // temporary file is removed, `path` is untouched, and a GlowError names the path and the cause.
+// `path` must be a new name or a regular file (io/output_path.h's rule, checked before the rename).
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 // Renames a finished temporary file over `path` (the last step of writeFileAtomically, shared by

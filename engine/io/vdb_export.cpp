@@ -12,6 +12,7 @@
 #include "core/build_info.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/output_path.h"
 
 namespace glow {
 
@@ -70,6 +71,7 @@ VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& 
 }
 
 VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, const VdbExportOptions& options) {
+  requireOutputPath(path, {".vdb"});
   if (options.voxelSize < 0.0 || !std::isfinite(options.voxelSize))
     throw GlowError("export-vdb: the voxel size must be a positive number of world units");
   VdbExportResult result = chooseVoxelSize(field, options);

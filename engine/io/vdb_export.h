@@ -32,8 +32,8 @@ struct VdbExportResult {
 // would make more than kMaxVdbVoxels voxels.
 VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& options);
 
-// Writes the grids to `path` atomically. Throws GlowError when the glow emits nothing or the
-// voxel size is not positive.
+// Writes the grids to `path` atomically. Throws GlowError when the glow emits nothing, the
+// voxel size is not positive, or `path` breaks io/output_path.h's rules (it ends in .vdb).
 VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, const VdbExportOptions& options);
 
 // No export makes more voxels than this (16 GB of grids), whatever --voxel asks for.

@@ -16,6 +16,7 @@
 #include "core/build_info.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/output_path.h"
 #include "render/colour_config.h"
 
 namespace glow {
@@ -140,6 +141,7 @@ class NativePixels {
 }  // namespace
 
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options) {
+  requireOutputPath(path, {".exr"});
   requireSize(options.denoised, film, "writeExr: denoised image");
   const size_t n = pixelCount(film);
   requireBufferSize(film.beauty.size(), 3 * n, "R G B");
@@ -262,6 +264,7 @@ ExrFilm readExr(const std::string& path) {
 }
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options) {
+  requireOutputPath(path, {".png"});
   requireSize(options.image, film, "writePng: image");
   const DisplayTransform display = ColourConfig::active()->displayTransform(options.display, options.view);
   const std::span<const float> rgb = options.image.empty() ? std::span<const float>(film.beauty) : options.image;

@@ -32,6 +32,7 @@ struct ExrOptions {
 // light-path split Emit.RGB, Emit Variance.X, Scattered Variance.X, Surface Albedo.RGB,
 // Surface Normal.XYZ, Surface Depth.Z, and Sample Count.X. ZIP-compressed, Rec.709 chromaticities,
 // the software name, and a miss's depth kMissDepth (finite: compositing filters turn inf into NaN).
+// `path` follows io/output_path.h's rules and ends in .exr.
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options);
 
 // An EXR written by writeExr, read back: the film's buffers in the file's units (the exposure
@@ -53,6 +54,7 @@ struct PngOptions {
   std::span<const float> image;  // RGB to show instead of the beauty (e.g. the denoised image)
 };
 
+// `path` follows io/output_path.h's rules and ends in .png.
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options);
 
 inline constexpr const char* kPresetAttribute = "glow:preset";

@@ -4,6 +4,7 @@
 // presets that the reader rejects; "$schema" in a preset; export-vdb.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,45 @@ TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
   EXPECT_EQ(error["ok"], false);
   EXPECT_NE(error["error"].get<std::string>().find("--resolution"), std::string::npos);
   EXPECT_NE(bad.err.find("glow: error:"), std::string::npos);
+}
+
+// Issue 14's output rules from the command line (io/output_path.h): each refused output is an
+// error naming it, given before the work starts (the render below would print progress lines for
+// a minute), and nothing is written: no file named "-", nothing through a symlink.
+TEST(HandoffCommands, OutputsAreCheckedBeforeTheWork) {
+  test::TempDir dir;
+  const std::string preset = smallPreset(dir);
+  std::ofstream(dir.file("target.exr")) << "keep";
+  std::filesystem::create_symlink(dir.file("target.exr"), dir.file("link.exr"));
+  const std::string glow = "cd " + dir.path.string() + " && " + test::cli();
+  const std::string render = glow + " render " + preset + " --spp 1048576 --time 60";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {render + " -o -", "not standard output"},
+      {render + " -o x.png", "cannot write x.png: the name must end in .exr"},
+      {render + " -o x.exr --png x.jpg", "cannot write x.jpg: the name must end in .png"},
+      {render + " -o link.exr", "cannot write link.exr: it is a symbolic link to " + dir.file("target.exr")},
+      {render + " -o no/such/x.exr", "No such file or directory (in the folder no/such)"},
+      {glow + " strands " + preset + " --format json -o /dev/stdout", "it is a symbolic link to /proc/self/fd/1"},
+      {glow + " strands " + preset + " -o x.txt", "must end in .json, .obj or .ply, or --format"},
+      {glow + " strands " + preset + " -o x.obj --format ply", "the name says obj but --format says ply"},
+      {glow + " strands " + preset + " -o x.json --heatmap h.png", "cannot write h.png: the name must end in .ply"},
+      {glow + " solve " + preset + " -o x.txt", "the name must end in .csv"},
+      {glow + " export-vdb " + preset + " -o x.exr", "the name must end in .vdb"},
+  };
+  for (const auto& [command, message] : refused) {
+    SCOPED_TRACE(command);
+    const Split r = runSplit(command, dir);
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("glow: error: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(" spp "), std::string::npos) << "rendering started before the output was checked: " << r.err;
+  }
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path)) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"link.exr", "small.json", "stderr.txt", "stdout.txt", "target.exr"}));
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.file("link.exr")));
+  EXPECT_EQ(readTextFile(dir.file("target.exr")), "keep");
 }
 
 TEST(HandoffCommands, StrandsAsObjAndPlyCurves) {

@@ -64,12 +64,6 @@ SplitName split(const std::string& name) {
   return {name.substr(0, second), name.substr(second + 1, last - second - 1), name.substr(last + 1)};
 }
 
-std::map<std::string, std::string> channelsByPass(const Imf::ChannelList& channels) {
-  std::map<std::string, std::string> passes;
-  for (auto it = channels.begin(); it != channels.end(); ++it) passes[split(it.name()).pass] += split(it.name()).channel;
-  return passes;
-}
-
 TEST(ExrLayers, EveryChannelIsAPassOfTheViewLayer) {
   test::TempDir dir;
   const FilmBuffers film = labelledFilm(5, 3);

@@ -229,7 +229,7 @@ TEST(ImageOutput, AFailedWriteIsAnErrorAndLeavesNoFile) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
   }
   EXPECT_THROW(writePng((dir / "nope" / "out.png").string(), film, {}), GlowError);
-  // The target name is taken by a directory: the rename fails after the data was written.
+  // The target name is taken by a directory: refused (io/output_path.h), nothing written.
   fs::create_directories(dir / "taken.exr");
   EXPECT_THROW(writeExr((dir / "taken.exr").string(), film, {}), GlowError);
   EXPECT_TRUE(fs::is_directory(dir / "taken.exr"));

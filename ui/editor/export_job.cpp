@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "io/output_path.h"
 #include "io/preset.h"
 #include "render/denoiser.h"
 #include "render/image_output.h"
@@ -36,6 +37,7 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
   thread_ = std::thread([this, stages, request, generation] {
     std::string outcome;
     try {
+      requireOutputPath(request.path, {".exr"});  // before rendering (io/output_path.h)
       Scene scene = stages->scene;
       scene.render.width = request.width;
       scene.render.height = request.height;
