@@ -72,6 +72,7 @@ scene.world = world
 scene.render.engine = "CYCLES"
 scene.cycles.device = "CPU"
 scene.cycles.samples = 32
+scene.cycles.use_denoising = False  # Debian's Blender 3.4 is built without Open Image Denoise
 scene.render.resolution_x = preset["render"]["width"]
 scene.render.resolution_y = preset["render"]["height"]
 scene.render.resolution_percentage = 50
