@@ -7,6 +7,6 @@ foreach(src ${GLOW_BENCH_SOURCES})
                                              GLOW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                              GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")  # the source's scenes, as in tests/
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support
-  target_link_libraries(${name} PRIVATE glow_engine benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE glow_engine glow_ui_core benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -1,24 +1,16 @@
 # glow_engine: every algorithm of the product. Links no GL, GLFW or ImGui (the brief).
 file(GLOB_RECURSE GLOW_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
-# Generated sources: what this build is (core/build_config.h) and the gas data compiled in
-# (discharge/builtin_gases.cpp), so no run-time path points into the source tree.
+# Generated sources (generated_sources.cmake): core/build_config.h and the compiled-in gas data.
+include(${CMAKE_CURRENT_SOURCE_DIR}/generated_sources.cmake)
 set(GLOW_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-if(GLOW_SANITIZE)
-  set(GLOW_SANITIZE_VALUE 1)
-else()
-  set(GLOW_SANITIZE_VALUE 0)
-endif()
-configure_file(core/build_config.h.in ${GLOW_GENERATED_DIR}/core/build_config.h @ONLY)
-file(READ ${PROJECT_SOURCE_DIR}/resources/gases.json GLOW_GASES_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/gases.json)
-configure_file(discharge/builtin_gases.cpp.in ${GLOW_GENERATED_DIR}/discharge/builtin_gases.cpp @ONLY)
+glow_generate_engine_sources(${GLOW_GENERATED_DIR})
 
 add_library(glow_engine STATIC ${GLOW_ENGINE_SOURCES} ${GLOW_GENERATED_DIR}/discharge/builtin_gases.cpp)
 target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${GLOW_GENERATED_DIR})
 target_compile_definitions(glow_engine PUBLIC _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_link_libraries(glow_engine PUBLIC
-  glm::glm TBB::tbb embree OpenImageIO::OpenImageIO OpenMeshCore nlohmann_json::nlohmann_json
+  glm::glm TBB::tbb embree OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   PkgConfig::OCIO OpenVDB::openvdb Threads::Threads)
 
 # Optional Intel Open Image Denoise (render/oidn_denoiser.h): off by default, and a warning, not
@@ -35,7 +27,7 @@ if(GLOW_WITH_OIDN)
 endif()
 
 # The build tree mirrors the installed layout (core/resources.h): build/<config>/share/glow/.
-set(GLOW_RESOURCE_FILES default.json gases.json)
+set(GLOW_RESOURCE_FILES default.json new_scene.json gases.json)
 set(GLOW_BUILD_RESOURCES)
 foreach(f ${GLOW_RESOURCE_FILES})
   add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/share/glow/${f}

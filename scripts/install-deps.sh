@@ -12,6 +12,9 @@ packages=(
   libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core
   libopencolorio-dev libopenvdb-dev libboost-iostreams-dev python3-jsonschema
   file  # CPack's .deb generator (dpkg-shlibdeps) finds the executables with it
+  # The fuzzers (tests/fuzz): clang 14, whose libFuzzer runtime is in libclang-rt-14-dev;
+  # util-linux for the failure-injection tests' private mounts (unshare).
+  clang libclang-rt-14-dev llvm util-linux
 )
 missing=()
 for p in "${packages[@]}"; do

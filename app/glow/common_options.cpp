@@ -76,8 +76,9 @@ void runReported(const std::string& command, const CommonOptions& options, const
 
 Json solverFlagsJson(const StrandDiagnostics& all) {
   return Json{{"clamped", all.clamped},         {"saturated", all.saturated},   {"unstable", all.unstable},
-              {"step_limit", all.stepLimit},    {"max_step_rate", all.maxStepRate},
-              {"steps", all.steps},             {"substeps", all.substeps},     {"flags", describeFlags(all)}};
+              {"step_limit", all.stepLimit},    {"inaccurate", all.inaccurate}, {"error_estimate", all.errorEstimate},
+              {"max_step_rate", all.maxStepRate}, {"steps", all.steps},         {"substeps", all.substeps},
+              {"flags", describeFlags(all)}};
 }
 
 }  // namespace glow::cli

@@ -71,7 +71,7 @@ class Report {
 void runReported(const std::string& command, const CommonOptions& options, const std::function<void(Report&)>& run);
 
 // The solver flags of a whole glow field as JSON: {"clamped", "saturated", "unstable",
-// "step_limit", "max_step_rate", "steps", "substeps"}.
+// "step_limit", "inaccurate", "error_estimate", "max_step_rate", "steps", "substeps", "flags"}.
 Json solverFlagsJson(const StrandDiagnostics& all);
 
 }  // namespace glow::cli

@@ -4,10 +4,11 @@
 
 #include "commands.h"
 #include "common_options.h"
-#include "io/output_path.h"
+#include "number_options.h"
+#include "io/atomic_file.h"
 #include "io/preset.h"
 #include "io/vdb_export.h"
-#include "render/glow_scene.h"
+#include "pipeline/scene_glow.h"
 
 namespace glow::cli {
 
@@ -19,10 +20,10 @@ struct ExportVdbOptions {
 };
 
 void run(const ExportVdbOptions& o, Report& report) {
-  requireOutputPath(o.out, {".vdb"});  // before solving (io/output_path.h)
+  checkOutputWritable(o.out, {".vdb"});  // before solving (io/atomic_file.h)
   const LoadedScene loaded = loadScene(o.preset);
   std::vector<std::string> messages;
-  const GlowField field = makeGlowField(loaded.scene, loaded.geometry, &messages);
+  const GlowField field = forScene(o.preset, [&] { return makeGlowField(loaded.scene, loaded.geometry, &messages); });
   for (const std::string& m : messages) report.note(m);
   VdbExportOptions options;
   options.voxelSize = o.voxel;
@@ -49,12 +50,12 @@ void addExportVdbCommand(CLI::App& app) {
       "export-vdb",
       "Write the preset's solved glow as an OpenVDB volume: an RGB \"emission\" grid (the renderer's emission "
       "density) and a float \"density\" grid (its luminance), narrow-band around the active regions.");
-  cmd->add_option("preset", o->preset, "Preset (.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("preset", o->preset, "Preset (.json)")->required();
   cmd->add_option("-o,--out", o->out, "Output .vdb")->required();
   cmd->add_option("--voxel", o->voxel,
                   "Voxel size in world units (default: half the narrowest root width w0, coarsened to stay under 4e7 "
                   "active voxels)")
-      ->check(CLI::PositiveNumber);
+      ->check(numberIn(0.0, 1e6, true));
   auto common = addCommonOptions(*cmd);
   cmd->callback([o, common] { runReported("export-vdb", *common, [&](Report& r) { run(*o, r); }); });
 }

@@ -5,22 +5,22 @@
 
 #include <chrono>
 #include <cstdio>
-#include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "commands.h"
+#include "common/cli_values.h"
 #include "common_options.h"
 #include "core/error.h"
-#include "io/output_path.h"
+#include "core/interrupt.h"
+#include "io/atomic_file.h"
+#include "io/file_access.h"
 #include "io/preset.h"
+#include "number_options.h"
+#include "pipeline/final_render.h"
+#include "pipeline/stage_cache.h"
 #include "render/colour_config.h"
-#include "render/denoiser.h"
 #include "render/oidn_denoiser.h"
-#include "render/glow_scene.h"
-#include "render/image_output.h"
-#include "render/renderer.h"
 
 namespace glow::cli {
 
@@ -40,16 +40,19 @@ struct RenderOptions {
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
 };
 
-using Clock = std::chrono::steady_clock;
-
-void applyResolution(const std::string& text, RenderSettings& r) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw GlowError("--resolution: expected WxH with W and H in [1, 16384], got \"" + text + "\"");
-  r.width = w;
-  r.height = h;
+// The output rules (io/atomic_file.h): -o is an EXR or a PNG by its extension, --png a PNG and
+// not the same file; both checked before any rendering, so a bad name or an unwritable folder is
+// said at once, not after hours.
+void checkOutputs(const RenderOptions& o) {
+  resolveOutputPath(o.out);
+  if (!o.png.empty()) resolveOutputPath(o.png);
+  outputFormat(o.out, {".exr", ".png"}, "-o");
+  if (!o.png.empty() && outputFormat(o.png, {".exr", ".png"}, "--png") != ".png")
+    failPath(o.png, "--png: the file must end in .png");
+  if (!o.png.empty() && resolveOutputPath(o.png) == resolveOutputPath(o.out))
+    failPath(o.png, "-o and --png name the same file");
+  checkOutputWritable(o.out);
+  if (!o.png.empty()) checkOutputWritable(o.png);
 }
 
 // Progress on stderr: a redrawn bar on a terminal, a plain line per 10% otherwise (logs, farms).
@@ -80,106 +83,108 @@ class Progress {
 };
 
 void run(const RenderOptions& o, Report& report) {
-  // The outputs first (io/output_path.h): a bad name or an unwritable folder costs no render.
-  requireOutputPath(o.out, {".exr"});
-  if (!o.png.empty()) requireOutputPath(o.png, {".png"});
+  checkOutputs(o);
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
-  auto stageStart = Clock::now();
-  auto stageDone = [&](const char* what) {
-    report.detail(std::string(what) + ": " + std::to_string(std::chrono::duration<double>(Clock::now() - stageStart).count()) + " s");
-    stageStart = Clock::now();
-  };
-  LoadedScene loaded = loadScene(o.preset);
-  stageDone("load");
-  Scene& scene = loaded.scene;
-  if (!o.resolution.empty()) applyResolution(o.resolution, scene.render);
+  using Clock = std::chrono::steady_clock;
+  const auto loadStart = Clock::now();
+  Scene scene = forScene(o.preset, [&] { return readPresetFile(o.preset); });
+  if (!o.resolution.empty()) {
+    const app::Size2 size = *app::parseSize(o.resolution, 1, 16384);  // checked by the parser
+    scene.render.width = size.width;
+    scene.render.height = size.height;
+  }
+  if (o.half) scene.render.half_float = true;  // the EXR's colour passes, and the preset it stores says so
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
   if (o.denoise || scene.render.denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
-  if (!o.png.empty()) ColourConfig::active()->displayTransform(o.display, o.linearPng ? "Standard" : o.view);
+  // The OCIO display and view of a PNG, before the render (a typo costs nothing).
+  if (!o.png.empty() || lowerExtension(o.out) == ".png")
+    ColourConfig::active()->displayTransform(o.display, o.linearPng ? "Standard" : o.view);
   // --time alone renders until the time is up (up to the preset's maximum sample count).
   const int64_t targetSpp = o.spp ? *o.spp : (o.seconds ? (int64_t{1} << 20) : scene.render.spp);
   scene.render.spp = targetSpp;
+  // The film first: its size is the setting most likely to exceed the memory budget.
+  forScene(o.preset, [&] { Film::requireMemoryFor(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height)); });
 
-  std::vector<std::string> messages;
-  auto glow = std::make_shared<const GlowField>(makeGlowField(scene, loaded.geometry, &messages));
-  for (const std::string& m : messages) report.note(m);
-  stageDone("strands and discharge");
-  const StrandDiagnostics solver = glow->diagnostics();
-  report.detail(std::to_string(glow->strandCount()) + " strands, solver flags: " + describeFlags(solver));
-  const Renderer renderer(buildRenderScene(scene, loaded.geometry, glow), rendererOptions(scene.render));
-  stageDone("render scene (BVH, lights)");
-  Film film(static_cast<int>(scene.render.width), static_cast<int>(scene.render.height));
+  // The same stages the editor builds, then the one final-render path (pipeline/final_render.h).
+  StageCache stages;
+  std::shared_ptr<const SceneStages> built = forScene(o.preset, [&] { return stages.update(scene); });  // reads the meshes
+  const StageTimings& t = stages.timings();
+  report.detail("load and stages: " + std::to_string(std::chrono::duration<double>(Clock::now() - loadStart).count()) + " s");
+  report.detail("strands and discharge: " + std::to_string(1e-3 * (t.strandsMs + t.glowMs)) + " s");
+  report.detail("render scene (BVH, materials, environment, glow light): " +
+                std::to_string(1e-3 * (t.surfacesMs + t.materialsMs + t.environmentMs + t.glowLightMs)) + " s");
+  for (const std::string& m : built->strands->messages) report.note(m);
+  const StrandDiagnostics solver = built->glow->diagnostics();
+  report.detail(std::to_string(built->glow->strandCount()) + " strands, solver flags: " + describeFlags(solver));
+  throwIfInterrupted();
+  FinalRenderSettings settings;
+  settings.samplesPerPixel = targetSpp;
+  settings.seconds = o.seconds;
+  settings.denoise = o.denoise || scene.render.denoise;
+  settings.denoiser = scene.render.denoiser;
 
   Progress progress(isatty(STDERR_FILENO));
-  const auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  int64_t done = 0;
-  uint64_t samples = 0;
-  while (done < targetSpp && !(o.seconds && elapsed() >= *o.seconds)) {
-    samples += renderer.renderPass(film, 1).samples;
-    ++done;
-    const double t = elapsed();
-    // Whichever limit is nearer decides how far along the render is.
-    const double bySamples = static_cast<double>(done) / targetSpp, byTime = o.seconds ? t / *o.seconds : 0.0;
-    if (report.showProgress()) progress.update(std::max(bySamples, byTime), done, t, samples / t);
-  }
+  CancelToken interrupted;  // a signal ends the render within a tile (core/interrupt.h)
+  interrupted.interrupt = &interruptFlag();
+  const std::optional<FinalImage> image =
+      renderFinal(built->render, rendererOptions(scene.render), settings, interrupted, [&](const FinalRenderProgress& p) {
+        if (report.showProgress()) progress.update(p.fraction, p.samplesPerPixel, p.seconds, p.samplesPerSecond);
+      });
   if (report.showProgress()) progress.finish();
-  const double seconds = elapsed();
-  stageStart = Clock::now();
-
-  const FilmBuffers buffers = film.resolve();
-  DenoisedImage denoised;
-  std::string denoiseError;  // a denoiser failing at run time must not lose the render
-  if (o.denoise || scene.render.denoise) {
-    try {
-      denoised = glow::denoise(denoiserInput(buffers), scene.render.denoiser);
-    } catch (const GlowError& e) {
-      denoiseError = e.what();
-    }
+  throwIfInterrupted();
+  if (!image) throw GlowError("the render was cancelled");
+  if (image->partialPass) {
+    const FilmBuffers& film = image->film;
+    const uint64_t pixels = static_cast<uint64_t>(film.width) * static_cast<uint64_t>(film.height);
+    const uint64_t ahead = image->samples - static_cast<uint64_t>(image->samplesPerPixel) * pixels;
+    char note[256];
+    std::snprintf(note, sizeof note,
+                  "--time ran out during pass %lld: %.1f%% of the pixels have %lld samples, the rest %lld (the "
+                  "Sample Count pass says which)",
+                  static_cast<long long>(image->samplesPerPixel + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
+                  static_cast<long long>(image->samplesPerPixel + 1), static_cast<long long>(image->samplesPerPixel));
+    report.note(note);
   }
-  const double exposure = exposureScale(scene.camera);
-  ExrOptions exr;
-  exr.exposureScale = exposure;
-  exr.presetJson = presetToText(scene);
-  exr.attributes = {{"glow:spp", std::to_string(done)},
-                    {"glow:render_seconds", std::to_string(seconds)},
-                    {"glow:rejected_samples", std::to_string(film.rejectedSamples())}};
-  exr.denoised = denoised.rgb;
-  exr.halfColour = o.half || scene.render.half_float;
-  writeExr(o.out, buffers, exr);
-  report.wrote(o.out, "exr");
+  const auto writeStart = Clock::now();
+  const std::string view = o.linearPng ? std::string("Standard") : o.view;
+  const std::string outFormat = outputFormat(o.out, {".exr", ".png"}, "-o");
+  if (outFormat == ".exr") writeFinalExr(o.out, *image, scene);
+  else writeFinalPng(o.out, *image, scene, o.display, view);
+  report.wrote(o.out, outFormat.substr(1));
   if (!o.png.empty()) {
-    writePng(o.png, buffers, {exposure, o.display, o.linearPng ? std::string("Standard") : o.view, denoised.rgb});
+    writeFinalPng(o.png, *image, scene, o.display, view);
     report.wrote(o.png, "png");
   }
-  stageDone("denoise and write");
-  if (film.rejectedSamples() > 0)
-    report.note(std::to_string(film.rejectedSamples()) + " samples were NaN or infinite and counted as black");
+  report.detail("write: " + std::to_string(std::chrono::duration<double>(Clock::now() - writeStart).count()) + " s");
+  if (image->rejectedSamples > 0)
+    report.note(std::to_string(image->rejectedSamples) + " samples were NaN or infinite and counted as black");
+  const double seconds = image->renderSeconds;
   char line[4096];
   std::snprintf(line, sizeof line, "rendered %lldx%lld, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s",
                 static_cast<long long>(scene.render.width), static_cast<long long>(scene.render.height),
-                static_cast<long long>(done), seconds, samples / std::max(seconds, 1e-9) * 1e-6, o.out.c_str(),
-                o.png.empty() ? "" : " and ", o.png.c_str());
+                static_cast<long long>(image->samplesPerPixel), seconds, image->samples / std::max(seconds, 1e-9) * 1e-6,
+                o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
   report.summaryLine(line);
   Json& summary = report.summary();
   summary["width"] = scene.render.width;
   summary["height"] = scene.render.height;
-  summary["samples_per_pixel"] = done;
-  summary["samples"] = samples;
+  summary["samples_per_pixel"] = image->samplesPerPixel;
+  summary["partial_pass"] = image->partialPass;
+  summary["samples"] = image->samples;
   summary["render_seconds"] = seconds;
-  summary["samples_per_second"] = samples / std::max(seconds, 1e-9);
-  summary["rejected_samples"] = film.rejectedSamples();
+  summary["samples_per_second"] = image->samples / std::max(seconds, 1e-9);
+  summary["rejected_samples"] = image->rejectedSamples;
   summary["seed"] = scene.render.seed;
-  summary["denoised"] = !denoised.rgb.empty();
-  summary["half_float"] = exr.halfColour;
-  summary["strands"] = glow->strandCount();
+  summary["denoised"] = !image->denoised.empty();
+  summary["half_float"] = scene.render.half_float;
+  summary["strands"] = built->glow->strandCount();
   summary["solver"] = solverFlagsJson(solver);
-  if (!denoiseError.empty())
-    throw GlowError(denoiseError + "; " + o.out + " was written without the denoised image");
+  if (!image->denoiseError.empty())
+    throw GlowError(image->denoiseError + "; " + o.out + " was written without the denoised image");
 }
 
 }  // namespace
@@ -190,15 +195,19 @@ void addRenderCommand(CLI::App& app) {
       "render",
       "Path-trace a preset (MODEL.md section 4) to a multi-channel EXR: beauty, albedo, normal, depth, "
       "variance and sample count, with the preset in the metadata; optionally a tone-mapped PNG.");
-  cmd->add_option("preset", o->preset, "Preset file (.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("preset", o->preset, "Preset file (.json)")->required();
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the preset's render.spp)")
-      ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
+      ->transform(countIn(1, double(int64_t(1) << 20)));
   cmd->add_option("--time", o->seconds, "Stop after this many seconds (with --spp: whichever comes first)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)");
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)");
-  cmd->add_option("-o,--out", o->out, "Output EXR (.exr: a new name or a regular file)")->required();
+      ->check(numberIn(0.0, 1e9, true));
+  cmd->add_option("--resolution", o->resolution, "Film size WxH (default: the preset's)")
+      ->check(app::sizeValidator(1, 16384));
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->transform(countIn(1, 1024));
+  cmd->add_option("--seed", o->seed, "Sampler seed (default: the preset's render.seed)")->check(app::seedValidator());
+  cmd->add_option("-o,--out", o->out,
+                  "Output image: .exr (every buffer in Cycles' layers, the preset in its metadata) or .png (through the "
+                  "OpenColorIO display/view, as --png)")
+      ->required();
   cmd->add_option("--png", o->png,
                   "Also write a PNG for people: exposure, then the OpenColorIO display/view (default: the config's, "
                   "built-in: sRGB / ACES 1.0 - SDR Video)");
@@ -207,7 +216,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_flag("--linear-png", o->linearPng, "The PNG without a tone curve: the view \"Standard\" (sRGB curve, clipped)")
       ->excludes("--view");
   cmd->add_flag("--denoise", o->denoise,
-                "Denoise (also when the preset's render.denoise is set): denoised.R/G/B in the EXR, the PNG shows it");
+                "Denoise (also when the preset's render.denoise is set): the EXR's Combined is the denoised image (Noisy Image the raw one), the PNG shows it");
   cmd->add_option("--denoiser", o->denoiser,
                   "builtin (the feature-guided a-trous filter) or oidn (Open Image Denoise, in builds with "
                   "GLOW_WITH_OIDN); default: the preset's render.denoiser")

@@ -10,9 +10,10 @@
 
 #include "commands.h"
 #include "common_options.h"
+#include "core/interrupt.h"
+#include "number_options.h"
 #include "discharge/glow_field.h"
 #include "io/atomic_file.h"
-#include "io/output_path.h"
 #include "io/preset.h"
 #include "pipeline/scene_glow.h"
 #include "strands/strand_set.h"
@@ -41,13 +42,14 @@ void applyOverrides(const SolveOptions& o, SolverSettings& s) {
 constexpr const char* kHeader =
     "strand,mesh,node,s,gamma,w,alpha,power,cumulative_power,active_radius,"
     "integrator,mode,policy,steps,substeps,rejected_steps,clamped_steps,max_step_rate,max_taken_rate,"
-    "clamped,saturated,unstable,step_limit";
+    "clamped,saturated,unstable,step_limit,estimated_error,inaccurate,negligible_from";
 
 // One row per strand and node. The state comes through GlowField::profile, so point-wise mode
 // really integrates from the root for every row, as the renderer's lookups would.
 void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& set) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10) << kHeader << "\n";
   for (size_t i = 0; i < field.strandCount(); ++i) {
+    throwIfInterrupted();
     const GlowStrand& g = field.strand(i);
     if (g.degenerate()) continue;
     const SolverSettings& solver = g.solver.settings();
@@ -60,18 +62,23 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
           << toString(solver.integrator) << "," << toString(solver.mode) << "," << toString(solver.policy) << ","
           << d.steps << "," << d.substeps << "," << d.rejectedSteps << "," << d.clampedSteps << "," << d.maxStepRate
           << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << ","
-          << d.stepLimit << "\n";
+          << d.stepLimit << "," << d.errorEstimate << "," << d.inaccurate << ",";
+      if (d.negligibleFrom >= 0.0) out << d.negligibleFrom;
+      out << "\n";
     }
   }
 }
 
 void run(const SolveOptions& o, Report& report) {
-  requireOutputPath(o.out, {".csv"});  // before solving (io/output_path.h)
+  checkOutputWritable(o.out, {".csv"});  // before solving (io/atomic_file.h)
   const LoadedScene loaded = loadScene(o.preset);
-  const StrandSet set = generateSceneStrands(loaded.scene, loaded.geometry);
-  std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
-  for (GlowStrandInput& input : inputs) applyOverrides(o, input.settings.solver);
-  const GlowField field(inputs);
+  const StrandSet set = forScene(o.preset, [&] { return generateSceneStrands(loaded.scene, loaded.geometry); });
+  const GlowField field = forScene(o.preset, [&] {
+    std::vector<GlowStrandInput> inputs = glowStrandInputs(set, resolveDischarge(loaded.scene));
+    for (GlowStrandInput& input : inputs) applyOverrides(o, input.settings.solver);
+    return GlowField(inputs);
+  });
+  throwIfInterrupted();
 
   writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
   report.wrote(o.out, "csv");
@@ -80,7 +87,7 @@ void run(const SolveOptions& o, Report& report) {
   int64_t flagged = 0, skipped = 0;
   for (size_t i = 0; i < field.strandCount(); ++i) {
     const StrandDiagnostics& d = field.strand(i).diagnostics;
-    flagged += d.clamped || d.unstable || d.stepLimit;
+    flagged += d.clamped || d.unstable || d.stepLimit || d.inaccurate;
     skipped += field.strand(i).degenerate();
   }
   for (const auto& msg : set.messages) report.note(msg);
@@ -88,7 +95,7 @@ void run(const SolveOptions& o, Report& report) {
   std::ostringstream line;
   line << "solved " << field.strandCount() - skipped << " strands, " << all.substeps << " steps taken; total power "
        << field.totalPower() << "; max h|k| " << all.maxStepRate << "; flags: " << describeFlags(all) << " ("
-       << flagged << " strands clamped, unstable or out of budget)\nwrote " << o.out;
+       << flagged << " strands clamped, unstable, out of budget or inaccurate)\nwrote " << o.out;
   report.summaryLine(line.str());
   Json& summary = report.summary();
   summary["strands"] = field.strandCount() - skipped;
@@ -113,8 +120,8 @@ void addSolveCommand(CLI::App& app) {
                   "euler (order 1), midpoint (2), rk4 (4), rk45 (adaptive Dormand-Prince 5(4)), exponential "
                   "(exact for constant k, unconditionally stable)")
       ->check(CLI::IsMember({"euler", "midpoint", "rk4", "rk45", "exponential"}));
-  cmd->add_option("--steps", o->steps, "Table intervals per strand")->check(CLI::Range(int64_t(1), int64_t(1'000'000)));
-  cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(CLI::Range(1e-12, 1e-1));
+  cmd->add_option("--steps", o->steps, "Table intervals per strand")->transform(countIn(1, 1e6));
+  cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(numberIn(1e-12, 1e-1));
   cmd->add_option("--mode", o->mode,
                   "cached: solve once into a table and interpolate; pointwise: integrate from the root at every "
                   "lookup (the paper's; every CSV row is such a lookup)")

@@ -5,9 +5,13 @@
 #include <optional>
 
 #include "commands.h"
+#include "common/cli_values.h"
 #include "common_options.h"
-#include "core/error.h"
-#include "io/output_path.h"
+#include "core/interrupt.h"
+#include "io/atomic_file.h"
+#include "io/file_access.h"
+#include "io/mesh_file.h"
+#include "number_options.h"
 #include "io/preset.h"
 #include "io/strand_export.h"
 #include "strands/root_distribution.h"
@@ -32,10 +36,11 @@ LoadedScene sceneFromInput(const std::string& input) {
   LoadedScene loaded;
   SceneMesh mesh;
   mesh.name = std::filesystem::path(input).stem().string();
-  mesh.source = MeshFile{std::filesystem::absolute(input).string()};
+  mesh.source = MeshFile{absolutePath(input)};
   mesh.strands.count = 200;
   loaded.scene.meshes.push_back(mesh);
-  loaded.geometry = loadSceneGeometry(loaded.scene);
+  // Errors name the file the user gave, without a preset's JSON path.
+  loaded.geometry.meshes.push_back(std::make_shared<TriangleMesh>(loadMeshFile(input)));
   return loaded;
 }
 
@@ -47,28 +52,24 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
   if (o.seed) s.seed = *o.seed;
 }
 
-// The output's extension (.json, .obj, .ply) or --format; when both name a format they agree
-// (issue 14: no file of one format under another's name).
+// The output's format: --format, else the name's extension (.json, .obj, .ply); when both name
+// one they agree (issue 14: no file of one format under another's name).
 StrandFormat chosenFormat(const StrandsOptions& o) {
-  const std::string ext = lowerExtension(o.out);
-  const std::optional<StrandFormat> byName = parseStrandFormat(ext.empty() ? ext : ext.substr(1));
-  if (o.format.empty()) {
-    if (!byName)
-      throw GlowError("cannot write " + o.out + ": the name must end in .json, .obj or .ply, or --format must say "
-                      "the format");
-    return *byName;
-  }
+  if (o.format.empty())
+    return *parseStrandFormat(outputFormat(o.out, {".json", ".obj", ".ply"}, "-o (without --format)").substr(1));
   const StrandFormat asked = *parseStrandFormat(o.format);
-  if (byName && *byName != asked)
-    throw GlowError("cannot write " + o.out + ": the name says " + ext.substr(1) + " but --format says " + o.format);
+  const std::string ext = lowerExtension(o.out);
+  const std::optional<StrandFormat> byName = ext.empty() ? std::nullopt : parseStrandFormat(ext.substr(1));
+  if (byName && *byName != asked) failPath(o.out, "the name says " + ext.substr(1) + " but --format says " + o.format);
   return asked;
 }
 
 void run(const StrandsOptions& o, Report& report) {
-  // The outputs first (io/output_path.h).
+  // The outputs first (io/atomic_file.h's output rules).
+  resolveOutputPath(o.out);
   const StrandFormat format = chosenFormat(o);
-  requireOutputPath(o.out);
-  if (!o.heatmap.empty()) requireOutputPath(o.heatmap, {".ply"});
+  checkOutputWritable(o.out);
+  if (!o.heatmap.empty()) checkOutputWritable(o.heatmap, {".ply"}, "--heatmap");
   LoadedScene loaded = sceneFromInput(o.input);
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
@@ -80,16 +81,20 @@ void run(const StrandsOptions& o, Report& report) {
   std::vector<SurfaceSharpness> sharpness;
   std::vector<std::vector<uint32_t>> roots(scene.meshes.size());
   worlds.reserve(scene.meshes.size());
-  for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    worlds.push_back(transformed(*loaded.geometry.meshes[m], scene.meshes[m].transform.matrix()));
-    for (const auto& w : loaded.geometry.meshes[m]->warnings) set.messages.push_back(w);
-    sharpness.push_back(computeSharpness(worlds.back()));
-    auto strands = generateMeshStrands(worlds.back(), sharpness.back(), scene.meshes[m].strands,
-                                       static_cast<int32_t>(m), set.messages);
-    for (const Strand& s : strands) roots[m].push_back(s.root);
-    set.strands.insert(set.strands.end(), strands.begin(), strands.end());
-  }
-  for (const Strand& s : explicitStrands(scene)) set.strands.push_back(s);
+  forScene(o.input, [&] {
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+      throwIfInterrupted();
+      worlds.push_back(transformed(*loaded.geometry.meshes[m], scene.meshes[m].transform.matrix()));
+      for (const auto& w : loaded.geometry.meshes[m]->warnings) set.messages.push_back(w);
+      sharpness.push_back(computeSharpness(worlds.back()));
+      auto strands = generateMeshStrands(worlds.back(), sharpness.back(), scene.meshes[m].strands,
+                                         static_cast<int32_t>(m), set.messages);
+      for (const Strand& s : strands) roots[m].push_back(s.root);
+      set.strands.insert(set.strands.end(), strands.begin(), strands.end());
+    }
+    const StrandSet handDrawn = generateStrands({}, handDrawnCurves(scene));
+    set.strands.insert(set.strands.end(), handDrawn.strands.begin(), handDrawn.strands.end());
+  });
 
   const char* formatName = format == StrandFormat::Obj ? "obj" : format == StrandFormat::Ply ? "ply" : "json";
   switch (format) {
@@ -126,19 +131,19 @@ void addStrandsCommand(CLI::App& app) {
       "preset's strand settings on every mesh that has strands.");
   cmd->add_option("input", o->input, "Mesh (.obj .off .ply .stl .om) or preset (.json)")->required();
   cmd->add_option("--count", o->count, "Strands per mesh (default 200 for a mesh, else the preset's)")
-      ->check(CLI::Range(int64_t(0), int64_t(10'000'000)));
+      ->transform(countIn(0, 1e7));
   cmd->add_option("--threshold", o->threshold, "Sharpness threshold lambda: keep S >= lambda * mean(S)")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--length", o->length, "Strand length L in world units")->check(CLI::Range(1e-9, 1e6));
-  cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--seed", o->seed, "Random seed");
+      ->check(numberIn(0.0, 1000.0));
+  cmd->add_option("--length", o->length, "Strand length L in world units")->check(numberIn(1e-9, 1e6));
+  cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(numberIn(0.0, 10.0));
+  cmd->add_option("--seed", o->seed, "Random seed")->check(app::seedValidator());
   cmd->add_option("-o,--out", o->out, "Output strands file (.json, .obj or .ply)")->required();
   cmd->add_option("--format", o->format,
                   "json (exact Bezier control points), obj (polylines, grouped by mesh) or ply (polylines with "
                   "per-point strand, mesh, root and u attributes); default: from --out's extension")
       ->check(CLI::IsMember({"json", "obj", "ply"}));
   cmd->add_option("--segments", o->segments, "Polyline segments per strand for obj and ply (default 16)")
-      ->check(CLI::Range(1, 1024));
+      ->transform(countIn(1, 1024));
   cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (.ply), roots in white");
   auto common = addCommonOptions(*cmd);
   cmd->callback([o, common] { runReported("strands", *common, [&](Report& r) { run(*o, r); }); });

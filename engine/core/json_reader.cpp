@@ -1,28 +1,72 @@
 #include "core/json_reader.h"
 
+#include <charconv>
 #include <sstream>
+#include <vector>
 
 namespace glow {
-
-namespace {
 
 std::string formatNumber(double x) {
   if (x == kInfinity) return "inf";
   if (x == -kInfinity) return "-inf";
-  std::ostringstream os;
-  // Whole numbers print in full (ranges of counts), the rest in the shortest %g form.
-  if (x == std::floor(x) && std::abs(x) < 1e15) os << static_cast<long long>(x);
-  else os << x;
-  return os.str();
+  // Whole numbers print in full (ranges of counts), the rest in the shortest form that reads back
+  // as the same double, so a value just outside a range never prints as the bound itself.
+  if (x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return ec == std::errc() ? std::string(buffer, end) : std::to_string(x);
+}
+
+namespace {
+
+// A value as an error message shows it: at most 60 bytes, and nested arrays and objects only two
+// levels deep ("[[...]]"). Bounded work and stack, however deep or long the value (issue 16: a
+// preset of 10^5 nested arrays overflowed the stack of a recursive dump()).
+constexpr size_t kDescribeBytes = 60;
+constexpr int kDescribeDepth = 2;
+
+void describeInto(const Json& v, int depth, std::string& out) {
+  if (out.size() > kDescribeBytes) return;
+  if (v.is_array() || v.is_object()) {
+    const bool array = v.is_array();
+    out += array ? '[' : '{';
+    if (!v.empty() && depth >= kDescribeDepth) out += "...";
+    else {
+      bool first = true;
+      for (auto it = v.begin(); it != v.end() && out.size() <= kDescribeBytes; ++it) {
+        if (!first) out += ',';
+        first = false;
+        if (!array) out += toJsonText(Json(it.key())) + ':';
+        describeInto(*it, depth + 1, out);
+      }
+    }
+    out += array ? ']' : '}';
+    return;
+  }
+  if (v.is_string()) {
+    const std::string& s = v.get_ref<const std::string&>();
+    out += toJsonText(Json(s.substr(0, kDescribeBytes + 1)));
+    return;
+  }
+  out += v.dump();  // a number, a boolean or null
 }
 
 std::string describeValue(const Json& v) {
-  std::string text = v.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  std::string text;
+  describeInto(v, 0, text);
+  if (text.size() > kDescribeBytes) {
+    size_t cut = kDescribeBytes - 3;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
+    text = text.substr(0, cut) + "...";
+  }
   return text;
 }
 
 }  // namespace
+
+std::string toJsonText(const Json& value, int indent) {
+  return value.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
 
 std::string Range::describe() const {
   return "[" + formatNumber(lo) + ", " + formatNumber(hi) + "]";
@@ -51,6 +95,63 @@ Vec3 readVec3(const Json& v, const std::string& where, Range range, const JsonSo
   return out;
 }
 
+namespace {
+
+// "file:line:column" of a byte offset, counting as editors do.
+std::string positionOf(const std::string& text, size_t offset, const JsonSource& src) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return src.file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+// Finds where a parse failed when the DOM parser cannot say (a number beyond the double range):
+// a SAX pass that keeps the JSON path of the value being read and the parser's byte position.
+struct FailureLocator : nlohmann::json_sax<Json> {
+  struct Level {
+    bool array = false;
+    size_t index = 0;
+    std::string key;
+  };
+  std::vector<Level> levels;
+  std::string path = "$";
+  size_t position = 0;
+
+  std::string current() const {
+    std::string p = "$";
+    for (const Level& l : levels) p += l.array ? "[" + std::to_string(l.index) + "]" : "." + l.key;
+    return p;
+  }
+  void value() {
+    if (!levels.empty() && levels.back().array) ++levels.back().index;
+  }
+  bool null() override { value(); return true; }
+  bool boolean(bool) override { value(); return true; }
+  bool number_integer(number_integer_t) override { value(); return true; }
+  bool number_unsigned(number_unsigned_t) override { value(); return true; }
+  bool number_float(number_float_t, const string_t&) override { value(); return true; }
+  bool string(string_t&) override { value(); return true; }
+  bool binary(binary_t&) override { value(); return true; }
+  bool start_object(std::size_t) override { levels.push_back({false, 0, ""}); return true; }
+  bool key(string_t& k) override { levels.back().key = k; return true; }
+  bool end_object() override { levels.pop_back(); value(); return true; }
+  bool start_array(std::size_t) override { levels.push_back({true, 0, ""}); return true; }
+  bool end_array() override { levels.pop_back(); value(); return true; }
+  bool parse_error(std::size_t at, const std::string&, const nlohmann::detail::exception&) override {
+    position = at;
+    path = current();
+    return false;
+  }
+};
+
+}  // namespace
+
 Json parseJsonText(const std::string& text, const JsonSource& src) {
   try {
     return Json::parse(text);
@@ -67,9 +168,13 @@ Json parseJsonText(const std::string& text, const JsonSource& src) {
     throw GlowError(src.file + ":" + std::to_string(line) + ":" + std::to_string(column) +
                     ": invalid JSON: " + what);
   } catch (const Json::out_of_range& e) {
-    // nlohmann reports a literal beyond double range (1e999) without a position.
-    throw GlowError(src.file + ": invalid JSON: every number must be finite (" +
-                    std::string(e.what()).substr(std::string(e.what()).find(']') + 2) + ")");
+    // nlohmann's DOM parser reports a literal beyond the double range (1e400) with neither key
+    // nor position; a SAX pass over the same text finds both.
+    FailureLocator locator;
+    Json::sax_parse(text, &locator);
+    const std::string what = e.what();
+    throw GlowError(positionOf(text, locator.position > 0 ? locator.position - 1 : 0, src) + ": " + locator.path +
+                    ": every number must be finite (" + what.substr(what.find(']') + 2) + ")");
   }
 }
 

@@ -3,8 +3,10 @@
 #include <filesystem>
 
 #include "core/field_visitors.h"
+#include "core/utf8.h"
 #include "io/atomic_file.h"
 #include "io/discharge_preset.h"
+#include "io/file_access.h"
 #include "io/mesh_file.h"
 
 namespace glow {
@@ -97,13 +99,12 @@ Material readMaterial(ObjectReader& parent) {
   return m;
 }
 
-// A discharge override is validated against the scene's settings now, and kept as written.
-Json readDischargeOverride(ObjectReader& parent, const DischargeSettings& sceneDischarge) {
+// A discharge override is validated against the scene's settings now, and kept as the keys it sets.
+DischargeOverride readOverrideOf(ObjectReader& parent, const DischargeSettings& sceneDischarge) {
   const Json* value = parent.optional("discharge");
-  if (!value) return Json::object();
+  if (!value) return {};
   ObjectReader r(*value, parent.pathOf("discharge"), parent.source());
-  readDischarge(r, sceneDischarge);
-  return *value;
+  return readDischargeOverride(r, sceneDischarge);
 }
 
 Transform readTransform(ObjectReader& parent) {
@@ -123,7 +124,7 @@ SceneMesh readMesh(const Json& value, const std::string& path, const JsonSource&
   mesh.transform = readTransform(r);
   mesh.material = readMaterial(r);
   mesh.strands = readSection(r, "strands", StrandSettings{});
-  mesh.discharge_override = readDischargeOverride(r, scene.discharge);
+  mesh.discharge_override = readOverrideOf(r, scene.discharge);
   r.finish();
   return mesh;
 }
@@ -140,7 +141,7 @@ ExplicitStrand readExplicitStrand(const Json& value, const std::string& path, co
   if (glm::length(strand.curve.p[3] - strand.curve.p[0]) == 0.0 && strand.curve.p[1] == strand.curve.p[0] &&
       strand.curve.p[2] == strand.curve.p[0])
     r.fail("points", "all four control points coincide: the strand has no length");
-  strand.discharge_override = readDischargeOverride(r, scene.discharge);
+  strand.discharge_override = readOverrideOf(r, scene.discharge);
   r.finish();
   return strand;
 }
@@ -182,7 +183,7 @@ Scene parsePreset(const std::string& text, const std::string& file, const std::s
 }
 
 Scene readPresetFile(const std::string& path) {
-  const std::string text = readTextFile(path);
+  const std::string text = readRegularFile(path, kMaxPresetBytes, "preset");
   const fs::path parent = fs::path(path).parent_path();
   return parsePreset(text, path, parent.empty() ? "." : parent.string());
 }
@@ -210,7 +211,7 @@ Json presetToJson(const Scene& scene) {
     j["transform"] = sectionJson(m.transform);
     j["material"] = writeTaggedVariant(m.material, "type");
     j["strands"] = sectionJson(m.strands);
-    if (!m.discharge_override.empty()) j["discharge"] = m.discharge_override;
+    if (!m.discharge_override.empty()) j["discharge"] = writeDischargeOverride(m.discharge_override);
     meshes.push_back(j);
   }
   root["meshes"] = meshes;
@@ -220,14 +221,14 @@ Json presetToJson(const Scene& scene) {
     Json points = Json::array();
     for (const Vec3& p : s.curve.p) points.push_back(toJson(p));
     j["points"] = points;
-    if (!s.discharge_override.empty()) j["discharge"] = s.discharge_override;
+    if (!s.discharge_override.empty()) j["discharge"] = writeDischargeOverride(s.discharge_override);
     strands.push_back(j);
   }
   root["strands"] = strands;
   return root;
 }
 
-std::string presetToText(const Scene& scene) { return presetToJson(scene).dump(2) + "\n"; }
+std::string presetToText(const Scene& scene) { return toJsonText(presetToJson(scene), 2) + "\n"; }
 
 std::string resolvePresetPath(const Scene& scene, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -236,11 +237,28 @@ std::string resolvePresetPath(const Scene& scene, const std::string& path) {
 
 namespace {
 
+// `path` made absolute and with its links resolved as far as they exist (a path that cannot be
+// resolved, a loop, is a GlowError naming it).
+fs::path resolved(const fs::path& path) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  const fs::path out = ec ? fs::path() : fs::weakly_canonical(absolute, ec);
+  if (ec) failPath(path.string(), ec.message());
+  return out;
+}
+
 // A path written relative to `fromDir`, rewritten relative to `toDir` (absolute stays absolute).
 std::string rebasePath(const std::string& path, const std::string& fromDir, const std::string& toDir) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
-  const fs::path target = fs::weakly_canonical(fs::absolute(fs::path(fromDir) / path));
-  return fs::relative(target, fs::weakly_canonical(fs::absolute(toDir))).string();
+  return resolved(fs::path(fromDir) / path).lexically_relative(resolved(toDir)).string();
+}
+
+// A preset is UTF-8 text: a file name that is not (Linux names are bytes) cannot be written into
+// one and read back as the same name.
+void requireUtf8Path(const std::string& path, const std::string& where) {
+  if (!isValidUtf8(path))
+    throw GlowError(where + ": the path " + displayPath(path) +
+                    " is not valid UTF-8, so a preset cannot store it; rename the file");
 }
 
 }  // namespace
@@ -249,11 +267,15 @@ Scene savePreset(const Scene& scene, const std::string& path) {
   Scene saved = scene;
   const fs::path parent = fs::path(path).parent_path();
   saved.base_dir = parent.empty() ? "." : parent.string();
-  if (fs::weakly_canonical(fs::absolute(saved.base_dir)) != fs::weakly_canonical(fs::absolute(scene.base_dir))) {
+  if (resolved(saved.base_dir) != resolved(scene.base_dir)) {
     for (SceneMesh& m : saved.meshes)
       if (auto* file = std::get_if<MeshFile>(&m.source)) file->path = rebasePath(file->path, scene.base_dir, saved.base_dir);
     saved.environment.image = rebasePath(saved.environment.image, scene.base_dir, saved.base_dir);
   }
+  for (size_t i = 0; i < saved.meshes.size(); ++i)
+    if (const auto* file = std::get_if<MeshFile>(&saved.meshes[i].source))
+      requireUtf8Path(file->path, "$.meshes[" + std::to_string(i) + "].source.file");
+  requireUtf8Path(saved.environment.image, "$.environment.image");
   const std::string text = presetToText(saved);
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
   return saved;

@@ -8,11 +8,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
+#include <utility>
+#include <vector>
 
 #include "core/build_info.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/output_path.h"
+#include "io/file_access.h"
 
 namespace glow {
 
@@ -71,7 +74,7 @@ VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& 
 }
 
 VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, const VdbExportOptions& options) {
-  requireOutputPath(path, {".vdb"});
+  outputFormat(path, {".vdb"});
   if (options.voxelSize < 0.0 || !std::isfinite(options.voxelSize))
     throw GlowError("export-vdb: the voxel size must be a positive number of world units");
   VdbExportResult result = chooseVoxelSize(field, options);
@@ -80,8 +83,13 @@ VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, co
   const auto transform = openvdb::math::Transform::createLinearTransform(h);
 
   // Topology: every voxel whose centre may lie in an active region, from each strand segment's
-  // conservative bounds (the curve's hull grown by the largest R over the segment).
+  // conservative bounds (the curve's hull grown by the largest R over the segment). Each leaf
+  // (8^3 voxels) those bounds reach also lists the strand, so a voxel asks only its leaf's
+  // strands: strandEmission is zero outside a strand's glow, and their sum is the field's.
+  using MaskLeaf = openvdb::MaskTree::LeafNodeType;
+  constexpr int kLeafDim = static_cast<int>(MaskLeaf::DIM);
   openvdb::MaskGrid mask(false);
+  std::vector<std::pair<openvdb::Coord, uint32_t>> leafStrands;
   for (size_t i = 0; i < field.strandCount(); ++i) {
     const GlowStrand& g = field.strand(i);
     if (!emits(g)) continue;
@@ -92,20 +100,37 @@ VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, co
       const openvdb::Coord hi(static_cast<int>(std::ceil(b.hi.x / h)), static_cast<int>(std::ceil(b.hi.y / h)),
                               static_cast<int>(std::ceil(b.hi.z / h)));
       mask.tree().denseFill(openvdb::CoordBBox(lo, hi), true, true);
+      for (int x = lo.x() & ~(kLeafDim - 1); x <= hi.x(); x += kLeafDim)
+        for (int y = lo.y() & ~(kLeafDim - 1); y <= hi.y(); y += kLeafDim)
+          for (int z = lo.z() & ~(kLeafDim - 1); z <= hi.z(); z += kLeafDim)
+            leafStrands.emplace_back(openvdb::Coord(x, y, z), static_cast<uint32_t>(i));
     }
   }
-  // Leaves (8^3 voxels) that no active region reaches are dropped before any voxel is evaluated:
-  // the segments' boxes hold about twice the voxels the leaves near the tubes do (default scene:
-  // 38.8M, 20.9M kept). GlowField::activeRegionDistance is a lower bound of the distance to the
-  // active regions; every voxel centre of a leaf lies within leafRadius of the leaf's centre, so
-  // a bound above leafRadius there means no voxel of the leaf emits.
+  std::sort(leafStrands.begin(), leafStrands.end());
+  leafStrands.erase(std::unique(leafStrands.begin(), leafStrands.end()), leafStrands.end());
+  // The strands whose bounds reach the leaf at `origin`, in index order.
+  auto strandsOf = [&](const openvdb::Coord& origin) {
+    const auto first = std::lower_bound(leafStrands.begin(), leafStrands.end(), std::make_pair(origin, uint32_t(0)));
+    auto last = first;
+    while (last != leafStrands.end() && last->first == origin) ++last;
+    return std::span<const std::pair<openvdb::Coord, uint32_t>>(leafStrands.data() + (first - leafStrands.begin()),
+                                                                 static_cast<size_t>(last - first));
+  };
+  // Leaves that no active region reaches are dropped before any voxel is evaluated: the
+  // segments' boxes hold about twice the voxels the leaves near the tubes do (default scene:
+  // 38.8M, 20.9M kept). GlowField::activeRegionDistance is a lower bound of the distance to a
+  // strand's active region; every voxel centre of a leaf lies within leafRadius of the leaf's
+  // centre, so a bound above leafRadius for each of its strands means no voxel of the leaf emits.
   mask.tree().voxelizeActiveTiles();
-  std::vector<openvdb::MaskTree::LeafNodeType*> maskLeaves;
+  std::vector<MaskLeaf*> maskLeaves;
   mask.tree().getNodes(maskLeaves);
-  const double leafRadius = 0.5 * std::sqrt(3.0) * (openvdb::MaskTree::LeafNodeType::DIM - 1) * h;
+  const double leafRadius = 0.5 * std::sqrt(3.0) * (kLeafDim - 1) * h;
   tbb::parallel_for(size_t(0), maskLeaves.size(), [&](size_t l) {
-    const openvdb::Vec3d centre = (maskLeaves[l]->origin().asVec3d() + 0.5 * (openvdb::MaskTree::LeafNodeType::DIM - 1)) * h;
-    if (field.activeRegionDistance(Vec3(centre.x(), centre.y(), centre.z())) > leafRadius) maskLeaves[l]->setValuesOff();
+    const openvdb::Vec3d c = (maskLeaves[l]->origin().asVec3d() + 0.5 * (kLeafDim - 1)) * h;
+    double nearest = kInfinity;
+    for (const auto& entry : strandsOf(maskLeaves[l]->origin()))
+      nearest = std::min(nearest, field.activeRegionDistance(entry.second, Vec3(c.x(), c.y(), c.z())));
+    if (nearest > leafRadius) maskLeaves[l]->setValuesOff();
   });
   openvdb::tools::pruneInactive(mask.tree());
 
@@ -123,10 +148,13 @@ VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, co
   tbb::parallel_for(size_t(0), densityLeaves.size(), [&](size_t l) {
     openvdb::FloatTree::LeafNodeType& leaf = *densityLeaves[l];
     openvdb::Vec3STree::LeafNodeType* colour = emission->tree().probeLeaf(leaf.origin());
+    const auto strands = strandsOf(leaf.origin());
     for (openvdb::Index offset = 0; offset < leaf.SIZE; ++offset) {
       if (!leaf.isValueOn(offset)) continue;
       const openvdb::Coord c = leaf.offsetToGlobalCoord(offset);
-      const Vec3 e = field.emission(Vec3(c.x() * h, c.y() * h, c.z() * h));
+      const Vec3 x(c.x() * h, c.y() * h, c.z() * h);
+      Vec3 e(0.0);
+      for (const auto& entry : strands) e += field.strandEmission(entry.second, x);
       const double y = 0.2126 * e.x + 0.7152 * e.y + 0.0722 * e.z;
       if (y > 0.0 && std::isfinite(y)) {
         leaf.setValueOn(offset, static_cast<float>(y));
@@ -150,19 +178,18 @@ VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, co
   emission->setVectorType(openvdb::VEC_INVARIANT);
   density->setName(kVdbDensityGrid);
 
-  const std::string temp = temporaryPathFor(path);
+  TemporaryFile temp(path);  // io/atomic_file.h: renamed over `path` only when complete
   try {
-    openvdb::io::File file(temp);
+    openvdb::io::File file(temp.path());
     openvdb::MetaMap meta;
     meta.insertMeta("software", openvdb::StringMetadata(softwareName()));
     const openvdb::GridPtrVec grids{emission, density};
     file.write(grids, meta);
     file.close();
   } catch (const openvdb::Exception& e) {
-    std::remove(temp.c_str());
-    throw GlowError("cannot write " + path + ": " + e.what());
+    failPath(path, std::string("cannot write: ") + e.what());
   }
-  commitTemporaryFile(temp, path);
+  temp.commit();
   return result;
 }
 

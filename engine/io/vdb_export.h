@@ -33,7 +33,7 @@ struct VdbExportResult {
 VdbExportResult chooseVoxelSize(const GlowField& field, const VdbExportOptions& options);
 
 // Writes the grids to `path` atomically. Throws GlowError when the glow emits nothing, the
-// voxel size is not positive, or `path` breaks io/output_path.h's rules (it ends in .vdb).
+// voxel size is not positive, or `path` breaks io/atomic_file.h's output rules (it ends in .vdb).
 VdbExportResult writeGlowVdb(const std::string& path, const GlowField& field, const VdbExportOptions& options);
 
 // No export makes more voxels than this (16 GB of grids), whatever --voxel asks for.

@@ -248,6 +248,15 @@ void DisplayTransform::apply(std::span<float> rgb) const {
   for (float& v : rgb) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
 }
 
+std::vector<uint8_t> DisplayTransform::encode(std::span<const float> rgb, double exposure) const {
+  std::vector<float> shown(rgb.size());
+  for (size_t i = 0; i < rgb.size(); ++i) shown[i] = static_cast<float>(rgb[i] * exposure);
+  apply(shown);
+  std::vector<uint8_t> bytes(shown.size());
+  for (size_t i = 0; i < shown.size(); ++i) bytes[i] = static_cast<uint8_t>(std::lround(shown[i] * 255.0f));
+  return bytes;
+}
+
 void ColourConfig::toWorkingSpace(const std::string& space, std::span<float> rgb) const {
   requireColourSpace(space, "input colour space");
   if (space == workingSpace_) return;

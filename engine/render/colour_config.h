@@ -9,6 +9,7 @@
 //   display sRGB   views "ACES 1.0 - SDR Video" (the ACES 1.0 RRT + sRGB ODT, OCIO's built-in
 //                  transform: the filmic default), "Standard" (the sRGB curve, clipped), "Raw"
 // EXR files are not display-referred: they keep the working space and say so (chromaticities).
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -19,8 +20,11 @@ namespace glow {
 // Working-space RGB (exposure applied) to display-encoded RGB in [0, 1], for one display/view.
 class DisplayTransform {
  public:
-  // In place, interleaved RGB. Non-finite values become 0 first.
+  // In place, interleaved RGB. Non-finite values become 0 first; the result is clamped to [0, 1].
   void apply(std::span<float> rgb) const;
+  // Interleaved working-space RGB times `exposure`, through apply, as 8-bit RGB (rounded): what
+  // the quick-look PNG and the editor's viewport show, from this one function.
+  std::vector<uint8_t> encode(std::span<const float> rgb, double exposure) const;
   const std::string& display() const { return display_; }
   const std::string& view() const { return view_; }
 

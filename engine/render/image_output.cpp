@@ -1,5 +1,6 @@
 #include "render/image_output.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <Imath/half.h>
@@ -16,7 +17,7 @@
 #include "core/build_info.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/output_path.h"
+#include "io/file_access.h"
 #include "render/colour_config.h"
 
 namespace glow {
@@ -24,26 +25,31 @@ namespace glow {
 namespace {
 
 // Writes `pixels` (interleaved, spec.nchannels per pixel, in spec.format) to a temporary file
-// with the plugin `format`, then renames it to `path`. The temporary file's name does not end in
-// the format's extension, so the plugin is chosen by name rather than inferred.
-void writeAtomically(const std::string& path, const char* format, const OIIO::ImageSpec& spec, OIIO::TypeDesc pixelType,
-                     const void* pixels) {
-  const std::string temp = temporaryPathFor(path);
-  auto fail = [&](const std::string& why) {
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    throw GlowError("cannot write " + path + ": " + why);
-  };
+// with the plugin `format`, then renames it to `path` (io/atomic_file.h: what may be replaced,
+// stale temporaries, signals), which must end in `extension` (outputFormat). `pixelType` is the
+// pixels' type in memory (UNKNOWN: each channel in its spec.channelformats type). The temporary
+// file's name does not end in the format's extension, so the plugin is chosen by name rather
+// than inferred.
+void writeAtomically(const std::string& path, const char* format, const char* extension, const OIIO::ImageSpec& spec,
+                     OIIO::TypeDesc pixelType, const void* pixels) {
+  outputFormat(path, {extension});
+  TemporaryFile temp(path);
+  auto fail = [&](const std::string& why) { failPath(path, "cannot write: " + why); };
   auto out = OIIO::ImageOutput::create(format);
   if (!out) fail(std::string("no ") + format + " writer: " + OIIO::geterror());
-  if (!out->open(temp, spec)) fail(out->geterror());
+  // Encoded into memory, then written by TemporaryFile::write: OpenImageIO's PNG writer does
+  // not report a failed write (a full disk gave a cut PNG and exit code 0).
+  OIIO::Filesystem::IOVecOutput encoded;
+  if (!out->set_ioproxy(&encoded)) fail(std::string("the ") + format + " writer cannot write to memory");
+  if (!out->open(temp.path(), spec)) fail(out->geterror());
   const bool wrote = out->write_image(pixelType, pixels);
   const std::string writeError = wrote ? std::string() : out->geterror();
   const bool closed = out->close();
-  if (!wrote) fail(writeError.empty() ? "write failed (disk full?)" : writeError);
-  if (!closed) fail(out->geterror().empty() ? "close failed (disk full?)" : out->geterror());
+  if (!wrote) fail(writeError.empty() ? "write failed" : writeError);
+  if (!closed) fail(out->geterror().empty() ? "close failed" : out->geterror());
   out.reset();
-  commitTemporaryFile(temp, path);
+  temp.write(encoded.buffer().data(), encoded.buffer().size());
+  temp.commit();
 }
 
 size_t pixelCount(const FilmBuffers& f) { return static_cast<size_t>(f.width) * f.height; }
@@ -141,7 +147,6 @@ class NativePixels {
 }  // namespace
 
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options) {
-  requireOutputPath(path, {".exr"});
   requireSize(options.denoised, film, "writeExr: denoised image");
   const size_t n = pixelCount(film);
   requireBufferSize(film.beauty.size(), 3 * n, "R G B");
@@ -206,7 +211,7 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
     }
     pixels.set(i, c++, film.sampleCount[i]);
   }
-  writeAtomically(path, "openexr", spec, OIIO::TypeDesc::UNKNOWN, pixels.data());
+  writeAtomically(path, "openexr", ".exr", spec, OIIO::TypeDesc::UNKNOWN, pixels.data());
 }
 
 ExrFilm readExr(const std::string& path) {
@@ -264,20 +269,20 @@ ExrFilm readExr(const std::string& path) {
 }
 
 void writePng(const std::string& path, const FilmBuffers& film, const PngOptions& options) {
-  requireOutputPath(path, {".png"});
   requireSize(options.image, film, "writePng: image");
   const DisplayTransform display = ColourConfig::active()->displayTransform(options.display, options.view);
   const std::span<const float> rgb = options.image.empty() ? std::span<const float>(film.beauty) : options.image;
-  const size_t n = pixelCount(film);
-  std::vector<float> shown(3 * n);
-  for (size_t i = 0; i < 3 * n; ++i) shown[i] = static_cast<float>(rgb[i] * options.exposureScale);
-  display.apply(shown);
-  std::vector<unsigned char> pixels(3 * n);
-  for (size_t i = 0; i < 3 * n; ++i) pixels[i] = static_cast<unsigned char>(std::lround(shown[i] * 255.0f));
+  const std::vector<uint8_t> pixels = display.encode(rgb, options.exposureScale);
   OIIO::ImageSpec spec(film.width, film.height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", display.display());  // display-referred, for viewers that read it
   spec.attribute("Software", softwareName());
-  writeAtomically(path, "png", spec, spec.format, pixels.data());
+  writeAtomically(path, "png", ".png", spec, spec.format, pixels.data());
+}
+
+void writePngBytes(const std::string& path, int width, int height, const uint8_t* rgb) {
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("Software", softwareName());
+  writeAtomically(path, "png", ".png", spec, spec.format, rgb);
 }
 
 }  // namespace glow

@@ -14,6 +14,7 @@ struct EnvironmentSettings {
   Vec3 color{0.0};
   std::string image;  // empty: constant colour
   std::string colour_space;  // the image's input colour space; empty: from the file
+  bool studio = false;  // the built-in studio instead of color and image
   double intensity = 1.0;
   double rotation_deg = 0.0;
   template <class V> void visitFields(V&& v) {
@@ -23,6 +24,9 @@ struct EnvironmentSettings {
       "the image's input colour space, a colour space of the OCIO config (built-in: \"sRGB\", \"Linear Rec.709 "
       "(sRGB)\", \"ACEScg\", \"ACES2065-1\", \"Raw\"); empty: the file's metadata, else sRGB for 8- and 16-bit "
       "images and linear Rec.709 for float ones");
+    v("studio", studio,
+      "the built-in neutral studio: soft key, fill and rim lights over a grey backdrop, made by Glow "
+      "(color and image are then ignored); scaled by intensity, turned by rotation_deg");
     v("intensity", intensity, Range{0.0, 1e6}, "scale of the colour or image");
     v("rotation_deg", rotation_deg, Range{-360.0, 360.0}, "degrees about the up axis");
   }

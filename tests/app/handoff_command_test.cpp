@@ -100,39 +100,44 @@ TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
   EXPECT_NE(render.err.find("glow render: strands and discharge: "), std::string::npos) << render.err;
   const Split solve = runSplit(test::cli() + " solve " + preset + " -o " + dir.file("p.csv") + " --json", dir);
   EXPECT_EQ(nlohmann::json::parse(solve.out)["solver"]["clamped"], false);
-  // A failure still ends in one JSON object, and the error on stderr.
+  // A failure at run time still ends in one JSON object, and the error on stderr.
   const Split failed = runSplit(test::cli() + " render " + dir.file("none.json") + " -o " + dir.file("x.exr") + " --json", dir);
-  EXPECT_EQ(failed.exit_code, 2);  // none.json does not exist: the parser's check
-  const Split bad = runSplit(test::cli() + " render " + preset + " --resolution 0x3 -o " + dir.file("x.exr") + " --json", dir);
-  EXPECT_EQ(bad.exit_code, 1);
-  const nlohmann::json error = nlohmann::json::parse(bad.out);
+  EXPECT_EQ(failed.exit_code, 1);
+  const nlohmann::json error = nlohmann::json::parse(failed.out);
   EXPECT_EQ(error["ok"], false);
-  EXPECT_NE(error["error"].get<std::string>().find("--resolution"), std::string::npos);
-  EXPECT_NE(bad.err.find("glow: error:"), std::string::npos);
+  EXPECT_EQ(error["command"], "render");
+  EXPECT_NE(error["error"].get<std::string>().find("none.json"), std::string::npos) << error;
+  EXPECT_NE(failed.err.find("glow: error: "), std::string::npos) << failed.err;
+  // A malformed command line is the parser's (exit code 2, docs/cli.md): no run, so no summary.
+  const Split bad = runSplit(test::cli() + " render " + preset + " --resolution 0x3 -o " + dir.file("x.exr") + " --json", dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.out, "");
+  EXPECT_NE(bad.err.find("--resolution"), std::string::npos) << bad.err;
 }
 
-// Issue 14's output rules from the command line (io/output_path.h): each refused output is an
+// Issue 14's output rules from the command line (io/atomic_file.h): each refused output is an
 // error naming it, given before the work starts (the render below would print progress lines for
-// a minute), and nothing is written: no file named "-", nothing through a symlink.
+// a minute), and nothing is written: no file named "-", nothing through a link to a folder.
 TEST(HandoffCommands, OutputsAreCheckedBeforeTheWork) {
   test::TempDir dir;
   const std::string preset = smallPreset(dir);
   std::ofstream(dir.file("target.exr")) << "keep";
-  std::filesystem::create_symlink(dir.file("target.exr"), dir.file("link.exr"));
+  std::filesystem::create_directory(dir.file("folder"));
+  std::filesystem::create_symlink(dir.file("folder"), dir.file("link.exr"));
   const std::string glow = "cd " + dir.path.string() + " && " + test::cli();
   const std::string render = glow + " render " + preset + " --spp 1048576 --time 60";
   const std::vector<std::pair<std::string, std::string>> refused = {
-      {render + " -o -", "not standard output"},
-      {render + " -o x.png", "cannot write x.png: the name must end in .exr"},
-      {render + " -o x.exr --png x.jpg", "cannot write x.jpg: the name must end in .png"},
-      {render + " -o link.exr", "cannot write link.exr: it is a symbolic link to " + dir.file("target.exr")},
-      {render + " -o no/such/x.exr", "No such file or directory (in the folder no/such)"},
-      {glow + " strands " + preset + " --format json -o /dev/stdout", "it is a symbolic link to /proc/self/fd/1"},
-      {glow + " strands " + preset + " -o x.txt", "must end in .json, .obj or .ply, or --format"},
+      {render + " -o -", "-: writing to standard output is not supported"},
+      {render + " -o x.tif", "x.tif: -o: the format comes from the extension, which must be .exr or .png"},
+      {render + " -o x.exr --png x.jpg", "x.jpg: --png: the format comes from the extension"},
+      {render + " -o link.exr", "link.exr: it is a symbolic link to a directory"},
+      {render + " -o no/such/x.exr", "the folder no/such does not exist"},
+      {glow + " strands " + preset + " --format json -o /dev/stdout", "/dev/stdout: it is a system path"},
+      {glow + " strands " + preset + " -o x.txt", "x.txt: -o (without --format): the format comes from the extension, which must be .json, .obj or .ply"},
       {glow + " strands " + preset + " -o x.obj --format ply", "the name says obj but --format says ply"},
-      {glow + " strands " + preset + " -o x.json --heatmap h.png", "cannot write h.png: the name must end in .ply"},
-      {glow + " solve " + preset + " -o x.txt", "the name must end in .csv"},
-      {glow + " export-vdb " + preset + " -o x.exr", "the name must end in .vdb"},
+      {glow + " strands " + preset + " -o x.json --heatmap h.png", "h.png: --heatmap: the format comes from the extension, which must be .ply"},
+      {glow + " solve " + preset + " -o x.txt", "x.txt: the format comes from the extension, which must be .csv"},
+      {glow + " export-vdb " + preset + " -o x.exr", "x.exr: the format comes from the extension, which must be .vdb"},
   };
   for (const auto& [command, message] : refused) {
     SCOPED_TRACE(command);
@@ -145,8 +150,9 @@ TEST(HandoffCommands, OutputsAreCheckedBeforeTheWork) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir.path)) files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{"link.exr", "small.json", "stderr.txt", "stdout.txt", "target.exr"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"folder", "link.exr", "small.json", "stderr.txt", "stdout.txt", "target.exr"}));
   EXPECT_TRUE(std::filesystem::is_symlink(dir.file("link.exr")));
+  EXPECT_TRUE(std::filesystem::is_empty(dir.file("folder")));
   EXPECT_EQ(readTextFile(dir.file("target.exr")), "keep");
 }
 

@@ -12,6 +12,7 @@
 #include "io/vdb_export.h"
 #include "render/glow_scenes.h"
 #include "render/path_tracer.h"
+#include "support/glow_queries.h"
 #include "support/test_paths.h"
 
 namespace glow {
@@ -101,14 +102,17 @@ TEST(VdbExport, LineIntegralsOfTheGridMatchTheRenderer) {
 
   // Each voxel holds the emission at its centre as OpenVDB's transform places it (what Blender
   // and Houdini use), and density is its Rec.709 luminance.
+  // The truth is the whole field's emission from the tests' own strand search
+  // (support/glow_queries.h), independent of the export's lists of strands per leaf.
   auto colour = emission->getConstAccessor();
+  const test::GlowQueries queries(*g.field);
   size_t checked = 0;
   for (auto it = density->cbeginValueOn(); it; ++it) {
     const openvdb::Vec3f e = colour.getValue(it.getCoord());
     ASSERT_NEAR(*it, 0.2126f * e.x() + 0.7152f * e.y() + 0.0722f * e.z(), 1e-6f * (1.0f + *it));
     if (checked++ % 97 != 0) continue;
     const openvdb::Vec3d x = emission->indexToWorld(it.getCoord());
-    const Vec3 truth = g.field->emission(Vec3(x.x(), x.y(), x.z()));
+    const Vec3 truth = queries.emission(Vec3(x.x(), x.y(), x.z()));
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(e[c], truth[c], 1e-6 * (1.0 + truth[c])) << "voxel " << it.getCoord();
   }
 

@@ -229,7 +229,7 @@ TEST(ImageOutput, AFailedWriteIsAnErrorAndLeavesNoFile) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
   }
   EXPECT_THROW(writePng((dir / "nope" / "out.png").string(), film, {}), GlowError);
-  // The target name is taken by a directory: refused (io/output_path.h), nothing written.
+  // The target name is taken by a directory: refused (io/atomic_file.h's output rules), nothing written.
   fs::create_directories(dir / "taken.exr");
   EXPECT_THROW(writeExr((dir / "taken.exr").string(), film, {}), GlowError);
   EXPECT_TRUE(fs::is_directory(dir / "taken.exr"));
@@ -269,7 +269,8 @@ TEST(RenderCommand, WritesExrAndPngAndReportsTheRate) {
 }
 
 // docs/cli.md's exit codes: 0 for --help, 2 for a malformed command line (with the parser's
-// message naming the option), 1 for an error found while running (`glow: error:`).
+// message naming the option, also for a value out of range), 1 for an error found while running
+// (`glow: error:`).
 TEST(RenderCommand, ExitCodesTellAMalformedCommandLineFromAFailedRun) {
   const fs::path dir = scratchDir("exit");
   savePreset(testing::materialsScene(8, 6), (dir / "scene.json").string());
@@ -280,7 +281,9 @@ TEST(RenderCommand, ExitCodesTellAMalformedCommandLineFromAFailedRun) {
   EXPECT_EQ(run(render + (dir / "scene.json").string() + " --no-such-option -o " + (dir / "a.exr").string(), dir / "log.txt"), 2);
   EXPECT_NE(readAll(dir / "log.txt").find("--no-such-option"), std::string::npos) << readAll(dir / "log.txt");
   EXPECT_EQ(run(render + (dir / "scene.json").string(), dir / "log.txt"), 2);  // -o is required
-  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --resolution 0x5 -o " + (dir / "a.exr").string(), dir / "log.txt"), 1);
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " --resolution 0x5 -o " + (dir / "a.exr").string(), dir / "log.txt"), 2);
+  EXPECT_NE(readAll(dir / "log.txt").find("--resolution"), std::string::npos) << readAll(dir / "log.txt");
+  EXPECT_EQ(run(render + (dir / "scene.json").string() + " -o " + (dir / "missing" / "a.exr").string(), dir / "log.txt"), 1);
   EXPECT_NE(readAll(dir / "log.txt").find("glow: error:"), std::string::npos) << readAll(dir / "log.txt");
   EXPECT_FALSE(fs::exists(dir / "a.exr"));
   fs::remove_all(dir);

@@ -2,20 +2,21 @@
 // What the editor's panels share: the document, the live session, the selection, the viewport's
 // display choices, open dialogs and the background export. Panels are free functions that take
 // this context; none of them ever waits for the worker threads.
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "document/recovery.h"
 #include "document/scene_document.h"
 #include "editor/export_job.h"
 #include "pipeline/live_session.h"
+#include "viewport/display_image.h"
+#include "viewport/drag_pacer.h"
 
 struct GLFWwindow;
 
 namespace glow::ui {
-
-enum class DisplayBuffer { Beauty, Denoised, Albedo, Normal, Depth, Sharpness };
-inline constexpr const char* kDisplayNames[] = {"Beauty", "Denoised", "Albedo", "Normal", "Depth", "Sharpness"};
 
 // What is selected in the outliner: a mesh, a hand-drawn strand, or nothing.
 struct Selection {
@@ -23,18 +24,9 @@ struct Selection {
   size_t index = 0;
 };
 
-struct ViewportDisplay {
-  DisplayBuffer buffer = DisplayBuffer::Denoised;
-  // The OpenColorIO display and view of the beauty (render/colour_config.h); empty: the
-  // config's defaults ($OCIO, else the built-in sRGB / ACES 1.0 - SDR Video).
-  std::string display, view;
-  bool showStrands = true;
-  bool showRoots = true;
-};
-
 // A file dialog request: what it is for and the path typed so far.
 struct FileDialog {
-  enum class Purpose { None, OpenPreset, SavePresetAs, AddMesh, ExportExr, ExportPng } purpose = Purpose::None;
+  enum class Purpose { None, OpenPreset, SavePresetAs, AddMesh, ExportExr, ExportPng, ExportFilm } purpose = Purpose::None;
   std::string path;
   std::string directory;
   bool justOpened = false;
@@ -44,6 +36,13 @@ struct FileDialog {
 struct PendingAction {
   enum class Kind { None, Quit, Open, New } kind = Kind::None;
   std::string path;  // for Open
+};
+
+// A mesh file being read in the background (Add > Mesh File, drag and drop): the UI never waits
+// for it; it joins the scene, framed and lit (document/look_dev_defaults.h), when it is read.
+struct MeshImport {
+  std::string path;
+  std::future<TriangleMesh> mesh;
 };
 
 struct EditorContext {
@@ -65,11 +64,35 @@ struct EditorContext {
   bool quitRequested = false;       // closes without asking (after the prompt, or a script)
   bool scriptMode = false;
   bool scriptExportStarted = false;
+  // A drag the script performs through the viewport's own mouse handling: a middle-button orbit
+  // (drag_orbit) or the selected mesh's G / R / S gizmo (drag_mesh), by (dx, dy) pixels a frame
+  // for `frames` frames, then held until release (which confirms a gizmo).
+  struct ScriptedDrag {
+    bool held = false;
+    float dx = 0, dy = 0;
+    int frames = 0;
+    char gizmo = 0;  // 'G', 'R', 'S'; 0 for an orbit
+  } scriptedDrag;
   uint64_t submittedGeneration = 0;
-  std::string submittedText;        // the scene text last handed to the session
+  uint64_t submittedRevision = 0;   // the document revision last handed to the session
+  DragPacer drag;                   // camera and gizmo drags: proxy or path tracer
+  std::vector<MeshImport> imports;
   std::vector<double> frameTimesMs; // UI frame times, for the scripted report
+  std::vector<double> proxyFrameMs; // time to draw the drag proxy (CPU + GL until finished)
+  std::vector<double> proxyCpuMs;   // the process's CPU time in those draws (the UI and GL threads)
+  bool proxyShownLastFrame = false; // the viewport showed the proxy, not a traced pass
+  // Autosave (document/recovery.h): this session's recovery file, and the left-over ones of
+  // sessions that did not end cleanly, offered at start until restored or discarded.
+  RecoverySession* recovery = nullptr;
+  std::vector<RecoveredScene> recoveryOffer;
+  double autosaveSeconds = 30.0;
+  double lastAutosave = 0.0;        // glfwGetTime() of the last autosave
 
   void reportError(const std::string& message) { errors.push_back(message); }
+  // Before risky work (open, add a mesh, export) and on the timer: write the recovery file.
+  void autosave() {
+    if (recovery && !recovery->autosave(document)) lastMessage = recovery->error();
+  }
 };
 
 }  // namespace glow::ui

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "io/file_access.h"
 #include "io/preset.h"
 #include "panels/panels.h"
 
@@ -20,6 +21,7 @@ const char* dialogTitle(FileDialog::Purpose p) {
     case FileDialog::Purpose::AddMesh: return "Add mesh file";
     case FileDialog::Purpose::ExportExr: return "Export EXR to";
     case FileDialog::Purpose::ExportPng: return "Export viewport PNG to";
+    case FileDialog::Purpose::ExportFilm: return "Save the viewport's film as EXR to";
     default: return "File";
   }
 }
@@ -29,7 +31,8 @@ std::vector<std::string> extensionsFor(FileDialog::Purpose p) {
     case FileDialog::Purpose::OpenPreset:
     case FileDialog::Purpose::SavePresetAs: return {".json"};
     case FileDialog::Purpose::AddMesh: return {".obj", ".off", ".ply", ".stl", ".om"};
-    case FileDialog::Purpose::ExportExr: return {".exr"};
+    case FileDialog::Purpose::ExportExr:
+    case FileDialog::Purpose::ExportFilm: return {".exr"};
     case FileDialog::Purpose::ExportPng: return {".png"};
     default: return {};
   }
@@ -43,28 +46,31 @@ void drawFileDialog(EditorContext& ctx) {
   const char* title = dialogTitle(d.purpose);
   if (d.justOpened) {
     ImGui::OpenPopup(title);
-    if (d.directory.empty()) d.directory = fs::current_path().string();
+    std::error_code ec;
+    if (d.directory.empty()) d.directory = fs::current_path(ec).string();
+    if (d.directory.empty()) d.directory = "/";
     d.justOpened = false;
   }
   ImGui::SetNextWindowSize(ImVec2(640, 420), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
-  ImGui::TextDisabled("%s", d.directory.c_str());
+  ImGui::TextDisabled("%s", displayPath(d.directory).c_str());
   ImGui::BeginChild("entries", ImVec2(0, -60), true);
   const auto exts = extensionsFor(d.purpose);
-  std::error_code ec;
   if (ImGui::Selectable("..")) d.directory = fs::path(d.directory).parent_path().string();
-  std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(d.directory, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
+  // Listed through io/file_access.h: an entry that cannot be looked at (a link loop, no
+  // permission) is left out instead of throwing from inside the frame.
+  std::vector<DirectoryEntry> entries = listDirectory(d.directory);
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    return std::make_pair(!a.is_directory(), a.path().filename()) < std::make_pair(!b.is_directory(), b.path().filename());
+    return std::make_pair(!a.directory, a.name) < std::make_pair(!b.directory, b.name);
   });
   for (const auto& e : entries) {
-    const std::string name = e.path().filename().string();
-    if (e.is_directory()) {
-      if (ImGui::Selectable((name + "/").c_str())) d.directory = e.path().string();
-    } else if (exts.empty() || std::find(exts.begin(), exts.end(), e.path().extension().string()) != exts.end()) {
-      if (ImGui::Selectable(name.c_str(), d.path == e.path().string(), ImGuiSelectableFlags_AllowDoubleClick)) {
-        d.path = e.path().string();
+    const std::string full = (fs::path(d.directory) / e.name).string();
+    const std::string shown = displayPath(e.name);
+    if (e.directory) {
+      if (ImGui::Selectable((shown + "/").c_str())) d.directory = full;
+    } else if (exts.empty() || std::find(exts.begin(), exts.end(), fs::path(e.name).extension().string()) != exts.end()) {
+      if (ImGui::Selectable(shown.c_str(), d.path == full, ImGuiSelectableFlags_AllowDoubleClick)) {
+        d.path = full;
         if (ImGui::IsMouseDoubleClicked(0)) finishFileDialog(ctx, d.path);
       }
     }
@@ -96,6 +102,10 @@ void finishFileDialog(EditorContext& ctx, const std::string& path) {
     case FileDialog::Purpose::AddMesh: addMeshFile(ctx, path); break;
     case FileDialog::Purpose::ExportExr: ctx.exportRequest.path = path; break;
     case FileDialog::Purpose::ExportPng: ctx.pngExportPath = path; break;  // not the EXR dialog's path
+    case FileDialog::Purpose::ExportFilm:
+      if (!ctx.exportJob.startFilm(ctx.session->latestFrame(), path))
+        ctx.reportError("No full-resolution pass to save yet (or an export is running).");
+      break;
     default: break;
   }
 }
@@ -106,13 +116,16 @@ void drawUnsavedPrompt(EditorContext& ctx) {
   if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
   if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::Text("%s has unsaved changes.", ctx.document.path().empty() ? "This scene" : ctx.document.path().c_str());
-  ImGui::Text("Save them before %s?", ctx.pending.kind == PendingAction::Kind::Quit ? "quitting" : "opening another preset");
+  ImGui::Text("Save them before %s?", ctx.pending.kind == PendingAction::Kind::Quit  ? "quitting"
+                                      : ctx.pending.kind == PendingAction::Kind::New ? "starting a new scene"
+                                                                                     : "opening another preset");
   auto proceed = [&] {
     const PendingAction action = ctx.pending;
     ctx.pending = {};
     ImGui::CloseCurrentPopup();
     if (action.kind == PendingAction::Kind::Quit) ctx.quitRequested = true;
     if (action.kind == PendingAction::Kind::Open) openPreset(ctx, action.path, /*askIfDirty=*/false);
+    if (action.kind == PendingAction::Kind::New) newDocument(ctx, /*askIfDirty=*/false);
   };
   if (ImGui::Button("Save", ImVec2(100, 0))) {
     if (ctx.document.path().empty()) {
@@ -128,6 +141,28 @@ void drawUnsavedPrompt(EditorContext& ctx) {
   ImGui::SameLine();
   if (ImGui::Button("Cancel", ImVec2(100, 0))) {
     ctx.pending = {};
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+// A session that ended without a clean exit left its recovery file: offer it, newest first.
+void drawRecoveryPrompt(EditorContext& ctx) {
+  if (ctx.recoveryOffer.empty() || !ctx.errors.empty()) return;
+  const char* title = "Recover unsaved changes";
+  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const RecoveredScene& r = ctx.recoveryOffer.front();
+  ImGui::Text("Glow did not close cleanly. The unsaved changes to %s were kept (autosaved %s).",
+              r.documentPath.empty() ? "an untitled scene" : displayPath(r.documentPath).c_str(), r.savedAt.c_str());
+  ImGui::Text("Restore them? The open scene is replaced; nothing on disk changes until you save.");
+  if (ImGui::Button("Restore", ImVec2(100, 0))) {
+    restoreRecovery(ctx);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard", ImVec2(100, 0))) {
+    discardRecovery(ctx);
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
@@ -165,10 +200,15 @@ void drawExportDialog(EditorContext& ctx) {
   }
   ImGui::SetNextItemWidth(200);
   if (ImGui::InputInt("Samples per pixel", &r.samplesPerPixel)) r.samplesPerPixel = std::clamp(r.samplesPerPixel, 1, 1 << 20);
-  ImGui::Checkbox("Denoise (denoised.R/G/B)", &r.denoise);
+  ImGui::Checkbox("Denoise (Combined denoised, Noisy Image raw)", &r.denoise);
   ImGui::TextDisabled("All buffers: beauty, albedo, normal, depth, variance, sample count; the preset in the metadata.");
   if (ImGui::Button("Render", ImVec2(100, 0))) {
-    ctx.exportJob.start(ctx.session->latestStages(), r);
+    ctx.autosave();
+    try {
+      ctx.exportJob.start(ctx.session->latestStages(), r);
+    } catch (const std::exception& e) {  // an output that cannot be written: said before rendering
+      ctx.reportError(std::string("Could not export:\n") + e.what());
+    }
     ctx.exportDialogOpen = false;
     ImGui::CloseCurrentPopup();
   }
@@ -183,12 +223,14 @@ void drawExportDialog(EditorContext& ctx) {
 }  // namespace
 
 void drawDialogs(EditorContext& ctx) {
-  const std::string result = ctx.exportJob.takeResult();
-  if (result.rfind("export failed", 0) == 0) ctx.reportError(result);
-  else if (!result.empty()) ctx.lastMessage = result;
+  if (const auto result = ctx.exportJob.takeResult()) {
+    if (result->problem()) ctx.reportError(result->message);
+    else ctx.lastMessage = result->message;
+  }
   drawFileDialog(ctx);
   drawUnsavedPrompt(ctx);
   drawExportDialog(ctx);
+  drawRecoveryPrompt(ctx);
   drawErrors(ctx);
 }
 
