@@ -52,7 +52,7 @@ void writeStrandsObj(const std::string& path, const StrandSet& set, int segments
   writeFileAtomically(path, [&](std::ostream& out) {
     out.precision(9);
     out << "# glow strands: " << set.strands.size() << " cubic Bezier strands as polylines of " << segments
-        << " segments, world space\no glow_strands\n";
+        << " segments, world space, one 2-point l record per segment\no glow_strands\n";
     for (const Strand& s : set.strands)
       for (int k = 0; k <= segments; ++k) {
         const Vec3 p = s.curve.position(double(k) / segments);
@@ -64,10 +64,11 @@ void writeStrandsObj(const std::string& path, const StrandSet& set, int segments
         group = set.strands[i].mesh;
         out << (group >= 0 ? "g mesh_" + std::to_string(group) : std::string("g drawn")) << '\n';
       }
-      out << 'l';
+      // One `l` record per segment, not one per strand: Blender 3.4's OBJ importer reads only the
+      // first two indices of an `l` record (a 17-point polyline became one edge and two vertices),
+      // while every importer reads 2-point records as the same polyline's edges.
       const size_t first = i * (segments + 1) + 1;  // OBJ counts from 1
-      for (int k = 0; k <= segments; ++k) out << ' ' << first + k;
-      out << '\n';
+      for (int k = 0; k < segments; ++k) out << "l " << first + k << ' ' << first + k + 1 << '\n';
     }
   });
 }

@@ -19,8 +19,10 @@ enum class StrandFormat { Json, Obj, Ply };
 // "json", "obj", "ply"; nullopt otherwise.
 std::optional<StrandFormat> parseStrandFormat(const std::string& name);
 
-// OBJ: one `l` polyline of `segments` + 1 points per strand (B(t) at t = k / segments), grouped
-// by mesh (`g mesh_<m>`, `g drawn` for the hand-drawn ones). OBJ has no per-strand attributes.
+// OBJ: `segments` + 1 points per strand (B(t) at t = k / segments, root first), joined by one
+// 2-point `l` record per segment (`l a a+1`: what Blender 3.4's importer reads as edges; it keeps
+// only the first two indices of a longer `l`), grouped by mesh (`g mesh_<m>`, `g drawn` for the
+// hand-drawn ones). OBJ has no per-strand attributes (the PLY has them).
 void writeStrandsObj(const std::string& path, const StrandSet& strands, int segments);
 // ASCII PLY: the same points as vertices with per-vertex `int strand`, `int mesh`, `int root`
 // (-1 for hand-drawn strands) and `float u` (the curve parameter t, 0 at the root), and one

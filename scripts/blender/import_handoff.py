@@ -4,6 +4,7 @@
 # Cycles to an image (docs/images/blender-vdb.png).
 #   blender -b --factory-startup --python scripts/blender/import_handoff.py -- \
 #       PRESET.json STRANDS.obj STRANDS.ply GLOW.vdb OUT.png
+# GLOW.vdb and OUT.png "-": the strands only (no volume, no render).
 import json
 import math
 import sys
@@ -30,6 +31,8 @@ ply = bpy.context.selected_objects[0]
 ply.rotation_euler = (math.radians(90), 0, 0)  # the PLY importer keeps the file's axes
 print("BLENDER ply: object %s, %d vertices, %d edges" % (ply.name, len(ply.data.vertices), len(ply.data.edges)))
 ply.hide_render = True
+if vdb_path == "-":
+    sys.exit(0)
 
 bpy.ops.object.volume_import(filepath=vdb_path, align="WORLD", location=(0, 0, 0))
 volume = bpy.context.selected_objects[0]

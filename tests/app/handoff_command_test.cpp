@@ -163,10 +163,12 @@ TEST(HandoffCommands, StrandsAsObjAndPlyCurves) {
   const auto json = nlohmann::json::parse(readTextFile(dir.file("s.json")))["strands"];
   const auto obj = test::runCommand(test::cli() + " strands " + preset + " -o " + dir.file("s.obj") + " --segments 8");
   ASSERT_EQ(obj.exit_code, 0) << obj.output;
-  // OBJ: 9 points and one `l` polyline per strand, the first point the root, the last the tip.
+  // OBJ: 9 points per strand joined by 8 two-point `l` records (what Blender 3.4's importer reads
+  // as 8 edges; a longer `l` record it cuts to one edge), each strand a chain from its root to its
+  // tip: N points, N - 1 edges.
   std::istringstream in(readTextFile(dir.file("s.obj")));
   std::vector<std::array<double, 3>> v;
-  std::vector<std::vector<size_t>> lines;
+  std::vector<std::array<size_t, 2>> objEdges;
   for (std::string line; std::getline(in, line);) {
     std::istringstream l(line);
     std::string tag;
@@ -176,16 +178,23 @@ TEST(HandoffCommands, StrandsAsObjAndPlyCurves) {
       l >> p[0] >> p[1] >> p[2];
       v.push_back(p);
     } else if (tag == "l") {
-      lines.emplace_back();
-      for (size_t k; l >> k;) lines.back().push_back(k);
+      std::vector<size_t> indices;
+      for (size_t k; l >> k;) indices.push_back(k);
+      ASSERT_EQ(indices.size(), 2u) << line;
+      objEdges.push_back({indices[0], indices[1]});
     }
   }
-  ASSERT_EQ(lines.size(), json.size());
-  for (size_t i = 0; i < lines.size(); ++i) {
-    ASSERT_EQ(lines[i].size(), 9u);
+  ASSERT_EQ(v.size(), 9 * json.size());
+  ASSERT_EQ(objEdges.size(), 8 * json.size());
+  for (size_t i = 0; i < json.size(); ++i) {
+    const size_t root = 9 * i + 1;  // OBJ counts from 1
+    for (size_t k = 0; k < 8; ++k) {
+      EXPECT_EQ(objEdges[8 * i + k][0], root + k) << "strand " << i << ", segment " << k;
+      EXPECT_EQ(objEdges[8 * i + k][1], root + k + 1) << "strand " << i << ", segment " << k;
+    }
     for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(v[lines[i].front() - 1][c], json[i]["points"][0][c].get<double>(), 1e-6);
-      EXPECT_NEAR(v[lines[i].back() - 1][c], json[i]["points"][3][c].get<double>(), 1e-6);
+      EXPECT_NEAR(v[root - 1][c], json[i]["points"][0][c].get<double>(), 1e-6);
+      EXPECT_NEAR(v[root + 7][c], json[i]["points"][3][c].get<double>(), 1e-6);
     }
   }
   // PLY (by --format, whatever the name): per-vertex strand, mesh, root and u; an edge per segment.
