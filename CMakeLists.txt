@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(glow VERSION 0.1 LANGUAGES C CXX)
+project(glow VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -60,6 +60,12 @@ if(GLOW_BUILD_PYTHON)
   endif()
   set(GLOW_PYTHON_INSTALL_DIR ${GLOW_PYTHON_INSTALL_DIR_DEFAULT} CACHE PATH "Install directory of the glow module")
 endif()
+# OpenColorIO through pkg-config: Debian 12's CMake config (in /usr/share/cmake) names "/include".
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+# Debian's OpenVDB ships its Find module (and those of its own dependencies) here.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
 
 enable_testing()
 if(GLOW_BUILD_FUZZERS)
@@ -76,6 +82,17 @@ if(GLOW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# `cmake --install build/release [--prefix P]`: glow, glow-editor, the Python module and the
-# resources (share/glow, found at run time when this source tree is gone: core/resources.h).
-install(FILES resources/default.json resources/gases.json DESTINATION ${CMAKE_INSTALL_DATADIR}/glow)
+# Installed layout (core/resources.h): bin/glow, bin/glow-editor, share/glow/ (default scene,
+# gas data), share/doc/glow/ (README and docs/). `cpack -G DEB` in the build directory makes
+# glow_<version>_<arch>.deb from the same rules.
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME glow)
+set(CPACK_PACKAGE_VENDOR "Glow")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Look development of glow discharge (glow, glow-editor)")
+set(CPACK_PACKAGE_CONTACT "Glow engineers <glow@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+include(CPack)

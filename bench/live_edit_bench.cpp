@@ -135,8 +135,8 @@ Measurement measure(LiveSession& session, const Scene& edited) {
   // exposure, in the UI thread.
   const auto d0 = Clock::now();
   const double c0 = threadCpuMs();
-  const auto pixels = ui::displayPixels(*session.latestFrame(), ui::DisplayBuffer::Denoised, ToneCurve::AcesFitted,
-                                        exposureScale(edited.camera));
+  const auto pixels = ui::displayPixels(*session.latestFrame(), ui::DisplayBuffer::Denoised,
+                                        ColourConfig::active()->displayTransform("", ""), exposureScale(edited.camera));
   m.displayCpuMs = threadCpuMs() - c0;
   m.displayMs = msSince(d0);
   if (pixels.empty()) m.displayMs = m.displayCpuMs = -1.0;

@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# CONFIG: OpenVDB's module path (CMakeLists.txt) has a FindOpenEXR.cmake of its own.
+find_package(OpenEXR 3 CONFIG REQUIRED)
 include(GoogleTest)
 # ThreadSanitizer (scripts/build.sh tsan): only the tests of the threads Glow starts, the live
 # session, the renderer's cancel and signal flags and the editor's export, with TBB on one thread
@@ -9,6 +11,7 @@ if(GLOW_TSAN)
                  pipeline/stage_cache_test.cpp ${PROJECT_SOURCE_DIR}/ui/editor/export_job.cpp)
   target_include_directories(glow_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui)
   target_compile_definitions(glow_thread_tests PRIVATE GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
     GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
   target_link_libraries(glow_thread_tests PRIVATE glow_engine GTest::gtest_main)
   gtest_discover_tests(glow_thread_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
@@ -26,12 +29,13 @@ target_include_directories(glow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJ
 target_compile_definitions(glow_tests PRIVATE
   GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   GLOW_CLI_PATH="$<TARGET_FILE:glow>")
 # OpenMesh: the independent reader the project's own mesh readers are checked against.
 # GCC 12 warns inside OpenMesh's own property containers (-Wmaybe-uninitialized, a false positive
 # of the ASan build's inlining); our code in that file is checked by every other warning.
 set_source_files_properties(io/mesh_readers_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(glow_tests PRIVATE glow_engine glow_ui_core OpenMeshCore GTest::gtest_main)
+target_link_libraries(glow_tests PRIVATE glow_engine glow_ui_core OpenMeshCore OpenEXR::OpenEXR GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
@@ -49,6 +53,7 @@ if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_gui_tests PRIVATE
     GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
     GLOW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
     GLOW_CLI_PATH="$<TARGET_FILE:glow>"
     GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
   target_link_libraries(glow_gui_tests PRIVATE glow_engine GTest::gtest_main)
@@ -60,7 +65,8 @@ if(GLOW_BUILD_EDITOR)
   file(GLOB GLOW_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/headless/*_test.cpp)
   add_executable(glow_ui_tests ${GLOW_UI_TEST_SOURCES})
   target_include_directories(glow_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(glow_ui_tests PRIVATE GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+  target_compile_definitions(glow_ui_tests PRIVATE GLOW_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+    GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
   target_link_libraries(glow_ui_tests PRIVATE glow_ui GTest::gtest_main)
   gtest_discover_tests(glow_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
@@ -92,4 +98,15 @@ endif()
 if(NOT GLOW_SANITIZE)
   add_test(NAME slurm.local_cluster COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm/test-local-cluster.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
+
+# Issue 14: install into a staging prefix, build the .deb, and render from each with the build
+# and the source hidden (tests/install/installed_render_test.sh). It needs root for a private
+# mount namespace, as CI runs it; elsewhere it exits 77, which ctest reports as skipped (the
+# reason is in its output). Release only: it checks the install rules and relocation, which do
+# not depend on the sanitizers, and the render it does is covered under ASan by the rest.
+if(NOT GLOW_SANITIZE)
+  add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()

@@ -3,11 +3,13 @@
 
 #include "common/guard.h"
 #include "common/cli_values.h"
+#include "core/build_info.h"
 #include "editor/editor_app.h"
 
 int main(int argc, char** argv) {
   return glow::app::runGuarded("glow-editor", [&] {
     CLI::App app{"glow-editor: interactive look development of glow discharge"};
+    app.set_version_flag("--version", glow::buildDescription("glow-editor"), "Print the version and build options");
     glow::ui::EditorOptions options;
     std::string size;
     app.add_option("preset", options.preset, "Preset to open (default: the default scene)");

@@ -10,10 +10,12 @@ namespace glow::cli {
 
 void addStrandsCommand(CLI::App& app);
 void addPresetReferenceCommand(CLI::App& app);
+void addPresetSchemaCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addSolveCommand(CLI::App& app);
 void addWedgeCommand(CLI::App& app);    // and wedge-merge
 void addMergeCommand(CLI::App& app);
+void addExportVdbCommand(CLI::App& app);
 
 // Runs the stages of a scene loaded from `input`; a GlowError they throw (a memory refusal, an
 // unusable setting) is prefixed with the file, so every error names it (issue 19).

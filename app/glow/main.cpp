@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "common/guard.h"
+#include "core/build_info.h"
 #include "core/interrupt.h"
 
 int main(int argc, char** argv) {
@@ -12,13 +13,16 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   return glow::app::runGuarded("glow", [&] {
     CLI::App app{"glow: look development of glow discharge (headless)"};
+    app.set_version_flag("--version", glow::buildDescription("glow"), "Print the version and build options");
     app.require_subcommand(1);
     glow::cli::addStrandsCommand(app);
     glow::cli::addPresetReferenceCommand(app);
+    glow::cli::addPresetSchemaCommand(app);
     glow::cli::addSolveCommand(app);
     glow::cli::addRenderCommand(app);
     glow::cli::addMergeCommand(app);
     glow::cli::addWedgeCommand(app);
+    glow::cli::addExportVdbCommand(app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

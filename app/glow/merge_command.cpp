@@ -115,7 +115,7 @@ void run(const MergeOptions& o) {
   exr.presetJson = tiles.front().presetJson;
   exr.denoised = denoised.rgb;
   writeExr(o.out, frame, exr);
-  if (!o.png.empty()) writePng(o.png, frame, {exposureScale(scene.camera), ToneCurve::AcesFitted, denoised.rgb});
+  if (!o.png.empty()) writePng(o.png, frame, {exposureScale(scene.camera), "", "", denoised.rgb});
   std::printf("merged %zu tiles into %dx%d, %lld spp, wrote %s%s%s\n", tiles.size(), width, height,
               static_cast<long long>(whole.spp), o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
 }

@@ -4,10 +4,8 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
-#include <cctype>
+#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
 #include <memory>
 #include <optional>
 
@@ -24,6 +22,7 @@
 #include "pipeline/final_render.h"
 #include "pipeline/shard.h"
 #include "pipeline/stage_cache.h"
+#include "render/colour_config.h"
 #include "render/oidn_denoiser.h"
 
 namespace glow::cli {
@@ -39,28 +38,19 @@ struct RenderOptions {
   std::string region, tile;  // X0,Y0,X1,Y1 / I/N
   bool linearPng = false;
   bool denoise = false;
+  bool half = false;
+  std::string display, view;  // OCIO display and view of the PNG; empty: the config's defaults
   std::string denoiser;  // "builtin" or "oidn"; empty: the preset's render.denoiser
 };
 
-// The output rules (issue 14): the format from the extension, and both outputs checked before
-// any rendering, so a bad name or an unwritable folder is said at once, not after hours.
-enum class ImageFormat { Exr, Png };
-
-ImageFormat formatOf(const std::string& path, const char* option) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".exr") return ImageFormat::Exr;
-  if (ext == ".png") return ImageFormat::Png;
-  failPath(path, std::string(option) +
-                     ": the format comes from the extension: .exr (every buffer, the preset in its metadata) or "
-                     ".png (the tone-mapped image)");
-}
-
+// The output rules (io/atomic_file.h): -o is an EXR or a PNG by its extension, --png a PNG and
+// not the same file; both checked before any rendering, so a bad name or an unwritable folder is
+// said at once, not after hours.
 void checkOutputs(const RenderOptions& o) {
   resolveOutputPath(o.out);
   if (!o.png.empty()) resolveOutputPath(o.png);
-  formatOf(o.out, "-o");
-  if (!o.png.empty() && formatOf(o.png, "--png") != ImageFormat::Png)
+  outputFormat(o.out, {".exr", ".png"}, "-o");
+  if (!o.png.empty() && outputFormat(o.png, {".exr", ".png"}, "--png") != ".png")
     failPath(o.png, "--png: the file must end in .png");
   if (!o.png.empty() && resolveOutputPath(o.png) == resolveOutputPath(o.out))
     failPath(o.png, "-o and --png name the same file");
@@ -68,13 +58,16 @@ void checkOutputs(const RenderOptions& o) {
   if (!o.png.empty()) checkOutputWritable(o.png);
 }
 
-void run(const RenderOptions& o) {
+void run(const RenderOptions& o, Report& report) {
   checkOutputs(o);
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
+  using Clock = std::chrono::steady_clock;
+  const auto loadStart = Clock::now();
   Scene scene = applyPresetEdits(forScene(o.preset, [&] { return readPresetFile(o.preset); }), o.edits.edits());
   const int64_t targetSpp = o.quality.apply(scene);
+  if (o.half) scene.render.half_float = true;  // the EXR's colour passes, and the preset it stores says so
   if (o.seed) scene.render.seed = *o.seed;
   if (!o.denoiser.empty())
     scene.render.denoiser = o.denoiser == "oidn" ? DenoiserKind::OpenImageDenoise : DenoiserKind::Builtin;
@@ -85,9 +78,11 @@ void run(const RenderOptions& o) {
   // A tile is not denoised: the filter reaches across tile borders, so `glow merge` denoises the
   // whole frame instead.
   const bool denoise = (o.denoise || scene.render.denoise) && !region;
-  if (o.denoise && region)
-    std::cerr << "glow render: note: a tile is not denoised; glow merge denoises the whole frame\n";
+  if (o.denoise && region) report.note("a tile is not denoised; glow merge denoises the whole frame");
   if (denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
+  // The OCIO display and view of a PNG, before the render (a typo costs nothing).
+  if (!o.png.empty() || lowerExtension(o.out) == ".png")
+    ColourConfig::active()->displayTransform(o.display, o.linearPng ? "Standard" : o.view);
   // The film first: its size is the setting most likely to exceed the memory budget.
   forScene(o.preset, [&] {
     Film::requireMemoryFor(region ? region->width() : width, region ? region->height() : height);
@@ -96,7 +91,14 @@ void run(const RenderOptions& o) {
   // The same stages the editor builds, then the one final-render path (pipeline/final_render.h).
   StageCache stages;
   std::shared_ptr<const SceneStages> built = forScene(o.preset, [&] { return stages.update(scene); });  // reads the meshes
-  for (const std::string& m : built->strands->messages) std::cerr << "glow render: note: " << m << "\n";
+  const StageTimings& t = stages.timings();
+  report.detail("load and stages: " + std::to_string(std::chrono::duration<double>(Clock::now() - loadStart).count()) + " s");
+  report.detail("strands and discharge: " + std::to_string(1e-3 * (t.strandsMs + t.glowMs)) + " s");
+  report.detail("render scene (BVH, materials, environment, glow light): " +
+                std::to_string(1e-3 * (t.surfacesMs + t.materialsMs + t.environmentMs + t.glowLightMs)) + " s");
+  for (const std::string& m : built->strands->messages) report.note(m);
+  const StrandDiagnostics solver = built->glow->diagnostics();
+  report.detail(std::to_string(built->glow->strandCount()) + " strands, solver flags: " + describeFlags(solver));
   throwIfInterrupted();
 
   ProgressBar progress("glow render", isatty(STDERR_FILENO));
@@ -107,33 +109,62 @@ void run(const RenderOptions& o) {
   request.denoise = denoise;
   request.denoiser = scene.render.denoiser;
   request.cancel.interrupt = &interruptFlag();  // a signal ends the render within a tile (core/interrupt.h)
-  request.progress = [&](const FinalRenderProgress& p) { progress.update(p); };
+  request.progress = [&](const FinalRenderProgress& p) {
+    if (report.showProgress()) progress.update(p);
+  };
   const FinalRender render = renderFinal(Renderer(built->render, rendererOptions(scene.render)), request);
-  progress.finish();
+  if (report.showProgress()) progress.finish();
   throwIfInterrupted();
   if (render.cancelled) throw GlowError("the render was cancelled");
   if (render.partialPass) {
     const FilmBuffers& film = render.film;
     const uint64_t pixels = static_cast<uint64_t>(film.width) * static_cast<uint64_t>(film.height);
     const uint64_t ahead = render.samples - static_cast<uint64_t>(render.spp) * pixels;
-    std::fprintf(stderr, "glow render: note: --time ran out during pass %lld: %.1f%% of the pixels have %lld samples, "
-                 "the rest %lld (the samplecount channel says which)\n",
-                 static_cast<long long>(render.spp + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
-                 static_cast<long long>(render.spp + 1), static_cast<long long>(render.spp));
+    char note[256];
+    std::snprintf(note, sizeof note,
+                  "--time ran out during pass %lld: %.1f%% of the pixels have %lld samples, the rest %lld (the "
+                  "Sample Count pass says which)",
+                  static_cast<long long>(render.spp + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
+                  static_cast<long long>(render.spp + 1), static_cast<long long>(render.spp));
+    report.note(note);
   }
-  const ToneCurve curve = o.linearPng ? ToneCurve::Linear : ToneCurve::AcesFitted;
-  if (formatOf(o.out, "-o") == ImageFormat::Exr) writeFinalExr(o.out, render, scene);
-  else writeFinalPng(o.out, render, scene, curve);
-  if (!o.png.empty()) writeFinalPng(o.png, render, scene, curve);
+  const auto writeStart = Clock::now();
+  const std::string view = o.linearPng ? std::string("Standard") : o.view;
+  const std::string outFormat = outputFormat(o.out, {".exr", ".png"}, "-o");
+  if (outFormat == ".exr") writeFinalExr(o.out, render, scene);
+  else writeFinalPng(o.out, render, scene, o.display, view);
+  report.wrote(o.out, outFormat.substr(1));
+  if (!o.png.empty()) {
+    writeFinalPng(o.png, render, scene, o.display, view);
+    report.wrote(o.png, "png");
+  }
+  report.detail("write: " + std::to_string(std::chrono::duration<double>(Clock::now() - writeStart).count()) + " s");
   if (render.rejected > 0)
-    std::cerr << "glow render: note: " << render.rejected << " samples were NaN or infinite and counted as black\n";
+    report.note(std::to_string(render.rejected) + " samples were NaN or infinite and counted as black");
   const PixelBounds& b = render.region;
   const std::string where = region ? " pixels " + std::to_string(b.x0) + "," + std::to_string(b.y0) + "," +
                                          std::to_string(b.x1) + "," + std::to_string(b.y1) + " of" : "";
-  std::printf("rendered%s %dx%d, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s\n", where.c_str(), width, height,
-              static_cast<long long>(render.spp), render.seconds,
-              render.samples / std::max(render.seconds, 1e-9) * 1e-6, o.out.c_str(), o.png.empty() ? "" : " and ",
-              o.png.c_str());
+  char line[4096];
+  std::snprintf(line, sizeof line, "rendered%s %dx%d, %lld spp in %.2f s (%.3f Msamples/s), wrote %s%s%s", where.c_str(),
+                width, height, static_cast<long long>(render.spp), render.seconds,
+                render.samples / std::max(render.seconds, 1e-9) * 1e-6, o.out.c_str(), o.png.empty() ? "" : " and ",
+                o.png.c_str());
+  report.summaryLine(line);
+  Json& summary = report.summary();
+  summary["width"] = width;
+  summary["height"] = height;
+  if (region) summary["region"] = {b.x0, b.y0, b.x1, b.y1};
+  summary["samples_per_pixel"] = render.spp;
+  summary["partial_pass"] = render.partialPass;
+  summary["samples"] = render.samples;
+  summary["render_seconds"] = render.seconds;
+  summary["samples_per_second"] = render.samples / std::max(render.seconds, 1e-9);
+  summary["rejected_samples"] = render.rejected;
+  summary["seed"] = scene.render.seed;
+  summary["denoised"] = !render.denoised.empty();
+  summary["half_float"] = scene.render.half_float;
+  summary["strands"] = built->glow->strandCount();
+  summary["solver"] = solverFlagsJson(solver);
   if (!render.denoiseError.empty())
     throw GlowError(render.denoiseError + "; " + o.out + " was written without the denoised image");
 }
@@ -156,18 +187,28 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--tile", o->tile, "Render tile I of N (0-based): a band of whole rows, for glow merge")
       ->excludes(region);
   cmd->add_option("-o,--out", o->out,
-                  "Output image: .exr (every buffer, the preset in its metadata) or .png (tone-mapped)")
+                  "Output image: .exr (every buffer in Cycles' layers, the preset in its metadata) or .png (through the "
+                  "OpenColorIO display/view, as --png)")
       ->required();
-  cmd->add_option("--png", o->png, "Also write a tone-mapped PNG (exposure + ACES fitted curve)");
-  cmd->add_flag("--linear-png", o->linearPng, "Tone-map the PNG linearly (clip at 1) instead of ACES");
+  cmd->add_option("--png", o->png,
+                  "Also write a PNG for people: exposure, then the OpenColorIO display/view (default: the config's, "
+                  "built-in: sRGB / ACES 1.0 - SDR Video)");
+  cmd->add_option("--display", o->display, "OCIO display of the PNG (default: the config's default display)");
+  cmd->add_option("--view", o->view, "OCIO view of the PNG (default: the display's default view)");
+  cmd->add_flag("--linear-png", o->linearPng, "The PNG without a tone curve: the view \"Standard\" (sRGB curve, clipped)")
+      ->excludes("--view");
   cmd->add_flag("--denoise", o->denoise,
-                "Denoise (also when the preset's render.denoise is set): denoised.R/G/B in the EXR, the PNG shows it");
+                "Denoise (also when the preset's render.denoise is set): the EXR's Combined is the denoised image (Noisy Image the raw one), the PNG shows it");
   cmd->add_option("--denoiser", o->denoiser,
                   "builtin (the feature-guided a-trous filter) or oidn (Open Image Denoise, in builds with "
                   "GLOW_WITH_OIDN); default: the preset's render.denoiser")
       ->check(CLI::IsMember({"builtin", "oidn"}));
+  cmd->add_flag("--half", o->half,
+                "Write the EXR's colour passes as 16-bit half floats (depth, normals, variances and sample counts stay "
+                "32-bit; also when the preset's render.half_float is set)");
   addPresetEditOption(*cmd, o->edits);
-  cmd->callback([o] { run(*o); });
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("render", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "commands.h"
 #include "common_options.h"
@@ -66,8 +67,8 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
   }
 }
 
-void run(const SolveOptions& o) {
-  checkOutputWritable(o.out);
+void run(const SolveOptions& o, Report& report) {
+  checkOutputWritable(o.out, {".csv"});  // before solving (io/atomic_file.h)
   const LoadedScene loaded = loadScene(o.preset, o.edits.edits());
   const StrandSet set = forScene(o.preset, [&] { return generateSceneStrands(loaded.scene, loaded.geometry); });
   const GlowField field = forScene(o.preset, [&] {
@@ -78,14 +79,22 @@ void run(const SolveOptions& o) {
   throwIfInterrupted();
 
   writeFileAtomically(o.out, [&](std::ostream& out) { writeProfile(out, field, set); });
+  report.wrote(o.out, "csv");
 
   const SolveSummary summary = summarizeSolve(field);
-  for (const auto& msg : set.messages) std::cerr << "glow solve: note: " << msg << "\n";
-  if (summary.skipped > 0) std::cerr << "glow solve: note: " << summary.skipped << " zero-length strands skipped\n";
-  std::cout << "solved " << summary.strands << " strands, " << summary.all.substeps << " steps taken; total power "
-            << summary.totalPower << "; max h|k| " << summary.all.maxStepRate << "; flags: " << describeFlags(summary.all)
-            << " (" << summary.flaggedStrands << " strands clamped, unstable, out of budget or inaccurate)\n"
-            << "wrote " << o.out << "\n";
+  for (const auto& msg : set.messages) report.note(msg);
+  if (summary.skipped > 0) report.note(std::to_string(summary.skipped) + " zero-length strands skipped");
+  std::ostringstream line;
+  line << "solved " << summary.strands << " strands, " << summary.all.substeps << " steps taken; total power "
+       << summary.totalPower << "; max h|k| " << summary.all.maxStepRate << "; flags: " << describeFlags(summary.all)
+       << " (" << summary.flaggedStrands << " strands clamped, unstable, out of budget or inaccurate)\nwrote " << o.out;
+  report.summaryLine(line.str());
+  Json& json = report.summary();
+  json["strands"] = summary.strands;
+  json["skipped_strands"] = summary.skipped;
+  json["flagged_strands"] = summary.flaggedStrands;
+  json["total_power"] = summary.totalPower;
+  json["solver"] = solverFlagsJson(summary.all);
 }
 
 }  // namespace
@@ -113,9 +122,10 @@ void addSolveCommand(CLI::App& app) {
                   "default: sub-step explicit integrators back inside their stability and accuracy bounds; raw: "
                   "exactly the asked steps, results clamped to finite non-negative values and flagged")
       ->check(CLI::IsMember({"default", "raw"}));
-  cmd->add_option("--out", o->out, "Output CSV (written atomically)")->required();
+  cmd->add_option("-o,--out", o->out, "Output CSV (written atomically)")->required();
   addPresetEditOption(*cmd, o->edits);
-  cmd->callback([o] { run(*o); });
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("solve", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

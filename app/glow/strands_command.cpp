@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "common/cli_values.h"
@@ -21,7 +22,8 @@ namespace glow::cli {
 namespace {
 
 struct StrandsOptions {
-  std::string input, out, heatmap;
+  std::string input, out, heatmap, format;
+  int segments = 16;
   std::optional<int64_t> count;
   std::optional<double> threshold, length, jitter;
   std::optional<uint64_t> seed;
@@ -56,9 +58,24 @@ void applyOverrides(const StrandsOptions& o, StrandSettings& s) {
   if (o.seed) s.seed = *o.seed;
 }
 
-void run(const StrandsOptions& o) {
+// The output's format: --format, else the name's extension (.json, .obj, .ply); when both name
+// one they agree (issue 14: no file of one format under another's name).
+StrandFormat chosenFormat(const StrandsOptions& o) {
+  if (o.format.empty())
+    return *parseStrandFormat(outputFormat(o.out, {".json", ".obj", ".ply"}, "-o (without --format)").substr(1));
+  const StrandFormat asked = *parseStrandFormat(o.format);
+  const std::string ext = lowerExtension(o.out);
+  const std::optional<StrandFormat> byName = ext.empty() ? std::nullopt : parseStrandFormat(ext.substr(1));
+  if (byName && *byName != asked) failPath(o.out, "the name says " + ext.substr(1) + " but --format says " + o.format);
+  return asked;
+}
+
+void run(const StrandsOptions& o, Report& report) {
+  // The outputs first (io/atomic_file.h's output rules).
+  resolveOutputPath(o.out);
+  const StrandFormat format = chosenFormat(o);
   checkOutputWritable(o.out);
-  if (!o.heatmap.empty()) checkOutputWritable(o.heatmap);
+  if (!o.heatmap.empty()) checkOutputWritable(o.heatmap, {".ply"}, "--heatmap");
   LoadedScene loaded = sceneFromInput(o.input, o.edits.edits());
   // Meshes without strands in the preset (a floor, a glass tube) stay without.
   for (SceneMesh& m : loaded.scene.meshes)
@@ -85,15 +102,28 @@ void run(const StrandsOptions& o) {
     set.strands.insert(set.strands.end(), handDrawn.strands.begin(), handDrawn.strands.end());
   });
 
-  writeStrandsJson(o.out, set);
-  for (const auto& msg : set.messages) std::cerr << "glow strands: note: " << msg << "\n";
-  std::cout << "wrote " << set.strands.size() << " strands to " << o.out << "\n";
+  const char* formatName = format == StrandFormat::Obj ? "obj" : format == StrandFormat::Ply ? "ply" : "json";
+  switch (format) {
+    case StrandFormat::Json: writeStrandsJson(o.out, set); break;
+    case StrandFormat::Obj: writeStrandsObj(o.out, set, o.segments); break;
+    case StrandFormat::Ply: writeStrandsPly(o.out, set, o.segments); break;
+  }
+  report.wrote(o.out, formatName);
+  for (const auto& msg : set.messages) report.note(msg);
+  for (size_t m = 0; m < scene.meshes.size(); ++m)
+    report.detail("mesh " + std::to_string(m) + " (" + scene.meshes[m].name + "): " + std::to_string(roots[m].size()) +
+                  " strands");
+  report.summaryLine("wrote " + std::to_string(set.strands.size()) + " strands to " + o.out + " (" + formatName + ")");
   if (!o.heatmap.empty()) {
     std::vector<SharpnessHeatmapPart> parts;
     for (size_t m = 0; m < worlds.size(); ++m) parts.push_back({&worlds[m], &sharpness[m]});
     writeSharpnessHeatmap(o.heatmap, parts, roots);
-    std::cout << "wrote sharpness heat map to " << o.heatmap << "\n";
+    report.wrote(o.heatmap, "ply");
+    report.summaryLine("wrote sharpness heat map to " + o.heatmap);
   }
+  report.summary()["strands"] = set.strands.size();
+  report.summary()["format"] = formatName;
+  report.summary()["messages"] = set.messages;
 }
 
 }  // namespace
@@ -113,10 +143,17 @@ void addStrandsCommand(CLI::App& app) {
   cmd->add_option("--length", o->length, "Strand length L in world units")->check(numberIn(1e-9, 1e6));
   cmd->add_option("--jitter", o->jitter, "Control- and end-point jitter, relative to L")->check(numberIn(0.0, 10.0));
   cmd->add_option("--seed", o->seed, "Random seed")->check(app::seedValidator());
-  cmd->add_option("--out", o->out, "Output strands.json")->required();
-  cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (PLY), roots in white");
+  cmd->add_option("-o,--out", o->out, "Output strands file (.json, .obj or .ply)")->required();
+  cmd->add_option("--format", o->format,
+                  "json (exact Bezier control points), obj (polylines, grouped by mesh) or ply (polylines with "
+                  "per-point strand, mesh, root and u attributes); default: from --out's extension")
+      ->check(CLI::IsMember({"json", "obj", "ply"}));
+  cmd->add_option("--segments", o->segments, "Polyline segments per strand for obj and ply (default 16)")
+      ->transform(countIn(1, 1024));
+  cmd->add_option("--heatmap", o->heatmap, "Also write the mesh coloured by sharpness (.ply), roots in white");
   addPresetEditOption(*cmd, o->edits);
-  cmd->callback([o] { run(*o); });
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("strands", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

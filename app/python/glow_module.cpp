@@ -128,7 +128,7 @@ struct Render {
   }
 
   void writePng(const std::string& path) const {
-    glow::writePng(path, result.film, {exposureScale(scene.camera), ToneCurve::AcesFitted, denoised});
+    glow::writePng(path, result.film, {exposureScale(scene.camera), "", "", denoised});
   }
 };
 

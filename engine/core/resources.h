@@ -1,21 +1,24 @@
 #pragma once
-// Where the files of resources/ (the default scene, the gas data) are found at run time:
-// $GLOW_RESOURCE_DIR when set; else this build's source tree (GLOW_RESOURCE_DIR, so a build
-// uses its own tree's files); else the installed copy (share/glow under the install prefix,
-// GLOW_INSTALLED_RESOURCE_DIR) for an installed glow whose source tree is gone.
-#include <cstdlib>
-#include <filesystem>
+// Where the installed data lives. Resources (the default scene, the gas data as a file) are found
+// relative to the running executable, or to the Python module the engine is linked into, never
+// through a path of the source tree, so a copied, installed or packaged glow works on any machine
+// (issue 14):
+//   <prefix>/bin/glow      ->  <prefix>/share/glow/     (installed, the .deb)
+//   build/<config>/glow    ->  build/<config>/share/glow/  (the build tree mirrors it)
+//   <prefix>/lib/python3/dist-packages/glow.so, build/<config>/python/glow.so  ->  the same
+// The gas library itself is compiled in (discharge/gas.h), so the engine needs no file at all.
 #include <string>
 
 namespace glow {
 
-inline std::string resourcePath(const std::string& name) {
-  if (const char* dir = std::getenv("GLOW_RESOURCE_DIR"); dir && *dir) return std::string(dir) + "/" + name;
-  const std::string built = std::string(GLOW_RESOURCE_DIR) + "/" + name;
-#ifdef GLOW_INSTALLED_RESOURCE_DIR
-  if (!std::filesystem::exists(built)) return std::string(GLOW_INSTALLED_RESOURCE_DIR) + "/" + name;
-#endif
-  return built;
-}
+// The directory of the running executable (/proc/self/exe), or "" when it cannot be known.
+std::string executableDirectory();
+// The directory of the executable or shared object holding this code (dladdr), or "".
+std::string moduleDirectory();
+// The first share/glow holding default.json in the executable's or the module's directory or one
+// of its three parents. Throws GlowError naming the places looked at.
+std::string resourceDirectory();
+// resourceDirectory() + "/" + name.
+std::string resourcePath(const std::string& name);
 
 }  // namespace glow

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "core/json_reader.h"
-#include "core/resources.h"
+#include "discharge/builtin_gases.h"
 
 namespace glow {
 
@@ -50,8 +50,12 @@ GasLibrary GasLibrary::load(const std::string& path) {
   if (!in) throw GlowError(path + ": cannot open the gas data file");
   std::stringstream text;
   text << in.rdbuf();
-  const JsonSource source{path};
-  const Json root = parseJsonText(text.str(), source);
+  return parse(text.str(), path);
+}
+
+GasLibrary GasLibrary::parse(const std::string& text, const std::string& sourceName) {
+  const JsonSource source{sourceName};
+  const Json root = parseJsonText(text, source);
   ObjectReader reader(root, "$", source);
   if (reader.string("format", "") != "glow-gases")
     reader.fail("format", "expected \"glow-gases\"");
@@ -71,7 +75,7 @@ GasLibrary GasLibrary::load(const std::string& path) {
 }
 
 const GasLibrary& GasLibrary::builtin() {
-  static const GasLibrary library = load(resourcePath("gases.json"));
+  static const GasLibrary library = parse(builtinGasesJson(), "gases.json (built in)");
   return library;
 }
 

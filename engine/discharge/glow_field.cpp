@@ -139,4 +139,24 @@ Vec3 GlowField::strandEmission(size_t strand, const Vec3& x) const {
   return p ? emissionAt(strand, *p) : Vec3(0.0);
 }
 
+double GlowField::activeRegionDistance(size_t strand, const Vec3& x) const {
+  const GlowStrand& g = strands_[strand];
+  const double boxDistance = g.bounds.distance(x);
+  if (g.degenerate() || boxDistance == kInfinity) return kInfinity;
+  // For s in segment i, |x - B(s)| >= max(r*, the segment's distance bound) and R(s) <= radius_i,
+  // so min_i of their difference bounds min_s |x - B(s)| - R(s), the distance to the union of the
+  // balls B(B(s), R(s)) that contains the active region.
+  const double closest = g.curve.closestPoint(x).distance;
+  double bound = kInfinity;
+  for (int i = 0; i < GlowStrand::kBoundSegments; ++i)
+    bound = std::min(bound, std::max(closest, g.curve.segment(i).distanceBound(x)) - g.segmentRadius[i]);
+  return std::max(bound, boxDistance);
+}
+
+StrandDiagnostics GlowField::diagnostics() const {
+  StrandDiagnostics all;
+  for (const GlowStrand& g : strands_) all.merge(g.diagnostics);
+  return all;
+}
+
 }  // namespace glow

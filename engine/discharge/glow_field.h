@@ -90,6 +90,8 @@ class GlowField {
   const GlowStrand& strand(size_t i) const { return strands_[i]; }
   const Bounds3& bounds() const { return bounds_; }
   double totalPower() const { return totalPower_; }
+  // What the solver did over the whole field: every strand's diagnostics merged.
+  StrandDiagnostics diagnostics() const;
 
   // --- Point queries ---------------------------------------------------------------------
   // RGB emission of one strand at x (zero outside its active region and beyond its end planes).
@@ -102,6 +104,10 @@ class GlowField {
   std::optional<CurvePoint> tubePoint(size_t strand, const Vec3& x) const;
   // The emission at x of strand `strand` given its closest point p to x.
   Vec3 emissionAt(size_t strand, const CurvePoint& p) const;
+  // A lower bound of the distance from x to the strand's active region (0 inside): sphere
+  // tracing (MODEL.md section 4) and the VDB export's narrow band never step over the level set
+  // r = R(s).
+  double activeRegionDistance(size_t strand, const Vec3& x) const;
 
   // --- Along a strand (a ray's line integral) ----------------------------------------------
   // Gamma, w, alpha, c_x alpha Gamma at arc length s, in the strand's evaluation mode.

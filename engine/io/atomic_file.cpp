@@ -78,7 +78,7 @@ std::string resolveOutputPath(const std::string& path) {
   if (path.empty()) throw GlowError("the output path is empty");
   if (path == "-")
     failPath(path, "writing to standard output is not supported (outputs are written to a temporary file and "
-                   "renamed); give a file name");
+                   "renamed); give a file name (--json puts a command's summary on standard output)");
   // /dev/stdout and its kind: devices, or links into /proc/self/fd, never files to replace.
   if (isSystemPath(path)) refuse(path, "it is a system path (/dev, /proc, /sys)");
   struct stat st {};
@@ -102,8 +102,22 @@ std::string resolveOutputPath(const std::string& path) {
   return resolved;
 }
 
-void checkOutputWritable(const std::string& path) {
-  TemporaryFile probe(path);
+std::string outputFormat(const std::string& path, std::initializer_list<const char*> formats, const std::string& option) {
+  const std::string ext = lowerExtension(path);
+  std::string list;
+  size_t i = 0;
+  for (const char* format : formats) {
+    if (ext == format) return ext;
+    list += (i == 0 ? "" : i + 1 == formats.size() ? " or " : ", ") + std::string(format);
+    ++i;
+  }
+  failPath(path, (option.empty() ? "" : option + ": ") + "the format comes from the extension, which must be " + list);
+}
+
+void checkOutputWritable(const std::string& path, std::initializer_list<const char*> formats, const std::string& option) {
+  resolveOutputPath(path);  // what the name is first: "-o /dev/stdout" is refused as such
+  if (formats.size() > 0) outputFormat(path, formats, option);
+  TemporaryFile probe(path);  // a file made in the folder, and removed
   probe.discard();
 }
 
@@ -177,8 +191,17 @@ void TemporaryFile::commit() {
   if (done_) throw GlowError("internal: " + displayPath(output_) + " committed twice");
   throwIfInterrupted();  // the destructor removes the temporary as Interrupted unwinds
   if (::fsync(fd_) != 0) failPath(output_, std::string("cannot write: ") + std::strerror(errno));
+  // The rules once more, on what is at the name now: rename(2) replaces whatever entry is there.
   struct stat old {};
-  if (::stat(target_.c_str(), &old) == 0 && S_ISREG(old.st_mode)) ::fchmod(fd_, old.st_mode & 07777);
+  if (::lstat(target_.c_str(), &old) != 0) {
+    if (errno != ENOENT) failPath(output_, std::string("cannot write: ") + std::strerror(errno));
+  } else if (S_ISLNK(old.st_mode)) {
+    refuse(output_, "it became a symbolic link while it was written");
+  } else if (!S_ISREG(old.st_mode)) {
+    refuse(output_, "it became " + describeKind(target_) + " while it was written");
+  } else {
+    ::fchmod(fd_, old.st_mode & 07777);
+  }
   if (::rename(temp_.c_str(), target_.c_str()) != 0) failPath(output_, std::string("cannot write: ") + std::strerror(errno));
   done_ = true;
   ::close(fd_);

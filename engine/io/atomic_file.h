@@ -2,10 +2,17 @@
 // Atomic saves (the brief: "saves are atomic, nothing is lost"): the content goes to a temporary
 // file beside the target, is flushed to disk, and is renamed over the target only when complete.
 //
-// What an output may replace (issues 14 and 16): a new name, or a regular file, also through a
-// symbolic link (the link's target is replaced, the link stays). "-" (standard output), a
-// directory, a device such as /dev/stdout or /dev/null, a FIFO, a socket and a dangling link are
-// refused before anything is written.
+// The output rules, the one place every writer and every command takes them from (issues 14 and
+// 16; docs/cli.md "Outputs"):
+//   - what an output may replace: a new name, or a regular file, also through a symbolic link
+//     (the link's target is replaced, the link stays). "-" (standard output), a directory, a
+//     device such as /dev/null, a FIFO, a socket, a dangling link and a link into /dev, /proc or
+//     /sys (/dev/stdout) are refused before anything is written, and again at the rename, since
+//     what is at the name may change during an hour's render (rename(2) would replace a link or a
+//     device node itself);
+//   - the format comes from the name's extension (outputFormat), never EXR data under a .png name;
+//   - a command checks its outputs before its work (checkOutputWritable), so a bad name or an
+//     unwritable folder costs no render.
 //
 // Temporary files are named ".NAME.tmp<pid>_<n>" and hold an advisory lock (flock) while they are
 // written. A process killed mid-write (kill -9, a crash, power loss) leaves its temporary behind
@@ -13,6 +20,7 @@
 // leftovers never accumulate. A SIGINT or SIGTERM (core/interrupt.h) makes commit() throw
 // Interrupted instead of renaming, and the temporary is removed as the exception unwinds.
 #include <functional>
+#include <initializer_list>
 #include <ostream>
 #include <string>
 
@@ -22,9 +30,19 @@ namespace glow {
 // itself, or the target of the symbolic link `path`. Throws GlowError "<path>: <reason>".
 std::string resolveOutputPath(const std::string& path);
 
-// Checks, before hours of rendering, that `path` may be written and that its folder takes a new
-// file (creates and removes a temporary there): a read-only or missing folder is reported now.
-void checkOutputWritable(const std::string& path);
+// The format of the output `path`: its extension in lower case (".exr"), which must be one of
+// `formats` (compared without case). Otherwise a GlowError "<path>: <option>: the format comes
+// from the extension, which must be .exr or .png" (`option`, the command-line option that named
+// the file, left out when empty).
+std::string outputFormat(const std::string& path, std::initializer_list<const char*> formats,
+                         const std::string& option = "");
+
+// Checks, before hours of rendering, that `path` may be written (resolveOutputPath), then that
+// its extension is one of `formats` when any are given (outputFormat), then that its folder takes
+// a new file (creates and removes a temporary there): a read-only or missing folder is reported
+// now. Every command calls it for every output before its work.
+void checkOutputWritable(const std::string& path, std::initializer_list<const char*> formats = {},
+                         const std::string& option = "");
 
 // A temporary file beside an output, renamed over it by commit(), removed if never committed.
 class TemporaryFile {
@@ -42,7 +60,9 @@ class TemporaryFile {
   // goes through here, so no library's unchecked write can leave a cut file under the name.
   void write(const void* data, size_t size);
   // fsync, then rename over the target (keeping the replaced file's permissions), then fsync
-  // the folder. Throws Interrupted when a signal arrived, GlowError when the rename fails.
+  // the folder. Throws Interrupted when a signal arrived, GlowError when the target is no longer
+  // a new name or a regular file (then the temporary is removed and nothing replaced) or when the
+  // rename fails.
   void commit();
   // Removes the temporary now (what the destructor does when commit() was never reached).
   void discard();

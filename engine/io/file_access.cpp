@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -97,6 +98,12 @@ std::string readRegularFile(const std::string& path, uint64_t maxBytes, const st
   if (used > maxBytes) failPath(path, "the " + what + " is larger than the limit of " + formatBytes(maxBytes));
   content.resize(used);
   return content;
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 std::string absolutePath(const std::string& path) {

@@ -35,6 +35,10 @@ std::string readRegularFile(const std::string& path, uint64_t maxBytes, const st
 // `path` made absolute against the working directory (lexically normalised, links kept).
 std::string absolutePath(const std::string& path);
 
+// The extension of `path` in lower case, with its dot (".exr"); empty when it has none. What a
+// file's format is decided by, for readers (mesh files) and writers (io/atomic_file.h's outputs).
+std::string lowerExtension(const std::string& path);
+
 // The entries of a folder for a file browser: never throws; unreadable entries are left out.
 struct DirectoryEntry {
   std::string name;

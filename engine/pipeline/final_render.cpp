@@ -78,6 +78,7 @@ ExrOptions finalRenderExrOptions(const Scene& scene, const FinalRender& render, 
   if (!render.denoiseError.empty()) exr.attributes.emplace_back("glow:denoise_error", render.denoiseError);
   exr.stampDate = withSeconds;
   exr.denoised = render.denoised;
+  exr.halfColour = scene.render.half_float;
   if (tile) {
     exr.attributes.emplace_back(kTileAttribute, "1");
     exr.window = {render.region.x0, render.region.y0, render.frameWidth, render.frameHeight};
@@ -89,8 +90,9 @@ void writeFinalExr(const std::string& path, const FinalRender& render, const Sce
   writeExr(path, render.film, finalRenderExrOptions(scene, render, withSeconds));
 }
 
-void writeFinalPng(const std::string& path, const FinalRender& render, const Scene& scene, ToneCurve curve) {
-  writePng(path, render.film, {exposureScale(scene.camera), curve, render.denoised});
+void writeFinalPng(const std::string& path, const FinalRender& render, const Scene& scene, const std::string& display,
+                   const std::string& view) {
+  writePng(path, render.film, {exposureScale(scene.camera), display, view, render.denoised});
 }
 
 }  // namespace glow

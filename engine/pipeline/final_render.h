@@ -4,7 +4,8 @@
 // module, the editor's Export EXR and its Save Viewport Film: progressive passes to a sample count
 // or a time limit, the film resolved, the denoiser run, and one description of the EXR (channels
 // and metadata) for every writer. A denoiser that fails at run time never loses the render: the
-// EXR is written without denoised.R/G/B, and the failure is returned to say so.
+// EXR is written without the denoised image (Combined is then the raw beauty), and the failure is
+// returned to say so.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -14,7 +15,6 @@
 #include "render/denoiser.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
-#include "render/tonemap.h"
 #include "scene/scene.h"
 
 namespace glow {
@@ -62,8 +62,9 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
 // Runs `kind` on the render's film into render.denoised; a failure is recorded in denoiseError.
 void denoiseFinal(FinalRender& render, DenoiserKind kind);
 
-// The EXR of a final render of `scene`: every film buffer, denoised.R/G/B when denoised, the
-// camera's exposure applied, and the metadata: the preset (glow:preset), glow:spp,
+// The EXR of a final render of `scene`: every film buffer in Cycles' layers, the denoised image
+// as Combined when denoised, the camera's exposure applied, the colour passes as half floats when
+// scene.render.half_float is set, and the metadata: the preset (glow:preset), glow:spp,
 // glow:rejected_samples, glow:denoiser, glow:denoise_error when the denoiser failed, and with
 // `withSeconds` glow:render_seconds and the date (a wedge leaves both out, so its files are the
 // same bit for bit on any run). A region keeps its place in the frame (data window inside the
@@ -72,8 +73,10 @@ void denoiseFinal(FinalRender& render, DenoiserKind kind);
 ExrOptions finalRenderExrOptions(const Scene& scene, const FinalRender& render, bool withSeconds);
 // Writes it, atomically: a failed write leaves nothing under `path`.
 void writeFinalExr(const std::string& path, const FinalRender& render, const Scene& scene, bool withSeconds = true);
-// A tone-mapped look at the same image (the denoised one when there is one).
-void writeFinalPng(const std::string& path, const FinalRender& render, const Scene& scene, ToneCurve curve);
+// A look at the same image (the denoised one when there is one) through an OpenColorIO display
+// and view (render/colour_config.h; empty names: the config's defaults).
+void writeFinalPng(const std::string& path, const FinalRender& render, const Scene& scene, const std::string& display = "",
+                   const std::string& view = "");
 
 // The attribute that marks a tile: "1" when the file's values are not yet exposure-scaled.
 inline constexpr const char* kTileAttribute = "glow:tile";

@@ -228,7 +228,7 @@ DisplayImage wedgeCellImage(const FilmBuffers& film, std::span<const float> deno
   const std::span<const float> rgb = denoised.empty() ? std::span<const float>(film.beauty) : denoised;
   std::vector<float> exposed(rgb.size());
   for (size_t i = 0; i < rgb.size(); ++i) exposed[i] = static_cast<float>(rgb[i] * exposure);
-  return toneMapped(film, {1.0, ToneCurve::AcesFitted, exposed});
+  return toneMapped(film, {1.0, "", "", exposed});
 }
 
 ContactSheet wedgeContactSheet(const Json& manifest, const std::vector<std::string>& files) {

@@ -13,12 +13,17 @@ namespace glow {
 struct EnvironmentSettings {
   Vec3 color{0.0};
   std::string image;  // empty: constant colour
+  std::string colour_space;  // the image's input colour space; empty: from the file
   bool studio = false;  // the built-in studio instead of color and image
   double intensity = 1.0;
   double rotation_deg = 0.0;
   template <class V> void visitFields(V&& v) {
     v("color", color, Range{0.0, 1e6}, "linear RGB radiance (used when image is empty)");
     v("image", image, "lat-long HDR image, path relative to the preset (empty: constant colour)");
+    v("colour_space", colour_space,
+      "the image's input colour space, a colour space of the OCIO config (built-in: \"sRGB\", \"Linear Rec.709 "
+      "(sRGB)\", \"ACEScg\", \"ACES2065-1\", \"Raw\"); empty: the file's metadata, else sRGB for 8- and 16-bit "
+      "images and linear Rec.709 for float ones");
     v("studio", studio,
       "the built-in neutral studio: soft key, fill and rim lights over a grey backdrop, made by Glow "
       "(color and image are then ignored); scaled by intensity, turned by rotation_deg");
@@ -40,6 +45,7 @@ struct RenderSettings {
   uint64_t seed = 0;
   bool denoise = false;
   DenoiserKind denoiser = DenoiserKind::Builtin;
+  bool half_float = false;  // EXR colour passes as 16-bit half floats
   template <class V> void visitFields(V&& v) {
     v("width", width, Range{1, 16384}, "pixels");
     v("height", height, Range{1, 16384}, "pixels");
@@ -51,6 +57,9 @@ struct RenderSettings {
       Choices<DenoiserKind>{{{"builtin", DenoiserKind::Builtin}, {"oidn", DenoiserKind::OpenImageDenoise}}},
       "the denoiser of the viewport and of render/export: the built-in filter, or Open Image Denoise "
       "(only in builds configured with GLOW_WITH_OIDN=ON that found it)");
+    v("half_float", half_float,
+      "EXR colour passes (Combined, Noisy Image, albedos, Emit) as 16-bit half floats; depth, normals, variances "
+      "and sample counts stay 32-bit float");
   }
   bool operator==(const RenderSettings&) const = default;
 };

@@ -414,7 +414,7 @@ TEST(GlowField, DegenerateStrandsAreSkipped) {
   EXPECT_TRUE(field.strand(0).degenerate());
   EXPECT_EQ(field.strand(0).power(), 0.0);
   EXPECT_EQ(field.strandEmission(0, Vec3(1, 2, 3)), Vec3(0.0));
-  EXPECT_EQ(test::activeRegionDistance(field, 0, Vec3(1, 2, 3)), kInfinity);
+  EXPECT_EQ(field.activeRegionDistance(0, Vec3(1, 2, 3)), kInfinity);
   EXPECT_TRUE(std::isfinite(test::GlowQueries(field).activeRegionDistance(Vec3(1, 2, 3))));
   const GlowEmissionSampler sampler(field);
   for (int i = 0; i < 100; ++i) EXPECT_EQ(sampler.sample(i / 100.0, 0.5, Vec2(0.5)).strand, 1u);

@@ -9,8 +9,13 @@ file(GLOB GLOW_FUZZ_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/engine/core/*.cpp ${PROJECT_SOURCE_DIR}/engine/io/*.cpp
   ${PROJECT_SOURCE_DIR}/engine/io/mesh_readers/*.cpp ${PROJECT_SOURCE_DIR}/engine/scene/*.cpp
   ${PROJECT_SOURCE_DIR}/engine/strands/*.cpp ${PROJECT_SOURCE_DIR}/engine/discharge/*.cpp)
-add_library(glow_fuzz_engine STATIC ${GLOW_FUZZ_ENGINE_SOURCES})
-target_include_directories(glow_fuzz_engine PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+# Not reached by the targets, and they need OpenVDB and the build's versions: the VDB export
+# and the --version text.
+list(FILTER GLOW_FUZZ_ENGINE_SOURCES EXCLUDE REGEX "/(io/vdb_export|core/build_info)\\.cpp$")
+include(${PROJECT_SOURCE_DIR}/engine/generated_sources.cmake)
+glow_generate_engine_sources(${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_library(glow_fuzz_engine STATIC ${GLOW_FUZZ_ENGINE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/discharge/builtin_gases.cpp)
+target_include_directories(glow_fuzz_engine PUBLIC ${PROJECT_SOURCE_DIR}/engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(glow_fuzz_engine PUBLIC
   GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources" _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_compile_options(glow_fuzz_engine PUBLIC ${GLOW_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)

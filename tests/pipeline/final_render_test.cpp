@@ -93,7 +93,8 @@ TEST(FinalRender, TheCliTheEditorsExportAndTheViewportFilmWriteTheSameEXR) {
   const ExrContents a = readBack(dir.file("cli.exr")), b = readBack(dir.file("export.exr")), c = readBack(dir.file("film.exr"));
   EXPECT_EQ(a.channels, b.channels);
   EXPECT_EQ(a.channels, c.channels);
-  EXPECT_NE(std::find(a.channels.begin(), a.channels.end(), "denoised.R"), a.channels.end());
+  // Denoised: Combined is the denoised image and the raw beauty is Noisy Image (Cycles' passes).
+  EXPECT_NE(std::find(a.channels.begin(), a.channels.end(), "ViewLayer.Noisy Image.R"), a.channels.end());
   EXPECT_EQ(keys(a), keys(b));
   EXPECT_EQ(keys(a), keys(c));
   EXPECT_EQ(a.glowAttributes.at("glow:spp"), "3");
@@ -119,7 +120,8 @@ TEST(FinalRender, ADenoiserThatFailsLeavesTheRenderWritten) {
   EXPECT_EQ(outcome->kind, ui::ExportOutcome::Kind::WrittenWithWarning) << outcome->message;
   EXPECT_NE(outcome->message.find("without the denoised image"), std::string::npos) << outcome->message;
   const ExrContents e = readBack(dir.file("export.exr"));
-  EXPECT_EQ(std::find(e.channels.begin(), e.channels.end(), "denoised.R"), e.channels.end());
+  EXPECT_EQ(std::find(e.channels.begin(), e.channels.end(), "ViewLayer.Noisy Image.R"), e.channels.end());
+  EXPECT_NE(std::find(e.channels.begin(), e.channels.end(), "ViewLayer.Combined.R"), e.channels.end());
   EXPECT_EQ(e.glowAttributes.at("glow:denoiser"), "none");
   EXPECT_NE(e.glowAttributes.at("glow:denoise_error").find("Open Image Denoise"), std::string::npos);
   EXPECT_EQ(e.glowAttributes.at("glow:spp"), "2");

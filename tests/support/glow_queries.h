@@ -12,21 +12,6 @@
 
 namespace glow::test {
 
-// A lower bound of the distance from x to strand `strand`'s active region (0 inside). For s in
-// segment i, |x - B(s)| >= max(r*, the segment's distance bound) and R(s) <= radius_i, so min_i
-// of their difference bounds min_s |x - B(s)| - R(s), the distance to the union of the balls
-// B(B(s), R(s)) that contains the active region.
-inline double activeRegionDistance(const GlowField& field, size_t strand, const Vec3& x) {
-  const GlowStrand& g = field.strand(strand);
-  const double boxDistance = g.bounds.distance(x);
-  if (g.degenerate() || boxDistance == kInfinity) return kInfinity;
-  const double closest = g.curve.closestPoint(x).distance;
-  double bound = kInfinity;
-  for (int i = 0; i < GlowStrand::kBoundSegments; ++i)
-    bound = std::min(bound, std::max(closest, g.curve.segment(i).distanceBound(x)) - g.segmentRadius[i]);
-  return std::max(bound, boxDistance);
-}
-
 class GlowQueries {
  public:
   explicit GlowQueries(const GlowField& field) : field_(field), bvh_(boxesOf(field)) {}
@@ -40,7 +25,7 @@ class GlowQueries {
   }
   // min over strands of activeRegionDistance: sphere tracing never steps over the level set.
   double activeRegionDistance(const Vec3& x) const {
-    return bvh_.nearest(x, [&](uint32_t i) { return test::activeRegionDistance(field_, i, x); });
+    return bvh_.nearest(x, [&](uint32_t i) { return field_.activeRegionDistance(i, x); });
   }
   // The density with which `sampler` proposes x: the mixture over strands.
   double emissionPdf(const GlowEmissionSampler& sampler, const Vec3& x) const {

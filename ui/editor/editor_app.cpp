@@ -20,6 +20,7 @@
 #include "render/image_output.h"
 #include "panels/panels.h"
 #include "panels/wedge_panel.h"
+#include "render/colour_config.h"
 #include "script/script_runner.h"
 #include "viewport/viewport.h"
 
@@ -119,10 +120,12 @@ void syncSession(EditorContext& ctx, uint64_t& handledError) {
 int runEditor(const EditorOptions& options) {
   installInterruptHandlers();
   // Everything that can fail before a window exists fails here, on the command line.
-  const std::string presetPath = options.preset.empty() ? resourcePath("default.json") : options.preset;
   LoadedScene loaded;
   try {
+    const std::string presetPath = options.preset.empty() ? resourcePath("default.json") : options.preset;
     loaded = loadScene(presetPath);
+    // $OCIO's config and its default display/view: the panels and the viewport use them every frame.
+    ColourConfig::active()->displayTransform("", "");
   } catch (const std::exception& e) {
     std::cerr << "glow-editor: error: " << e.what() << "\n";
     return 1;

@@ -13,7 +13,6 @@
 #include "editor/snapshots.h"
 #include "editor/wedge_job.h"
 #include "pipeline/live_session.h"
-#include "render/tonemap.h"
 #include "viewport/display_image.h"
 #include "viewport/drag_pacer.h"
 

@@ -1,9 +1,6 @@
 #include "editor/export_job.h"
 
-#include <filesystem>
-
 #include "io/atomic_file.h"
-#include "io/file_access.h"
 #include "pipeline/final_render.h"
 
 namespace glow::ui {
@@ -62,15 +59,10 @@ bool ExportJob::launch(std::function<ExportOutcome(const CancelToken&)> work) {
   return true;
 }
 
-// The output rules of `glow render` (issue 14), before the render starts.
-void checkExportPath(const std::string& path) {
-  if (std::filesystem::path(path).extension() != ".exr") failPath(path, "the export is an OpenEXR file: name it .exr");
-  checkOutputWritable(path);
-}
 
 bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportRequest& request) {
   if (!stages) return false;
-  checkExportPath(request.path);
+  checkOutputWritable(request.path, {".exr"});  // the output rules of `glow render`, before rendering
   return launch([this, stages, request](const CancelToken& cancel) -> ExportOutcome {
     Scene scene = stages->scene;
     scene.render.width = request.width;
@@ -93,7 +85,7 @@ bool ExportJob::start(std::shared_ptr<const SceneStages> stages, const ExportReq
 
 bool ExportJob::startFilm(std::shared_ptr<const LiveFrame> frame, const std::string& path) {
   if (!frame || frame->preview || !frame->film || !frame->stages) return false;
-  checkExportPath(path);
+  checkOutputWritable(path, {".exr"});
   return launch([frame, path](const CancelToken&) -> ExportOutcome {
     FinalRender image;
     image.film = *frame->film;

@@ -200,7 +200,7 @@ void drawExportDialog(EditorContext& ctx) {
   }
   ImGui::SetNextItemWidth(200);
   if (ImGui::InputInt("Samples per pixel", &r.samplesPerPixel)) r.samplesPerPixel = std::clamp(r.samplesPerPixel, 1, 1 << 20);
-  ImGui::Checkbox("Denoise (denoised.R/G/B)", &r.denoise);
+  ImGui::Checkbox("Denoise (Combined denoised, Noisy Image raw)", &r.denoise);
   ImGui::TextDisabled("All buffers: beauty, albedo, normal, depth, variance, sample count; the preset in the metadata.");
   if (ImGui::Button("Render", ImVec2(100, 0))) {
     ctx.autosave();

@@ -7,6 +7,7 @@
 
 #include "document/look_dev_defaults.h"
 #include "io/mesh_file.h"
+#include "core/resources.h"
 #include "core/utf8.h"
 #include "io/file_access.h"
 #include "io/preset.h"
@@ -132,7 +133,7 @@ void newDocument(EditorContext& ctx, bool askIfDirty) {
     return;
   }
   try {
-    ctx.document.reset(newScene(std::string(GLOW_RESOURCE_DIR) + "/new_scene.json"), "", /*saved=*/false);
+    ctx.document.reset(newScene(resourcePath("new_scene.json")), "", /*saved=*/false);
     ctx.selection = {};
   } catch (const std::exception& e) {
     ctx.reportError(std::string("Could not make a new scene:\n") + e.what());

@@ -4,12 +4,15 @@
 #include <array>
 #include <cmath>
 
+#include "render/srgb.h"
+
 namespace glow::ui {
 
 namespace {
 
-// sRGB encoding through a table: the UI thread converts a whole frame when one arrives, and a
-// std::pow per channel would be most of the cost (render/tonemap.h srgbEncode, within one level).
+// sRGB encoding of the albedo through a table: the UI thread converts a whole frame when one
+// arrives, and a std::pow per channel would be most of the cost (render/srgb.h srgbEncode, within
+// one level).
 struct SrgbTable {
   std::array<uint8_t, 4097> table{};
   SrgbTable() {
@@ -26,12 +29,16 @@ uint8_t byte(double display) { return static_cast<uint8_t>(std::lround(255.0 * s
 
 }  // namespace
 
-std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, ToneCurve curve, double exposure) {
+std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer, const DisplayTransform& display,
+                                   double exposure) {
   const FilmBuffers& f = *frame.film;
   const size_t n = static_cast<size_t>(f.width) * f.height;
   std::vector<uint8_t> rgba(n * 4, 255);
   const std::vector<float>* rgb = &f.beauty;
   if (buffer == DisplayBuffer::Denoised && frame.denoised && frame.denoised->size() == n * 3) rgb = frame.denoised.get();
+  // The beauty as the quick-look PNG shows it (DisplayTransform::encode; NaN is black).
+  std::vector<uint8_t> shown;
+  if (buffer == DisplayBuffer::Beauty || buffer == DisplayBuffer::Denoised) shown = display.encode(*rgb, exposure);
   double maxDepth = 0.0;
   if (buffer == DisplayBuffer::Depth)
     for (float d : f.depth)
@@ -40,13 +47,9 @@ std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer,
     uint8_t* out = &rgba[i * 4];
     switch (buffer) {
       case DisplayBuffer::Beauty:
-      case DisplayBuffer::Denoised: {
-        // toneMap (render/tonemap.h) with the sRGB step through the table.
-        Rgb c = glm::max(Rgb((*rgb)[3 * i], (*rgb)[3 * i + 1], (*rgb)[3 * i + 2]) * exposure, Rgb(0.0));
-        if (curve == ToneCurve::AcesFitted) c = acesFitted(c);
-        for (int k = 0; k < 3; ++k) out[k] = kSrgb(c[k]);
+      case DisplayBuffer::Denoised:
+        for (int k = 0; k < 3; ++k) out[k] = shown[3 * i + k];
         break;
-      }
       case DisplayBuffer::Albedo:
         for (int k = 0; k < 3; ++k) out[k] = kSrgb(f.albedo[3 * i + k]);
         break;

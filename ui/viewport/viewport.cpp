@@ -34,8 +34,8 @@ void Viewport::upload(EditorContext& ctx) {
   const void* film = frame ? frame->film.get() : nullptr;
   const void* denoised = frame ? frame->denoised.get() : nullptr;
   const bool liveChanged = !(film == shownFilm_ && denoised == shownDenoised_ && sharpness.get() == shownSharpness_ &&
-                             ctx.display.buffer == shownBuffer_ && ctx.display.curve == shownCurve_ &&
-                             exposure == shownExposure_);
+                             ctx.display.buffer == shownBuffer_ && ctx.display.display == shownDisplay_ &&
+                             ctx.display.view == shownView_ && exposure == shownExposure_);
   if (liveChanged) {
     int width = 0, height = 0;
     std::vector<uint8_t> rgba;
@@ -50,13 +50,22 @@ void Viewport::upload(EditorContext& ctx) {
       if (!frame) return;
       width = frame->film->width;
       height = frame->film->height;
-      rgba = displayPixels(*frame, ctx.display.buffer, ctx.display.curve, exposure);
+      DisplayTransform display;
+      try {
+        display = ColourConfig::active()->displayTransform(ctx.display.display, ctx.display.view);
+      } catch (const std::exception& e) {  // a view the config does not have: back to its default
+        ctx.reportError(e.what());
+        ctx.display.display.clear();
+        ctx.display.view.clear();
+        display = ColourConfig::active()->displayTransform("", "");
+      }
+      rgba = displayPixels(*frame, ctx.display.buffer, display, exposure);
     }
     liveRgba_ = std::move(rgba);
     ++liveVersion_;
     // What a snapshot keeps: the live image as shown.
     DisplayImage& shown = ctx.shownImage;
-    shown = {width, height, std::vector<unsigned char>(static_cast<size_t>(width) * height * 3)};
+    shown = {width, height, std::vector<unsigned char>(static_cast<size_t>(width) * height * 3), {}};
     for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
       for (int k = 0; k < 3; ++k) shown.rgb[3 * i + k] = liveRgba_[4 * i + k];
     ctx.shownSamples = frame && ctx.display.buffer != DisplayBuffer::Sharpness ? frame->samplesPerPixel : 0;
@@ -64,7 +73,8 @@ void Viewport::upload(EditorContext& ctx) {
     shownDenoised_ = denoised;
     shownSharpness_ = sharpness.get();
     shownBuffer_ = ctx.display.buffer;
-    shownCurve_ = ctx.display.curve;
+    shownDisplay_ = ctx.display.display;
+    shownView_ = ctx.display.view;
     shownExposure_ = exposure;
   }
   if (ctx.snapshots.compare.mode != SnapshotCompare::Mode::Off && !ctx.snapshots.empty()) {

@@ -45,7 +45,7 @@ class Viewport {
   const void* shownDenoised_ = nullptr;
   const void* shownSharpness_ = nullptr;
   DisplayBuffer shownBuffer_ = DisplayBuffer::Beauty;
-  ToneCurve shownCurve_ = ToneCurve::Linear;
+  std::string shownDisplay_, shownView_;
   double shownExposure_ = 0.0;
   std::shared_ptr<const LiveFrame> frame_;  // the frame on screen (kept alive)
   ProxyView proxy_;

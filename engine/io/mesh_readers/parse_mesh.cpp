@@ -1,13 +1,10 @@
-#include <cctype>
-#include <filesystem>
-
+#include "io/file_access.h"
 #include "io/mesh_readers/mesh_readers.h"
 
 namespace glow {
 
 std::optional<MeshFormat> meshFormatOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(path);
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".ply") return MeshFormat::Ply;
