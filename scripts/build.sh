@@ -12,6 +12,11 @@ case "$config" in
   tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_TSAN=ON -DGLOW_BUILD_BENCH=OFF -DGLOW_BUILD_EDITOR=OFF -DGLOW_BUILD_PYTHON=OFF) ;;
   *) echo "usage: scripts/build.sh [release|asan|fuzz|tsan]" >&2; exit 2 ;;
 esac
+# The sanitizer builds keep line tables only (-g1): their reports still name file and line, and
+# the compile and link take much less time and disk than full debug information.
+case "$config" in
+  asan|fuzz|tsan) flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG") ;;
+esac
 targets=()
 # TSan: only the threaded parts' tests (tests/CMakeLists.txt, docs/testing.md).
 [[ "$config" == tsan ]] && targets=(--target glow_thread_tests)

@@ -56,7 +56,7 @@ Scale scaleFor(const DisplayImage& image, int minWidth, int maxWidth) {
 
 class Canvas {
  public:
-  Canvas(int width, int height) : image_{width, height, std::vector<unsigned char>(3 * size_t(width) * height)} {
+  Canvas(int width, int height) : image_{width, height, std::vector<unsigned char>(3 * size_t(width) * height), {}} {
     for (size_t i = 0; i < image_.rgb.size(); ++i) image_.rgb[i] = kBackground[i % 3];
   }
   void fill(int x0, int y0, int x1, int y1, const unsigned char rgb[3]) {

@@ -27,7 +27,7 @@ int pixelDifference(const DisplayImage& a, const DisplayImage& b, size_t i) {
 
 DisplayImage differenceImage(const DisplayImage& a, const DisplayImage& b, double gain) {
   requireSameSize(a, b);
-  DisplayImage out{a.width, a.height, std::vector<unsigned char>(a.rgb.size())};
+  DisplayImage out{a.width, a.height, std::vector<unsigned char>(a.rgb.size()), a.display};
   const size_t n = static_cast<size_t>(a.width) * a.height;
   for (size_t i = 0; i < n; ++i) {
     const Vec3 c = viridis(std::min(1.0, pixelDifference(a, b, i) / 255.0 * gain));
@@ -50,7 +50,7 @@ DisplayImage splitImage(const DisplayImage& a, const DisplayImage& b, double div
 }
 
 DisplayImage nearestResized(const DisplayImage& image, int width, int height) {
-  DisplayImage out{width, height, std::vector<unsigned char>(static_cast<size_t>(width) * height * 3)};
+  DisplayImage out{width, height, std::vector<unsigned char>(static_cast<size_t>(width) * height * 3), {}};
   for (int y = 0; y < height; ++y) {
     const int sy = std::min(image.height - 1, static_cast<int>((y + 0.5) * image.height / height));
     for (int x = 0; x < width; ++x) {

@@ -277,9 +277,8 @@ ExrFilm readExr(const std::string& path) {
                       ", not a whole number of samples");
     out.film.sampleCount[i] = static_cast<uint32_t>(count[i]);
   }
-  bool hasDenoised = false;
-  for (const std::string& name : spec.channelnames) hasDenoised |= name == "denoised.R";
-  if (hasDenoised) read({"denoised.R", "denoised.G", "denoised.B"}, out.denoised);
+  // A denoised file's Combined is the denoised image.
+  if (denoised) read("Combined", {"R", "G", "B"}, {"denoised.R", "denoised.G", "denoised.B"}, out.denoised);
   out.window = {spec.x, spec.y, spec.full_width, spec.full_height};
   out.presetJson = spec.get_string_attribute(kPresetAttribute);
   for (const OIIO::ParamValue& p : spec.extra_attribs) {

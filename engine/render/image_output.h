@@ -53,7 +53,7 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
 struct ExrFilm {
   FilmBuffers film;
   std::string presetJson;
-  std::vector<float> denoised;  // denoised.R/G/B when the file has them, else empty
+  std::vector<float> denoised;  // Combined when the file was denoised (it has Noisy Image), else empty
   ExrWindow window;             // fullWidth/fullHeight are the frame's (the film's own when whole)
   // The file's "glow:..." string attributes other than the preset, in file order.
   std::vector<std::pair<std::string, std::string>> attributes;
@@ -80,7 +80,7 @@ void writePngBytes(const std::string& path, int width, int height, const uint8_t
 struct DisplayImage {
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;  // 3 bytes per pixel
-  std::string display;             // the OpenColorIO display it is encoded for ("" when unknown)
+  std::string display = {};        // the OpenColorIO display it is encoded for ("" when unknown)
 };
 // What writePng writes for `film`: exposure, then the OpenColorIO display/view, 8 bits.
 DisplayImage toneMapped(const FilmBuffers& film, const PngOptions& options);

@@ -9,24 +9,12 @@
 #include "pipeline/live_session.h"
 #include "render/oidn_denoiser.h"
 #include "support/eventually.h"
+#include "support/small_box_scene.h"
 
 namespace glow {
 namespace {
 
-Scene smallScene() {
-  Scene s;
-  s.render.width = 48;
-  s.render.height = 27;
-  s.render.max_depth = 2;
-  SceneMesh box;
-  box.source = ProceduralMesh{ChamferedBoxMesh{}};
-  box.strands.count = 30;
-  box.strands.length = 0.2;
-  s.meshes.push_back(box);
-  s.camera.position = {0, 0.5, 3};
-  s.camera.target = {0, 0, 0};
-  return s;
-}
+Scene smallScene() { return test::smallBoxScene(48, 27, 30, 0.2); }
 
 // What each stage ran between two updates.
 StageCounters ran(const StageCounters& before, const StageCounters& after) {

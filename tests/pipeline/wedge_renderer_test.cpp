@@ -6,22 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/stage_cache.h"
+#include "support/small_box_scene.h"
 
 namespace glow {
 namespace {
 
 Scene smallGlowScene() {
-  Scene s;
-  s.render.width = 40;
-  s.render.height = 24;
-  s.render.max_depth = 2;
-  SceneMesh box;
-  box.source = ProceduralMesh{ChamferedBoxMesh{}};
-  box.strands.count = 40;
-  box.strands.length = 0.3;
-  s.meshes.push_back(box);
-  s.camera.position = {0, 0.5, 3};
-  s.camera.target = {0, 0, 0};
+  Scene s = test::smallBoxScene(40, 24, 40, 0.3);
   s.discharge.ionization = IonizationSource::Direct;  // alpha0 as given (default.json's too)
   s.discharge.intensityScale = 3e-11;
   return s;

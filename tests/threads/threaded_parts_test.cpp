@@ -13,26 +13,14 @@
 #include "pipeline/live_session.h"
 #include "render/renderer.h"
 #include "support/test_paths.h"
+#include "support/small_box_scene.h"
 
 namespace glow {
 namespace {
 
 using namespace std::chrono_literals;
 
-Scene smallScene(int width = 32) {
-  Scene s;
-  s.render.width = width;
-  s.render.height = 18;
-  s.render.max_depth = 2;
-  SceneMesh box;
-  box.source = ProceduralMesh{ChamferedBoxMesh{}};
-  box.strands.count = 12;
-  box.strands.length = 0.2;
-  s.meshes.push_back(box);
-  s.camera.position = {0, 0.5, 3};
-  s.camera.target = {0, 0, 0};
-  return s;
-}
+Scene smallScene(int width = 32) { return test::smallBoxScene(width, 18, 12, 0.2); }
 
 template <class F>
 bool eventually(F done, std::chrono::seconds limit = 300s) {
