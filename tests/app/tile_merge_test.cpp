@@ -39,7 +39,9 @@ TEST(TileMerge, RegionsMergeIntoTheWholeFrameBitForBitOnEveryChannel) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(test::channelDifference(dir.file("whole.exr"), dir.file("merged.exr")), "");
   const test::ExrChannels merged = test::readChannels(dir.file("merged.exr"));
-  EXPECT_EQ(merged.channels.size(), 28u);  // every buffer and denoised.R/G/B
+  EXPECT_EQ(merged.channels.size(), test::readChannels(dir.file("whole.exr")).channels.size());
+  // Denoised: Combined is the denoised image and the raw one is kept as Noisy Image, as Cycles does.
+  EXPECT_EQ(merged.channels.count(std::string(kExrLayer) + ".Noisy Image.R"), 1u);
   EXPECT_EQ(readExr(dir.file("merged.exr")).presetJson, readExr(dir.file("whole.exr")).presetJson);
 }
 
