@@ -9,6 +9,8 @@
 
 #include "commands.h"
 #include "core/error.h"
+#include "common_options.h"
+#include "io/atomic_file.h"
 #include "io/preset.h"
 #include "pipeline/final_render.h"
 #include "render/camera.h"
@@ -34,7 +36,10 @@ void place(std::vector<T>& frame, const std::vector<T>& tile, const ExrWindow& w
                 frame.begin() + (static_cast<size_t>(w.y + y) * w.fullWidth + w.x) * stride);
 }
 
-void run(const MergeOptions& o) {
+void run(const MergeOptions& o, Report& report) {
+  // The output rules (io/atomic_file.h), before any tile is read.
+  checkOutputWritable(o.out, {".exr"}, "-o");
+  if (!o.png.empty()) checkOutputWritable(o.png, {".png"}, "--png");
   std::vector<ExrFilm> tiles;
   for (const std::string& path : o.tiles) {
     ExrFilm t = readExr(path);
@@ -95,8 +100,6 @@ void run(const MergeOptions& o) {
                                   std::filesystem::path(o.tiles.front()).parent_path().string());
   const bool denoise = o.denoise || scene.render.denoise;
   if (denoise) requireDenoiser(scene.render.denoiser);
-  DenoisedImage denoised;
-  if (denoise) denoised = glow::denoise(denoiserInput(frame), scene.render.denoiser);
 
   uint64_t rejected = 0;
   double seconds = 0.0;
@@ -105,19 +108,33 @@ void run(const MergeOptions& o) {
     seconds += std::stod("0" + t.attribute("glow:render_seconds"));
   }
   FinalRender whole;
+  whole.film = std::move(frame);
   whole.region = {0, 0, width, height};
   whole.frameWidth = width;
   whole.frameHeight = height;
   whole.spp = std::stoll(tiles.front().attribute("glow:spp"));
   whole.rejected = rejected;
   whole.seconds = seconds;
+  // The same denoiser step and EXR description as a whole-frame `glow render`.
+  if (denoise) denoiseFinal(whole, scene.render.denoiser);
   ExrOptions exr = finalRenderExrOptions(scene, whole, true);
   exr.presetJson = tiles.front().presetJson;
-  exr.denoised = denoised.rgb;
-  writeExr(o.out, frame, exr);
-  if (!o.png.empty()) writePng(o.png, frame, {exposureScale(scene.camera), "", "", denoised.rgb});
-  std::printf("merged %zu tiles into %dx%d, %lld spp, wrote %s%s%s\n", tiles.size(), width, height,
-              static_cast<long long>(whole.spp), o.out.c_str(), o.png.empty() ? "" : " and ", o.png.c_str());
+  writeExr(o.out, whole.film, exr);
+  report.wrote(o.out, "exr");
+  if (!o.png.empty()) {
+    writeFinalPng(o.png, whole, scene);
+    report.wrote(o.png, "png");
+  }
+  report.summary()["tiles"] = tiles.size();
+  report.summary()["width"] = width;
+  report.summary()["height"] = height;
+  report.summary()["samples_per_pixel"] = whole.spp;
+  report.summary()["denoised"] = !whole.denoised.empty();
+  report.summaryLine("merged " + std::to_string(tiles.size()) + " tiles into " + std::to_string(width) + "x" +
+                     std::to_string(height) + ", " + std::to_string(whole.spp) + " spp, wrote " + o.out +
+                     (o.png.empty() ? "" : " and " + o.png));
+  if (!whole.denoiseError.empty())
+    throw GlowError(whole.denoiseError + "; " + o.out + " was written without the denoised image");
 }
 
 }  // namespace
@@ -132,7 +149,8 @@ void addMergeCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Output EXR")->required();
   cmd->add_option("--png", o->png, "Also write a tone-mapped PNG");
   cmd->add_flag("--denoise", o->denoise, "Denoise the merged frame (also when the preset's render.denoise is set)");
-  cmd->callback([o] { run(*o); });
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("merge", *common, [&](Report& r) { run(*o, r); }); });
 }
 
 }  // namespace glow::cli

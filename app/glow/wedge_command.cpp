@@ -44,7 +44,7 @@ void writeSheet(const std::string& dir, const MergedWedge& wedge) {
   writePng((fs::path(dir) / "sheet.png").string(), composeContactSheet(wedgeContactSheet(wedge.manifest, wedge.sources)));
 }
 
-void run(const WedgeOptions& o) {
+void run(const WedgeOptions& o, Report& report) {
   std::optional<tbb::global_control> threads;
   if (o.threads) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*o.threads));
 
@@ -85,28 +85,42 @@ void run(const WedgeOptions& o) {
     FinalRenderRequest request;
     request.spp = plan.spp;
     request.seconds = plan.seconds;
-    request.progress = [&](const FinalRenderProgress& p) { progress.update(p); };
+    request.progress = [&](const FinalRenderProgress& p) {
+      if (report.showProgress()) progress.update(p);
+    };
     const WedgePointRender r = renderer.render(scene, request);
-    progress.finish();
+    if (report.showProgress()) progress.finish();
     DenoisedImage denoised;
     if (scene.render.denoise) denoised = denoise(denoiserInput(r.render.film), scene.render.denoiser);
     ExrOptions exr = finalRenderExrOptions(scene, r.render, false);
     exr.denoised = denoised.rgb;
     exr.attributes.emplace_back("glow:wedge_point", std::to_string(point.index));
     exr.attributes.emplace_back("glow:wedge_label", pointLabel(point, labels));
-    writeExr((fs::path(o.out) / wedgePointFileName(point.index)).string(), r.render.film, exr);
+    const std::string file = (fs::path(o.out) / wedgePointFileName(point.index)).string();
+    writeExr(file, r.render.film, exr);
+    report.wrote(file, "exr");
     records.push_back(wedgePointJson(point, labels, r));
     // After every point, so a shard that stops half-way says what it finished.
     if (shard.count > 1) writeManifest(o.out, wedgeManifestJson(planJson, shard, records), shard);
-    std::printf("point %zu (%s): %lld spp in %.2f s; strands %s, solve %s, BVH %s%s\n", point.index,
-                pointLabel(point, labels).c_str(), static_cast<long long>(r.render.spp), r.render.seconds,
-                r.reused.strands ? "reused" : "built", r.reused.glow ? "reused" : "solved",
-                r.reused.surfaces ? "reused" : "built", r.reused.film ? ", film reused" : "");
+    char line[1024];
+    std::snprintf(line, sizeof line, "point %zu (%s): %lld spp in %.2f s; strands %s, solve %s, BVH %s%s", point.index,
+                  pointLabel(point, labels).c_str(), static_cast<long long>(r.render.spp), r.render.seconds,
+                  r.reused.strands ? "reused" : "built", r.reused.glow ? "reused" : "solved",
+                  r.reused.surfaces ? "reused" : "built", r.reused.film ? ", film reused" : "");
+    report.summaryLine(line);
   }
+  Json& summary = report.summary();
+  summary["points"] = points.size();
+  summary["rendered_points"] = mine.size();
+  summary["shard"] = {shard.index, shard.count};
+  summary["directory"] = o.out;
   if (shard.count > 1) {
     writeManifest(o.out, wedgeManifestJson(planJson, shard, records), shard);
-    std::printf("wedge shard %d/%d: %zu of %zu points in %s; glow wedge-merge %s builds wedge.json and sheet.png\n",
-                shard.index, shard.count, mine.size(), points.size(), o.out.c_str(), o.out.c_str());
+    report.wrote((fs::path(o.out) / ("wedge-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) +
+                                     ".json")).string(), "json");
+    report.summaryLine("wedge shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + ": " +
+                       std::to_string(mine.size()) + " of " + std::to_string(points.size()) + " points in " + o.out +
+                       "; glow wedge-merge " + o.out + " builds wedge.json and sheet.png");
     return;
   }
   MergedWedge whole;
@@ -114,10 +128,12 @@ void run(const WedgeOptions& o) {
   for (const Json& p : whole.manifest["points"])
     whole.sources.push_back((fs::path(o.out) / p["file"].get<std::string>()).string());
   writeSheet(o.out, whole);
-  std::printf("wedge: %zu points in %s: wedge.json, sheet.png\n", points.size(), o.out.c_str());
+  report.wrote((fs::path(o.out) / "wedge.json").string(), "json");
+  report.wrote((fs::path(o.out) / "sheet.png").string(), "png");
+  report.summaryLine("wedge: " + std::to_string(points.size()) + " points in " + o.out + ": wedge.json, sheet.png");
 }
 
-void runMerge(const std::vector<std::string>& dirs, std::string out) {
+void runMerge(const std::vector<std::string>& dirs, std::string out, Report& report) {
   if (out.empty()) out = dirs.front();
   MergedWedge merged = mergeWedgeManifests(dirs);
   fs::create_directories(out);
@@ -129,7 +145,12 @@ void runMerge(const std::vector<std::string>& dirs, std::string out) {
     merged.sources[i] = target.string();
   }
   writeSheet(out, merged);
-  std::printf("merged %zu points into %s: wedge.json and sheet.png\n", merged.sources.size(), out.c_str());
+  report.wrote((fs::path(out) / "wedge.json").string(), "json");
+  report.wrote((fs::path(out) / "sheet.png").string(), "png");
+  report.summary()["points"] = merged.sources.size();
+  report.summary()["directory"] = out;
+  report.summaryLine("merged " + std::to_string(merged.sources.size()) + " points into " + out +
+                     ": wedge.json and sheet.png");
 }
 
 }  // namespace
@@ -155,7 +176,8 @@ void addWedgeCommand(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("-o,--out", o->out, "Output directory")->required();
   addPresetEditOption(*cmd, o->edits);
-  cmd->callback([o] { run(*o); });
+  auto common = addCommonOptions(*cmd);
+  cmd->callback([o, common] { runReported("wedge", *common, [&](Report& r) { run(*o, r); }); });
 
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
@@ -165,7 +187,10 @@ void addWedgeCommand(CLI::App& app) {
       "points from other directories into the output and writes wedge.json and the contact sheet sheet.png.");
   merge->add_option("dirs", *dirs, "Directories the shards wrote (glow wedge --shard I/N -o DIR)")->required();
   merge->add_option("-o,--out", *out, "Output directory (default: the first DIR)");
-  merge->callback([dirs, out] { runMerge(*dirs, *out); });
+  auto mergeCommon = addCommonOptions(*merge);
+  merge->callback([dirs, out, mergeCommon] {
+    runReported("wedge-merge", *mergeCommon, [&](Report& r) { runMerge(*dirs, *out, r); });
+  });
 }
 
 }  // namespace glow::cli

@@ -65,9 +65,18 @@ TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
       {"solve", " solve " + preset + " -o " + dir.file("p.csv")},
       {"render", " render " + preset + " -o " + dir.file("r.exr") + " --png " + dir.file("r.png")},
       {"export-vdb", " export-vdb " + preset + " -o " + dir.file("g.vdb") + " --voxel 0.01"},
+      {"wedge", " wedge " + preset + " --vary /discharge/alpha0=10,30 --spp 1 -o " + dir.file("wedge")},
+      {"wedge-merge", " wedge-merge " + dir.file("wedge")},
+      {"merge", " merge " + dir.file("tile0.exr") + " " + dir.file("tile1.exr") + " -o " + dir.file("merged.exr")},
       {"preset-reference", " preset-reference"},
       {"preset-schema", " preset-schema"},
   };
+  for (int t = 0; t < 2; ++t)  // the tiles that `merge` merges
+    ASSERT_EQ(runSplit(test::cli() + " render " + preset + " --tile " + std::to_string(t) + "/2 -o " +
+                           dir.file("tile" + std::to_string(t) + ".exr") + " --quiet",
+                       dir)
+                  .exit_code,
+              0);
   for (const auto& [name, args] : commands) {
     SCOPED_TRACE(name);
     const Split json = runSplit(test::cli() + args + " --json", dir);
