@@ -1,8 +1,8 @@
 #include "pipeline/wedge_manifest.h"
 
+#include <cctype>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "io/atomic_file.h"
@@ -100,15 +100,31 @@ struct ManifestFile {
   Json json;
 };
 
+// "wedge-shard-I-of-N.json" with I and N decimal numbers: what `glow wedge --shard` writes.
+bool isShardManifestName(const std::string& name) {
+  auto digits = [&](size_t& at) {
+    const size_t from = at;
+    while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at]))) ++at;
+    return at > from;
+  };
+  auto literal = [&](size_t& at, const std::string& text) {
+    if (name.compare(at, text.size(), text) != 0) return false;
+    at += text.size();
+    return true;
+  };
+  size_t at = 0;
+  return literal(at, "wedge-shard-") && digits(at) && literal(at, "-of-") && digits(at) && literal(at, ".json") &&
+         at == name.size();
+}
+
 std::vector<ManifestFile> findManifests(const std::vector<std::string>& dirs) {
-  static const std::regex shardName(R"(wedge-shard-\d+-of-\d+\.json)");
   std::vector<ManifestFile> found;
   for (const std::string& dir : dirs) {
     if (!fs::is_directory(dir)) throw GlowError(dir + ": not a directory (glow wedge-merge takes wedge directories)");
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (name == "wedge.json" || std::regex_match(name, shardName)) names.push_back(name);
+      if (name == "wedge.json" || isShardManifestName(name)) names.push_back(name);
     }
     std::sort(names.begin(), names.end());
     for (const std::string& name : names) {
