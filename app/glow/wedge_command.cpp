@@ -90,14 +90,15 @@ void run(const WedgeOptions& o, Report& report) {
     };
     const WedgePointRender r = renderer.render(scene, request);
     if (report.showProgress()) progress.finish();
-    DenoisedImage denoised;
-    if (scene.render.denoise) denoised = denoise(denoiserInput(r.render.film), scene.render.denoiser);
-    ExrOptions exr = finalRenderExrOptions(scene, r.render, false);
-    exr.denoised = denoised.rgb;
+    // The point's image as glow render makes it (the film may be shared with an earlier point).
+    FinalRender image = r.render;
+    if (scene.render.denoise) denoiseFinal(image, scene.render.denoiser);
+    if (!image.denoiseError.empty()) throw GlowError("point " + std::to_string(point.index) + ": " + image.denoiseError);
+    ExrOptions exr = finalRenderExrOptions(scene, image, false);
     exr.attributes.emplace_back("glow:wedge_point", std::to_string(point.index));
     exr.attributes.emplace_back("glow:wedge_label", pointLabel(point, labels));
     const std::string file = (fs::path(o.out) / wedgePointFileName(point.index)).string();
-    writeExr(file, r.render.film, exr);
+    writeExr(file, image.film, exr);
     report.wrote(file, "exr");
     records.push_back(wedgePointJson(point, labels, r));
     // After every point, so a shard that stops half-way says what it finished.

@@ -116,20 +116,12 @@ py::dict filmDict(const FilmBuffers& f, const std::vector<float>& denoised) {
 
 struct Render {
   Scene scene;  // as rendered (resolution, spp)
-  FinalRender result;
-  std::vector<float> denoised;
+  FinalRender result;  // denoised too when asked (result.denoised)
 
-  py::dict buffers() const { return filmDict(result.film, denoised); }
-
-  void writeExr(const std::string& path) const {
-    ExrOptions exr = finalRenderExrOptions(scene, result, true);
-    exr.denoised = denoised;
-    glow::writeExr(path, result.film, exr);
-  }
-
-  void writePng(const std::string& path) const {
-    glow::writePng(path, result.film, {exposureScale(scene.camera), "", "", denoised});
-  }
+  py::dict buffers() const { return filmDict(result.film, result.denoised); }
+  // The files `glow render` writes, through the same functions.
+  void writeExr(const std::string& path) const { writeFinalExr(path, result, scene); }
+  void writePng(const std::string& path) const { writeFinalPng(path, result, scene); }
 };
 
 // ---- Solve ----------------------------------------------------------------------------------
@@ -298,6 +290,8 @@ class PyScene {
       request.region = PixelBounds{x0, y0, x1, y1};
     }
     if (denoise) requireDenoiser(out.scene.render.denoiser);
+    request.denoise = denoise;  // as glow render: a region is not denoised
+    request.denoiser = out.scene.render.denoiser;
     {
       py::gil_scoped_release release;
       std::lock_guard lock(mutex_);
@@ -305,7 +299,7 @@ class PyScene {
       if (threads) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(*threads));
       const std::shared_ptr<const SceneStages> stages = cache_.update(out.scene);
       out.result = renderFinal(Renderer(stages->render, rendererOptions(out.scene.render)), request);
-      if (denoise) out.denoised = glow::denoise(denoiserInput(out.result.film), out.scene.render.denoiser).rgb;
+      if (!out.result.denoiseError.empty()) throw GlowError(out.result.denoiseError);
     }
     return out;
   }

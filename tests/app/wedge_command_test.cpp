@@ -91,6 +91,21 @@ TEST(WedgeCommand, ProductWritesEveryPointTheManifestAndTheSheet) {
   EXPECT_EQ(in->spec().nchannels, 3);
 }
 
+// A preset that denoises gives denoised points, written as glow render writes them: Combined the
+// denoised image, Noisy Image the raw one, glow:denoiser saying which denoiser.
+TEST(WedgeCommand, ADenoisingPresetGivesDenoisedPoints) {
+  test::TempDir dir;
+  const std::string preset = test::writeSmallGlowPreset(dir.file("scene.json"));
+  const auto r = test::runCommand(wedge(preset, "--set /render/denoise=true -o " + dir.file("w")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int i = 0; i < 6; ++i) {
+    const ExrFilm point = readExr(dir.file("w/point-000" + std::to_string(i) + ".exr"));
+    EXPECT_EQ(point.attribute("glow:denoiser"), "builtin") << i;
+    ASSERT_EQ(point.denoised.size(), point.film.beauty.size()) << i;
+    EXPECT_NE(point.denoised, point.film.beauty) << "point " << i << " was not denoised";
+  }
+}
+
 TEST(WedgeCommand, ZipPairsTheValuesAndLinLogExpand) {
   test::TempDir dir;
   const std::string preset = test::writeSmallGlowPreset(dir.file("scene.json"));
