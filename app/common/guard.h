@@ -59,11 +59,19 @@ inline void installTerminateHandler(const char* program) {
 template <class Body>
 int runGuarded(const char* program, Body&& body) {
   installTerminateHandler(program);
+  int code = 1;
   try {
-    return body();
+    code = body();
   } catch (...) {
     return reportException(program);
   }
+  // A signal that came after the last check (the last output was already in place): the outputs
+  // are whole, and the process still ends by the signal, as it was asked to.
+  if (const int signal = pendingInterrupt()) {
+    std::cerr << program << ": " << Interrupted(signal).what() << " after its outputs were written\n";
+    exitBySignal(signal);
+  }
+  return code;
 }
 
 }  // namespace glow::app

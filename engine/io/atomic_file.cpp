@@ -189,8 +189,11 @@ void TemporaryFile::write(const void* data, size_t size) {
 
 void TemporaryFile::commit() {
   if (done_) throw GlowError("internal: " + displayPath(output_) + " committed twice");
-  throwIfInterrupted();  // the destructor removes the temporary as Interrupted unwinds
   if (::fsync(fd_) != 0) failPath(output_, std::string("cannot write: ") + std::strerror(errno));
+  // After the fsync, which can take a while for a big file: a signal that came during it still
+  // stops the rename (the destructor removes the temporary as Interrupted unwinds). What is left
+  // between this check and the rename is a few system calls.
+  throwIfInterrupted();
   // The rules once more, on what is at the name now: rename(2) replaces whatever entry is there.
   struct stat old {};
   if (::lstat(target_.c_str(), &old) != 0) {
