@@ -9,8 +9,10 @@
 namespace glow {
 
 namespace {
-// A generated strand: its sampled root, the strand, and its copy into the scene's set.
-constexpr uint64_t kBytesPerStrand = 2 * sizeof(Strand) + 2 * sizeof(uint32_t);
+// A generated strand: its sampled root, the strand, and its copy into the scene's set, plus 16
+// bytes for writing it out (`glow strands`' JSON measured 0.9 bytes a strand above the rest,
+// scripts/measure-memory.sh; docs/preset.md "Files and limits").
+constexpr uint64_t kBytesPerStrand = 2 * sizeof(Strand) + 2 * sizeof(uint32_t) + 16;
 }  // namespace
 
 std::vector<Strand> generateMeshStrands(const TriangleMesh& mesh, const SurfaceSharpness& sharpness,
