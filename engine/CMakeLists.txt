@@ -1,5 +1,9 @@
 # glow_engine: every algorithm of the product. Links no GL, GLFW or ImGui (the brief).
 file(GLOB_RECURSE GLOW_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The OpenVDB export is a library of its own (glow_vdb below): only `glow export-vdb` and its test
+# need it, OpenVDB's headers make it the slowest file to compile by far (3 min under ASan), and a
+# program that does not write volumes should not load OpenVDB's libraries at start-up.
+list(FILTER GLOW_ENGINE_SOURCES EXCLUDE REGEX "/io/vdb_export\\.cpp$")
 
 # Generated sources (generated_sources.cmake): core/build_config.h and the compiled-in gas data.
 include(${CMAKE_CURRENT_SOURCE_DIR}/generated_sources.cmake)
@@ -11,7 +15,10 @@ target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVAT
 target_compile_definitions(glow_engine PUBLIC _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_link_libraries(glow_engine PUBLIC
   glm::glm TBB::tbb embree OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-  PkgConfig::OCIO OpenVDB::openvdb Threads::Threads)
+  PkgConfig::OCIO Threads::Threads)
+
+add_library(glow_vdb STATIC io/vdb_export.cpp)
+target_link_libraries(glow_vdb PUBLIC glow_engine OpenVDB::openvdb)
 
 # Optional Intel Open Image Denoise (render/oidn_denoiser.h): off by default, and a warning, not
 # an error, when asked for and absent (Debian 12 does not package it).

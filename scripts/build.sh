@@ -7,15 +7,16 @@ cd "$(dirname "$0")/.."
 config=${1:-release}; shift || true
 case "$config" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_SANITIZE=ON -DGLOW_BUILD_BENCH=OFF) ;;
+  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_SANITIZE=ON) ;;
   fuzz) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_BUILD_FUZZERS=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++) ;;
   tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLOW_TSAN=ON -DGLOW_BUILD_BENCH=OFF -DGLOW_BUILD_EDITOR=OFF -DGLOW_BUILD_PYTHON=OFF) ;;
   *) echo "usage: scripts/build.sh [release|asan|fuzz|tsan]" >&2; exit 2 ;;
 esac
-# The sanitizer builds keep line tables only (-g1): their reports still name file and line, and
+# The sanitizer builds keep line tables only (-g1) and optimise at -O1, as the sanitizers' own
+# documentation recommends: their reports still name file and line, and
 # the compile and link take much less time and disk than full debug information.
 case "$config" in
-  asan|fuzz|tsan) flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG") ;;
+  asan|fuzz|tsan) flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG") ;;
 esac
 targets=()
 # TSan: only the threaded parts' tests (tests/CMakeLists.txt, docs/testing.md).

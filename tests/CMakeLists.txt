@@ -35,7 +35,7 @@ target_compile_definitions(glow_tests PRIVATE
 # GCC 12 warns inside OpenMesh's own property containers (-Wmaybe-uninitialized, a false positive
 # of the ASan build's inlining); our code in that file is checked by every other warning.
 set_source_files_properties(io/mesh_readers_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(glow_tests PRIVATE glow_engine glow_ui_core OpenMeshCore OpenEXR::OpenEXR GTest::gtest_main)
+target_link_libraries(glow_tests PRIVATE glow_engine glow_vdb glow_ui_core OpenMeshCore OpenEXR::OpenEXR GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
@@ -92,21 +92,14 @@ if(GLOW_BUILD_PYTHON)
   add_dependencies(glow_tests glow_python)
 endif()
 
-# The Slurm scripts on a real one-node cluster on localhost (docs/farm.md). Release only: it tests
-# the scripts and the bit-for-bit merges, which the sanitizer build's gtest cases cover already,
-# and the sanitizer binaries would triple its time.
-if(NOT GLOW_SANITIZE)
-  add_test(NAME slurm.local_cluster COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm/test-local-cluster.sh ${PROJECT_BINARY_DIR})
-  set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
-endif()
+# The Slurm scripts on a real one-node cluster on localhost (docs/farm.md).
+add_test(NAME slurm.local_cluster COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm/test-local-cluster.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 
 # Issue 14: install into a staging prefix, build the .deb, and render from each with the build
 # and the source hidden (tests/install/installed_render_test.sh). It needs root for a private
 # mount namespace, as CI runs it; elsewhere it exits 77, which ctest reports as skipped (the
-# reason is in its output). Release only: it checks the install rules and relocation, which do
-# not depend on the sanitizers, and the render it does is covered under ASan by the rest.
-if(NOT GLOW_SANITIZE)
-  add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
-endif()
+# reason is in its output).
+add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
