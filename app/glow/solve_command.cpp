@@ -12,6 +12,7 @@
 #include "common_options.h"
 #include "core/interrupt.h"
 #include "number_options.h"
+#include "discharge/accurate_solve.h"
 #include "discharge/glow_field.h"
 #include "discharge/solve_profile.h"
 #include "discharge/solve_summary.h"
@@ -28,7 +29,7 @@ struct SolveOptions {
   std::string preset, out;
   std::optional<std::string> integrator, mode, policy;
   std::optional<int64_t> steps;
-  std::optional<double> tolerance;
+  std::optional<double> tolerance, accuracy;
   PresetEditOptions edits;
 };
 
@@ -40,12 +41,14 @@ void applyOverrides(const SolveOptions& o, SolverSettings& s) {
   if (o.policy) s.policy = *parseStabilityPolicy(*o.policy);
   if (o.steps) s.steps = *o.steps;
   if (o.tolerance) s.tolerance = *o.tolerance;
+  if (o.accuracy) s.accuracy = *o.accuracy;
 }
 
 constexpr const char* kHeader =
     "strand,mesh,node,s,gamma,w,alpha,power,cumulative_power,active_radius,"
     "integrator,mode,policy,steps,substeps,rejected_steps,clamped_steps,max_step_rate,max_taken_rate,"
-    "clamped,saturated,unstable,step_limit,estimated_error,inaccurate,negligible_from";
+    "clamped,saturated,unstable,step_limit,estimated_error,inaccurate,negligible_from,"
+    "accuracy,choice,terms,interpolation_error,evaluations";
 
 // One row per strand and node (discharge/solve_profile.h), with the strand's solver diagnostics.
 void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& set) {
@@ -63,7 +66,11 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
         << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << "," << d.stepLimit
         << "," << d.errorEstimate << "," << d.inaccurate << ",";
     if (d.negligibleFrom >= 0.0) out << d.negligibleFrom;
-    out << "\n";
+    // The target is the user's: the chosen solve runs half of it in the march (accurate_solve.h).
+    const double target = d.choice == SolverChoice::Given ? solver.accuracy : 2.0 * solver.accuracy;
+    out << "," << target << "," << describeChoice(d.choice) << "," << describeTerms(strandTerms(g.solver.coefficients()))
+        << "," << d.interpolationError << "," << d.evaluations
+        << "\n";
   }
 }
 
@@ -87,7 +94,10 @@ void run(const SolveOptions& o, Report& report) {
   std::ostringstream line;
   line << "solved " << summary.strands << " strands, " << summary.all.substeps << " steps taken; total power "
        << summary.totalPower << "; max h|k| " << summary.all.maxStepRate << "; flags: " << describeFlags(summary.all)
-       << " (" << summary.flaggedStrands << " strands clamped, unstable, out of budget or inaccurate)\nwrote " << o.out;
+       << " (" << summary.flaggedStrands << " strands clamped, unstable, out of budget or inaccurate)";
+  if (summary.choices[static_cast<size_t>(SolverChoice::Given)] < summary.strands)
+    line << "\nchosen for the accuracy target: " << describeChoices(summary);
+  line << "\nwrote " << o.out;
   report.summaryLine(line.str());
   Json& json = report.summary();
   json["strands"] = summary.strands;
@@ -95,6 +105,7 @@ void run(const SolveOptions& o, Report& report) {
   json["flagged_strands"] = summary.flaggedStrands;
   json["total_power"] = summary.totalPower;
   json["solver"] = solverFlagsJson(summary.all);
+  json["choices"] = describeChoices(summary);
 }
 
 }  // namespace
@@ -114,6 +125,10 @@ void addSolveCommand(CLI::App& app) {
       ->check(CLI::IsMember({"euler", "midpoint", "rk4", "rk45", "exponential"}));
   cmd->add_option("--steps", o->steps, "Table intervals per strand")->transform(countIn(1, 1e6));
   cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(numberIn(1e-12, 1e-1));
+  cmd->add_option("--accuracy", o->accuracy,
+                  "Relative error target of each strand's emitted power: the solver chooses the integrator and the "
+                  "table's resolution (--steps is its first guess) and says why in the choice column; 0: as set")
+      ->check(numberIn(0.0, 1e-1));
   cmd->add_option("--mode", o->mode,
                   "cached: solve once into a table and interpolate; pointwise: integrate from the root at every "
                   "lookup (the paper's; every CSV row is such a lookup)")

@@ -44,14 +44,18 @@ struct StrandCoefficients {
     return kappa == 0.0 ? alpha0 : alpha0 * std::exp(-kappa * (inverseFieldProfile(s) - 1.0));
   }
   double ionDensityAt(double s) const { return ionDensity * ionProfile.factor(s / length); }
-  // Losses per unit length: attachment plus recombination during the drift, eta + beta P / v.
+  // Losses per unit length: attachment plus recombination during the drift, eta + beta P / v. A
+  // strand without recombination (beta P0 = 0) skips the profile lookup and the drift term.
   double lossRate(double s) const {
+    if (beta == 0.0 || ionDensity == 0.0) return eta;
     return eta + beta * ionDensityAt(s) * inverseFieldProfile(s) / driftSpeed;
   }
   // k(s) = alpha - eta - beta P / v: dGamma/ds = k Gamma (MODEL.md section 2).
   double growthRate(double s) const { return ionization(s) - lossRate(s); }
   // d(w^2)/ds = 4 D / v(s).
-  double widthRate(double s) const { return 4.0 * diffusion * inverseFieldProfile(s) / driftSpeed; }
+  double widthRate(double s) const {
+    return diffusion == 0.0 ? 0.0 : 4.0 * diffusion * inverseFieldProfile(s) / driftSpeed;
+  }
 
   // Rates at which the coefficients themselves change [1/m], for the default stability policy's
   // sub-step bound (strand_solver.cpp): |d ln v / ds| = 2 / (l + s), |d alpha / ds| / alpha0 and

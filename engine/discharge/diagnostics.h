@@ -7,6 +7,29 @@
 
 namespace glow {
 
+// Why a strand was solved the way it was: as its settings said, or chosen for an accuracy
+// target (discharge/accurate_solve.h), and then which property of its coefficients decided.
+enum class SolverChoice {
+  Given,       // integrator, steps and policy as set
+  Constant,    // k and alpha constant along s: exponential steps are exact
+  Polynomial,  // alpha constant, k piecewise polynomial: exponential steps integrate it exactly
+  Stiff,       // |k| L beyond the explicit methods' stability bounds: the unconditionally stable one
+  Smooth,      // varying coefficients: fourth order and stable, so the fewest steps
+};
+inline constexpr int kSolverChoiceCount = 5;
+
+// (No commas: it is a CSV field of `glow solve`.)
+inline const char* describeChoice(SolverChoice c) {
+  switch (c) {
+    case SolverChoice::Given: return "as set";
+    case SolverChoice::Constant: return "exponential (k and alpha constant: exact)";
+    case SolverChoice::Polynomial: return "exponential (k piecewise polynomial: Gamma exact)";
+    case SolverChoice::Stiff: return "exponential (stiff: stable for any step)";
+    case SolverChoice::Smooth: return "exponential (smooth: order 4 and stable: fewest steps)";
+  }
+  return "?";
+}
+
 struct StrandDiagnostics {
   double maxStepRate = 0.0;   // max over the requested steps of h |k|, before any sub-stepping
   double maxTakenRate = 0.0;  // max over the steps actually taken of h |k|
@@ -20,6 +43,9 @@ struct StrandDiagnostics {
   // Where the current became provably invisible for good and the rest was integrated without
   // error control (strand_solver.h); -1 when it never did.
   double negligibleFrom = -1.0;
+  SolverChoice choice = SolverChoice::Given;
+  double interpolationError = 0.0;  // of the table's dense output (accuracy target only)
+  int64_t evaluations = 0;          // evaluations of the coefficients (k, alpha, 4D/v at one s), every march
   bool clamped = false;     // a NaN, Inf, negative Gamma or decreasing w^2 / Q was clamped
   bool saturated = false;   // Gamma reached Gamma0 exp(K_max)
   bool unstable = false;    // a step with Gamma > 0 ran outside the integrator's stability bound
@@ -34,6 +60,8 @@ struct StrandDiagnostics {
     rejectedSteps += o.rejectedSteps;
     clampedSteps += o.clampedSteps;
     errorEstimate = std::max(errorEstimate, o.errorEstimate);
+    interpolationError = std::max(interpolationError, o.interpolationError);
+    evaluations += o.evaluations;
     if (o.negligibleFrom >= 0.0) negligibleFrom = std::max(negligibleFrom, o.negligibleFrom);
     clamped |= o.clamped;
     saturated |= o.saturated;

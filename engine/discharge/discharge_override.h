@@ -17,11 +17,12 @@ struct SolverOverride {
   std::optional<Integrator> integrator;
   std::optional<int64_t> steps;
   std::optional<double> tolerance;
+  std::optional<double> accuracy;
   std::optional<EvaluationMode> mode;
   std::optional<StabilityPolicy> policy;
 
   template <class V> void visitFields(V&& v) {
-    v(integrator); v(steps); v(tolerance); v(mode); v(policy);
+    v(integrator); v(steps); v(tolerance); v(accuracy); v(mode); v(policy);
   }
   bool operator==(const SolverOverride&) const = default;
 };

@@ -4,6 +4,7 @@
 // SI units; resolveCoefficients() (coefficients.h) turns them, with a gas, into the coefficients
 // of one strand. docs/preset-discharge.md lists every key with its unit, range and default.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "discharge/solver_settings.h"
@@ -82,5 +83,11 @@ struct DischargeSettings {
   }
   bool operator==(const DischargeSettings&) const = default;
 };
+
+// Why `key` of the discharge section ("solver/tolerance" for a key of its solver) changes nothing
+// under these settings, or nullptr when it does: the editor draws such a control disabled with
+// this as its tooltip. Only keys that a mode switch makes inert; a key never disables the key
+// that would switch it back on.
+const char* unusedBecause(const DischargeSettings& s, std::string_view key);
 
 }  // namespace glow

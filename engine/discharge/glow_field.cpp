@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/memory_budget.h"
+#include "discharge/accurate_solve.h"
 #include "discharge/coefficients.h"
 
 namespace glow {
@@ -34,8 +35,16 @@ void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLib
     g.diagnostics = StrandDiagnostics{};
     return;
   }
-  g.solver = StrandSolver(resolveCoefficients(settings, gas, length), settings.solver);
-  StrandSolution solution = g.solver.solve();
+  const StrandCoefficients coefficients = resolveCoefficients(settings, gas, length);
+  StrandSolution solution;
+  if (settings.solver.accuracy > 0.0) {  // the solver chooses (accurate_solve.h)
+    AccurateSolve chosen = solveToAccuracy(coefficients, settings.solver);
+    g.solver = chosen.solver;
+    solution = std::move(chosen.solution);
+  } else {
+    g.solver = StrandSolver(coefficients, settings.solver);
+    solution = g.solver.solve();
+  }
   g.table = std::move(solution.table);
   g.diagnostics = solution.diagnostics;
   // R(s) is non-decreasing (D >= 0), so a segment's largest radius is at its far end.
@@ -106,9 +115,12 @@ StrandSample GlowField::profile(size_t strand, double s) const {
   const GlowStrand& g = strands_[strand];
   if (g.degenerate()) return {};
   const StrandCoefficients& c = g.solver.coefficients();
-  const StrandState y = g.solver.settings().mode == EvaluationMode::PointWise
-                            ? g.solver.integrateTo(s)
-                            : g.table.at(s);
+  // Point-wise (the paper's) integrates from the root per lookup, except where an accuracy
+  // target is set and the table's dense output was checked to meet it: there the cache answers.
+  const SolverSettings& solver = g.solver.settings();
+  const bool tableMeetsAccuracy = solver.accuracy > 0.0 && g.diagnostics.interpolationError <= solver.accuracy;
+  const StrandState y = solver.mode == EvaluationMode::PointWise && !tableMeetsAccuracy ? g.solver.integrateTo(s)
+                                                                                        : g.table.at(s);
   StrandSample out;
   out.gamma = y.gamma;
   out.widthSq = y.widthSq;

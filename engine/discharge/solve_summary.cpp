@@ -9,11 +9,25 @@ SolveSummary summarizeSolve(const GlowField& field) {
     const GlowStrand& g = field.strand(i);
     const StrandDiagnostics& d = g.diagnostics;
     s.flaggedStrands += d.clamped || d.unstable || d.stepLimit || d.inaccurate;
-    if (g.degenerate()) ++s.skipped;
-    else ++s.strands;
+    if (g.degenerate()) {
+      ++s.skipped;
+    } else {
+      ++s.strands;
+      ++s.choices[static_cast<size_t>(d.choice)];
+    }
   }
   s.totalPower = field.totalPower();
   return s;
+}
+
+std::string describeChoices(const SolveSummary& s) {
+  std::string out;
+  for (int c = 0; c < kSolverChoiceCount; ++c) {
+    if (s.choices[static_cast<size_t>(c)] == 0) continue;
+    out += (out.empty() ? "" : "; ") + std::to_string(s.choices[static_cast<size_t>(c)]) + " " +
+           describeChoice(static_cast<SolverChoice>(c));
+  }
+  return out.empty() ? "as set" : out;
 }
 
 }  // namespace glow

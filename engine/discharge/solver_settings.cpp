@@ -49,4 +49,18 @@ std::optional<Integrator> parseIntegrator(std::string_view n) { return valueOf(k
 std::optional<EvaluationMode> parseEvaluationMode(std::string_view n) { return valueOf(kModeNames, n); }
 std::optional<StabilityPolicy> parseStabilityPolicy(std::string_view n) { return valueOf(kPolicyNames, n); }
 
+double solveTolerance(const SolverSettings& settings) {
+  return settings.accuracy > 0.0 ? settings.accuracy : kPolicyTolerance;
+}
+
+const char* unusedBecause(const SolverSettings& s, std::string_view key) {
+  const bool chosen = s.accuracy > 0.0;
+  if (chosen && (key == "integrator" || key == "policy" || key == "tolerance"))
+    return "solver.accuracy is set: the solver chooses the integrator and its error control per strand (set accuracy "
+           "to 0 to choose them yourself); steps is its first guess at the table";
+  if (key == "tolerance" && s.integrator != Integrator::DormandPrince45)
+    return "only the rk45 integrator reads a per-step tolerance";
+  return nullptr;
+}
+
 }  // namespace glow

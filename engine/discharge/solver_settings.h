@@ -32,6 +32,10 @@ enum class StabilityPolicy {
 // or the strand is flagged `inaccurate` (docs/solver.md, "Error control").
 inline constexpr double kPolicyTolerance = 1e-2;
 
+struct SolverSettings;
+// The tolerance a strand is solved and flagged to: its accuracy target, or the policy's 1%.
+double solveTolerance(const SolverSettings& settings);
+
 struct SolverSettings {
   Integrator integrator = Integrator::Exponential;
   // Table intervals (node_grid.h: uniform in ln(1 + s/l), or in s for the uniform column). The
@@ -39,6 +43,11 @@ struct SolverSettings {
   // table more than the accuracy.
   int64_t steps = 16;
   double tolerance = 1e-6;   // relative error per step of DormandPrince45
+  // A target for the relative error of each strand's emitted power (and its visible current and
+  // width, in the table's dense output too); 0: none, the integrator, steps and policy as given.
+  // With a target the solver chooses the integrator and the table's resolution
+  // (discharge/accurate_solve.h).
+  double accuracy = 0.0;
   EvaluationMode mode = EvaluationMode::Cached;
   StabilityPolicy policy = StabilityPolicy::Default;
 
@@ -50,6 +59,9 @@ struct SolverSettings {
       "scheme along s: euler (order 1, the paper's), midpoint (2), rk4 (4), rk45 (adaptive 5(4)), exponential");
     v("steps", steps, Range{1, 1e6}, "table intervals along the strand (rk45: output nodes)");
     v("tolerance", tolerance, Range{1e-12, 1e-1}, "relative error per step (rk45)");
+    v("accuracy", accuracy, Range{0.0, 1e-1},
+      "relative error target of each strand's emitted power, current and width (e.g. 1e-3): the solver chooses "
+      "the integrator and the table resolution that meet it and reports its choice; 0: integrator, steps and policy as given");
     v("mode", mode, Choices<EvaluationMode>{{{"cached", EvaluationMode::Cached}, {"pointwise", EvaluationMode::PointWise}}},
       "cached: solve once, interpolate; pointwise: integrate from the root per lookup (the paper's)");
     v("policy", policy, Choices<StabilityPolicy>{{{"default", StabilityPolicy::Default}, {"raw", StabilityPolicy::Raw}}},
@@ -57,6 +69,10 @@ struct SolverSettings {
   }
   bool operator==(const SolverSettings&) const = default;
 };
+
+// Why the solver key `key` changes nothing under `s`, or nullptr (discharge_settings.h's
+// unusedBecause, for the keys of the solver section).
+const char* unusedBecause(const SolverSettings& s, std::string_view key);
 
 // The names used by presets and the command line ("euler", "midpoint", "rk4", "rk45",
 // "exponential"; "cached", "pointwise"; "default", "raw").

@@ -82,6 +82,9 @@ struct StrandSolver::March {
   double relevantVariation = 0.0;
   struct { double start = 0.0, change = 0.0; } lastStep;  // ln Gamma at its start, and its change
   std::optional<GrowthBound> growth;
+  // When set, each table interval is stepped through its middle and the state there recorded:
+  // the check points of the table's dense output (accurate_solve.h).
+  std::vector<CheckPoint>* midpoints = nullptr;
 
   March(const StrandCoefficients& coefficients, const SolverSettings& s, StrandDiagnostics& diag, double scale)
       : c(coefficients),
@@ -90,8 +93,8 @@ struct StrandSolver::March {
         ode(coefficients),
         traits(traitsOf(s.integrator)),
         lnGammaSat(std::log(coefficients.rootCurrent) + coefficients.saturation),
-        tolerance(s.integrator == Integrator::DormandPrince45 ? std::min(s.tolerance, kPolicyTolerance)
-                                                              : kPolicyTolerance),
+        tolerance(s.integrator == Integrator::DormandPrince45 ? std::min(s.tolerance, solveTolerance(s))
+                                                              : solveTolerance(s)),
         logBudgetScale(scale),
         here(LocalRates::at(coefficients, 0.0)) {
     y.lnGamma = coefficients.rootCurrent > 0.0 ? std::log(coefficients.rootCurrent) : -kInfinity;
@@ -103,6 +106,16 @@ struct StrandSolver::March {
       const double rate = std::abs(here.k) + c.fieldLogRate(0.0) + c.ionizationVariation(0.0, here.alpha);
       trialStep = std::min(coefficients.length, std::pow(s.tolerance, 0.2) / std::max(rate, 1e-300));
     }
+  }
+
+  // The coefficients at s, counted: the work a solve does is its evaluations of them.
+  LocalRates at(double s) const {
+    ++d.evaluations;
+    return LocalRates::at(c, s);
+  }
+  double growthRateAt(double s) const {
+    ++d.evaluations;
+    return c.growthRate(s);
   }
 
   bool controlled() const { return settings.policy == StabilityPolicy::Default; }
@@ -130,8 +143,8 @@ struct StrandSolver::March {
       sc.widthRate[j] = r.widthRate;
     };
     put(0, here);
-    for (int j = 1; j < kStepNodes - 1; ++j) put(j, LocalRates::at(c, here.s + kStepNodeTheta[j] * h));
-    last = lands ? end : LocalRates::at(c, here.s + h);
+    for (int j = 1; j < kStepNodes - 1; ++j) put(j, at(here.s + kStepNodeTheta[j] * h));
+    last = lands ? end : at(here.s + h);
     put(kStepNodes - 1, last);
     return sc;
   }
@@ -256,7 +269,7 @@ struct StrandSolver::March {
       double lo = sc.s + kStepNodeTheta[j - 1] * sc.h, hi = sc.s + kStepNodeTheta[j] * sc.h;
       for (int it = 0; it < 60 && hi - lo > 1e-15 * hi; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (c.growthRate(mid) > 0.0 ? lo : hi) = mid;
+        (growthRateAt(mid) > 0.0 ? lo : hi) = mid;
       }
       return hi;
     }
@@ -330,6 +343,7 @@ struct StrandSolver::March {
       const double h = last ? rest : trialStep;
       const bool sat = saturated();
       const EmbeddedStep trial = dormandPrinceStep(ode, here.s, StrandState{1.0, y.widthSq, 0.0}, h, sat);
+      d.evaluations += traitsOf(Integrator::DormandPrince45).evaluationsPerStep;  // its stages
       --budget;
       const double gained = gamma0 * trial.solution.power, gainError = gamma0 * std::abs(trial.error.power);
       const double err = std::max(
@@ -349,7 +363,7 @@ struct StrandSolver::March {
         e.widthGain = r.widthGain > 0.0 ? std::abs(trial.error.widthSq) / r.widthGain : 0.0;
         StepCoefficients sc;  // for the step-rate diagnostics: k at both ends
         sc.h = h;
-        const LocalRates next = last ? end : LocalRates::at(c, here.s + h);
+        const LocalRates next = last ? end : at(here.s + h);
         sc.k.fill(here.k);
         sc.k.back() = next.k;
         accept(r, e, sc, next);
@@ -415,9 +429,19 @@ struct StrandSolver::March {
   // One table interval [here.s, sEnd].
   void advance(double sEnd) {
     ++d.steps;
-    const LocalRates end = LocalRates::at(c, sEnd);
+    const LocalRates end = at(sEnd);
     if (y.lnGamma > -kInfinity)
       d.maxStepRate = std::max(d.maxStepRate, (sEnd - here.s) * std::max(std::abs(here.k), std::abs(end.k)));
+    if (midpoints && sEnd > here.s) {  // a step boundary at the interval's middle, and its state
+      const LocalRates middle = at(0.5 * (here.s + sEnd));
+      advanceTo(middle);
+      midpoints->push_back({middle.s, node()});
+    }
+    advanceTo(end);
+  }
+
+  void advanceTo(const LocalRates& end) {
+    const double sEnd = end.s;
     while (here.s < sEnd) {
       if (!tail && budget <= 0) {
         d.stepLimit = true;
@@ -435,19 +459,21 @@ struct StrandSolver::March {
     lastStep = {};
     d.errorEstimate = std::max(
         logError + invisibleLogError + (y.power > 0.0 ? powerError / y.power : 0.0) + tailError, widthError);
-    d.inaccurate = d.errorEstimate > kPolicyTolerance;
+    d.inaccurate = d.errorEstimate > solveTolerance(settings);
   }
 
-  StrandNode node() const {
+  // The table node of the current state, with the rates at `at` (its position).
+  StrandNode node() const { return nodeAt(here); }
+  StrandNode nodeAt(const LocalRates& at) const {
     StrandNode n;
     n.lnGamma = y.lnGamma;
     n.gamma = std::exp(y.lnGamma);
     n.widthSq = y.widthSq;
     n.power = y.power;
-    n.alpha = here.alpha;
-    n.rate = saturatedRate(here.k);
-    n.widthRate = here.widthRate;
-    n.powerDensity = c.intensityScale * here.alpha * n.gamma;
+    n.alpha = at.alpha;
+    n.rate = saturatedRate(at.k);
+    n.widthRate = at.widthRate;
+    n.powerDensity = c.intensityScale * at.alpha * n.gamma;
     return n;
   }
 };
@@ -458,7 +484,8 @@ StrandSolver::StrandSolver(const StrandCoefficients& coefficients, const SolverS
 }
 
 template <typename OnNode>
-StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNode) const {
+StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNode,
+                                std::vector<CheckPoint>* midpoints) const {
   const NodeGrid grid = nodeGrid();
   // The e-folds an explicit method's log budget is spread over, as an exponential solve of the
   // whole strand measures them (a few dozen steps, against the thousands Euler takes; always the
@@ -477,6 +504,7 @@ StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNo
   }
   d = StrandDiagnostics{};
   March m(coefficients_, settings_, d, scale);
+  m.midpoints = midpoints;
   onNode(0, m.node());
   double s0 = 0.0;
   for (int64_t i = 0; i < grid.intervals(); ++i) {
@@ -493,10 +521,12 @@ StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNo
   return m.y.linear();
 }
 
-StrandSolution StrandSolver::solve() const {
+StrandSolution StrandSolver::solve(std::vector<CheckPoint>* midpoints) const {
   StrandSolution out;
   std::vector<StrandNode> nodes(static_cast<size_t>(settings_.steps) + 1);
-  march(coefficients_.length, out.diagnostics, [&](int64_t i, const StrandNode& node) { nodes[static_cast<size_t>(i)] = node; });
+  march(
+      coefficients_.length, out.diagnostics,
+      [&](int64_t i, const StrandNode& node) { nodes[static_cast<size_t>(i)] = node; }, midpoints);
   out.table = StrandTable(nodeGrid(), coefficients_.saturatedCurrent(), std::move(nodes));
   return out;
 }
@@ -504,7 +534,7 @@ StrandSolution StrandSolver::solve() const {
 StrandState StrandSolver::integrateTo(double s, StrandDiagnostics* diagnostics) const {
   StrandDiagnostics local;
   const double target = std::clamp(s, 0.0, coefficients_.length);
-  return march(target, diagnostics ? *diagnostics : local, [](int64_t, const StrandNode&) {});
+  return march(target, diagnostics ? *diagnostics : local, [](int64_t, const StrandNode&) {}, nullptr);
 }
 
 }  // namespace glow

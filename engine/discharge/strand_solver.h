@@ -24,13 +24,20 @@ struct StrandSolution {
   StrandDiagnostics diagnostics;
 };
 
+// The march's state at a position: a check point for the table's dense output.
+struct CheckPoint {
+  double s = 0.0;
+  StrandNode state;
+};
+
 class StrandSolver {
  public:
   StrandSolver() = default;
   StrandSolver(const StrandCoefficients& coefficients, const SolverSettings& settings);
 
-  // Cached mode: the state at all nodes of nodeGrid().
-  StrandSolution solve() const;
+  // Cached mode: the state at all nodes of nodeGrid(). With `midpoints`, every table interval is
+  // also stepped through its middle and the state there recorded (accurate_solve.h's check).
+  StrandSolution solve(std::vector<CheckPoint>* midpoints = nullptr) const;
   // Point-wise mode: the state at s in [0, L], integrated from the root.
   StrandState integrateTo(double s, StrandDiagnostics* diagnostics = nullptr) const;
 
@@ -53,7 +60,7 @@ class StrandSolver {
 
   // Calls onNode(n, state, rates) at each node s_n <= sEnd, then returns the state at sEnd.
   template <typename OnNode>
-  StrandState march(double sEnd, StrandDiagnostics& d, OnNode&& onNode) const;
+  StrandState march(double sEnd, StrandDiagnostics& d, OnNode&& onNode, std::vector<CheckPoint>* midpoints) const;
 
   StrandCoefficients coefficients_;
   SolverSettings settings_;

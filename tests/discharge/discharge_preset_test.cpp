@@ -48,7 +48,7 @@ TEST(DischargePreset, EveryKeyRoundTrips) {
   s.cutoff = 1e-4;
   s.saturation = 15.0;
   s.intensityScale = 2.0;
-  s.solver = {Integrator::RK4, 100, 1e-8, EvaluationMode::PointWise, StabilityPolicy::Raw};
+  s.solver = {Integrator::RK4, 100, 1e-8, 1e-3, EvaluationMode::PointWise, StabilityPolicy::Raw};
   const Json json = writeDischarge(s);
   EXPECT_EQ(writeDischarge(parse(json)), json);
   EXPECT_EQ(parse(json).ionDensityProfile, s.ionDensityProfile);

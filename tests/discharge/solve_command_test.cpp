@@ -141,5 +141,44 @@ TEST(SolveCommand, NumbersAreReadAsNumbers) {
       << fraction.output;
 }
 
+TEST(SolveCommand, AnAccuracyTargetSaysWhatItChoseAndMeetsIt) {
+  // The same strands solved to --accuracy 1e-4 and, as the reference, with rk45 at 1e-10: every
+  // strand's Q(L) within the target, and the CSV and the summary say what the solver chose.
+  GLOW_REQUIRE_SOLVE_COMMAND();
+  test::TempDir dir;
+  const std::string preset = writePreset(dir, R"({"gas": "neon", "beta": 0})");
+  const auto r = test::runCommand(test::cli() + " solve " + preset + " --accuracy 1e-4 --out " + dir.file("a.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("chosen for the accuracy target: 2 exponential"), std::string::npos) << r.output;
+  const auto ref = test::runCommand(test::cli() + " solve " + preset + " --integrator rk45 --tolerance 1e-10 --out " +
+                                    dir.file("r.csv"));
+  ASSERT_EQ(ref.exit_code, 0) << ref.output;
+  const Csv got = readCsv(dir.file("a.csv")), want = readCsv(dir.file("r.csv"));
+  auto lastPower = [](const Csv& csv, const std::string& strand) {
+    double q = -1.0;
+    for (const auto& row : csv.rows)
+      if (row.at("strand") == strand) q = std::stod(row.at("cumulative_power"));
+    return q;
+  };
+  for (const char* strand : {"0", "1"}) {
+    const double q = lastPower(got, strand), qRef = lastPower(want, strand);
+    ASSERT_GT(qRef, 0.0);
+    EXPECT_LE(std::abs(q - qRef), 1e-4 * qRef) << "strand " << strand;
+  }
+  const auto& row = got.rows.front();
+  EXPECT_EQ(row.at("accuracy"), "0.0001");
+  EXPECT_EQ(row.at("integrator"), "exponential");
+  EXPECT_NE(row.at("choice").find("exponential"), std::string::npos);
+  // beta = 0: no recombination; a tip field with Townsend's kappa, and diffusion.
+  EXPECT_EQ(row.at("terms").find("recombination"), std::string::npos) << row.at("terms");
+  for (const char* term : {"ionisation varies", "field varies", "diffusion"})
+    EXPECT_NE(row.at("terms").find(term), std::string::npos) << row.at("terms");
+  EXPECT_GT(std::stoll(row.at("evaluations")), 0);
+  EXPECT_EQ(want.rows.front().at("choice"), "as set");
+  const auto range = test::runCommand(test::cli() + " solve " + preset + " --accuracy 0.5 --out " + dir.file("x.csv"));
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_NE(range.output.find("[0, 0.1]"), std::string::npos) << range.output;
+}
+
 }  // namespace
 }  // namespace glow

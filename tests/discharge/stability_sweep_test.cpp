@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "closed_form.h"
+#include "discharge/accurate_solve.h"
 #include "discharge/integrators.h"
 #include "discharge/strand_solver.h"
 
@@ -154,6 +155,41 @@ TEST(StabilitySweep, ExtremesStayFiniteNonNegativeAndAccurate) {
               static_cast<long long>(tally.lookups),
               static_cast<long long>(tally.compared), static_cast<long long>(tally.unstableRaw), seconds);
   EXPECT_GT(tally.unstableRaw, 0);
+}
+
+// The same extremes with an accuracy target (solver.accuracy): the solver's own choice stays finite
+// and non-negative, and it meets the target against the refined exponential reference or says
+// it did not (inaccurate, step limit or clamped).
+TEST(StabilitySweep, ExtremesWithAnAccuracyTargetStayFiniteNonNegativeAndMeetItOrFlag) {
+  std::vector<double> values{0.0};
+  for (int e = -6; e <= 7; ++e) values.push_back(std::pow(10.0, e));
+  int solves = 0, flagged = 0;
+  for (Swept p : {Swept::Alpha, Swept::Eta, Swept::Recombination, Swept::Diffusion})
+    for (double value : values)
+      for (double length : {1e-6, 1.0, 1e3}) {
+        const StrandCoefficients c = sweptStrand(p, value, length);
+        SolverSettings ref;
+        ref.integrator = Integrator::Exponential;
+        ref.steps = 4096;
+        ref.accuracy = 1e-7;  // the march's error control to 1e-7, on a fine table
+        const StrandSolution reference = StrandSolver(c, ref).solve();
+        SolverSettings settings;
+        settings.accuracy = 1e-3;
+        const AccurateSolve chosen = solveToAccuracy(c, settings);
+        const std::string label = std::string(nameOf(p)) + "=" + std::to_string(value) + " L=" + std::to_string(length);
+        for (const StrandNode& n : chosen.solution.table.nodes()) ASSERT_TRUE(sane(n)) << label;
+        ++solves;
+        const StrandDiagnostics& d = chosen.solution.diagnostics;
+        if (d.inaccurate || d.stepLimit || d.clamped) {
+          ++flagged;
+          continue;
+        }
+        if (reference.diagnostics.inaccurate || reference.diagnostics.stepLimit) continue;
+        const double q = chosen.solution.table.totalPower(), qRef = reference.table.totalPower();
+        EXPECT_LE(std::abs(q - qRef), 1e-3 * qRef + 1e-300) << label << " Q " << q << " vs " << qRef;
+      }
+  std::printf("[ sweep ] accuracy 1e-3: %d solves, %d flagged\n", solves, flagged);
+  EXPECT_LE(flagged, solves / 10);
 }
 
 TEST(StabilitySweep, RawExplicitBeyondTheBoundIsReportedUnstable) {

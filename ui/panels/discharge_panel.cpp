@@ -4,6 +4,7 @@
 
 #include "discharge/discharge_override.h"
 #include "discharge/gas.h"
+#include "discharge/solve_summary.h"
 #include "panels/field_widgets.h"
 #include "panels/panels.h"
 
@@ -29,6 +30,7 @@ bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& 
   FieldEditor editor;
   editor.pointer = pointer;
   editor.wedge = [&ctx](const WedgeAxisField& axis) { wedgeThis(ctx, axis); };
+  editor.unusedBecause = [&s](std::string_view key) { return unusedBecause(s, key); };
   bool changed = gasCombo(s.gas);
   WedgeAxisField gases;  // "Wedge this" on the gas: every gas of the library
   for (const Gas& g : GasLibrary::builtin().gases()) gases.list += (gases.list.empty() ? "" : ",") + g.name;
@@ -109,9 +111,16 @@ void drawDiagnostics(EditorContext& ctx) {
   line("saturated (K_max)", saturated, ImVec4(0.9f, 0.6f, 0.3f, 1));
   line("unstable (raw)", unstable, ImVec4(1.0f, 0.35f, 0.3f, 1));
   line("clamped", clamped, ImVec4(1.0f, 0.35f, 0.3f, 1));
-  line("inaccurate (estimate above 1%)", inaccurate, ImVec4(1.0f, 0.35f, 0.3f, 1));
+  line("inaccurate (estimate above the target, or 1%)", inaccurate, ImVec4(1.0f, 0.35f, 0.3f, 1));
   line("out of steps (rest exponential)", outOfSteps, ImVec4(1.0f, 0.35f, 0.3f, 1));
   ImGui::Text("largest error bound %.2e (the solver's own estimate)", maxEstimate);
+  // With solver.accuracy set the solver chose each strand's solve (discharge/accurate_solve.h).
+  const SolveSummary summary = summarizeSolve(glow);
+  if (summary.choices[static_cast<size_t>(SolverChoice::Given)] < summary.strands) {
+    ImGui::TextWrapped("chosen for the accuracy target: %s", describeChoices(summary).c_str());
+    fieldTooltip("Each strand's integrator and table steps, chosen as the cheapest that meet solver.accuracy; "
+                 "glow solve's CSV has the choice, the terms each strand has and the evaluations it cost");
+  }
   if (status.accuracy.valid)
     ImGui::Text("estimated error %.2e (vs converged solve, %.2f ms)", status.accuracy.relativeError, status.accuracy.referenceMs);
   else

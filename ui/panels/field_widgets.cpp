@@ -45,7 +45,7 @@ std::string fieldLabel(const char* key) {
 }
 
 void fieldTooltip(const char* doc) {
-  if (doc && *doc && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", doc);
+  if (doc && *doc && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", doc);
 }
 
 WedgeAxisField defaultWedgeAxis(const std::string& pointer, double value, Range range, bool integer) {
@@ -90,28 +90,38 @@ void FieldEditor::offerWedge(const char* key, const WedgeAxisField& axis) {
   ImGui::PopID();
 }
 
+FieldEditor::FieldScope FieldEditor::beginField(const char* key, const char* doc) const {
+  const char* reason = unusedBecause ? unusedBecause(nested + key) : nullptr;
+  if (!reason) return FieldScope(false, doc ? doc : "");
+  ImGui::BeginDisabled();
+  return FieldScope(true, std::string("Unused: ") + reason + (doc && *doc ? std::string("\n\n") + doc : ""));
+}
+
 void FieldEditor::operator()(const char* k, double& f, Range r, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   const std::string label = fieldLabel(k);
   const DragStyle s = styleFor(r, f);
   double lo = r.lo, hi = r.hi;
   const bool edited = s.slider ? ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &f, &lo, &hi, "%.4g", s.flags)
                                : ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &f, s.speed, &lo, &hi, "%.4g", s.flags);
   changed |= edited;
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
   offerWedge(k, defaultWedgeAxis("", f, r, false));
 }
 
 void FieldEditor::operator()(const char* k, int64_t& f, Range r, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   const std::string label = fieldLabel(k);
   int64_t lo = static_cast<int64_t>(std::max(r.lo, -9e18)), hi = static_cast<int64_t>(std::min(r.hi, 9e18));
   ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
   if (lo >= 0 && hi > 1000) flags |= ImGuiSliderFlags_Logarithmic;
   changed |= ImGui::SliderScalar(label.c_str(), ImGuiDataType_S64, &f, &lo, &hi, "%lld", flags);
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
   offerWedge(k, defaultWedgeAxis("", static_cast<double>(f), r, true));
 }
 
 void FieldEditor::operator()(const char* k, Vec3& f, Range r, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   const std::string label = fieldLabel(k);
   double lo = r.lo, hi = r.hi;
   const bool colour = std::string(k).find("albedo") != std::string::npos || std::string(k) == "tint" ||
@@ -127,34 +137,38 @@ void FieldEditor::operator()(const char* k, Vec3& f, Range r, const char* doc) {
     changed |= ImGui::DragScalarN(label.c_str(), ImGuiDataType_Double, &f.x, 3, speed, &lo, &hi, "%.4g",
                                   ImGuiSliderFlags_AlwaysClamp);
   }
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
 }
 
 void FieldEditor::operator()(const char* k, Vec2& f, Range r, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   const std::string label = fieldLabel(k);
   double lo = r.lo, hi = r.hi;
   const float speed = static_cast<float>(std::max(glm::length(f) * 0.005, 1e-3));
   changed |= ImGui::DragScalarN(label.c_str(), ImGuiDataType_Double, &f.x, 2, speed, &lo, &hi, "%.4g",
                                 ImGuiSliderFlags_AlwaysClamp);
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
 }
 
 void FieldEditor::operator()(const char* k, bool& f, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   changed |= ImGui::Checkbox(fieldLabel(k).c_str(), &f);
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
   WedgeAxisField axis;
   axis.list = "false,true";
   offerWedge(k, axis);
 }
 
 void FieldEditor::operator()(const char* k, std::string& f, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   changed |= ImGui::InputText(fieldLabel(k).c_str(), &f, ImGuiInputTextFlags_EnterReturnsTrue);
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
 }
 
 void FieldEditor::operator()(const char* k, uint64_t& f, const char* doc) {
+  const FieldScope scope = beginField(k, doc);
   changed |= ImGui::DragScalar(fieldLabel(k).c_str(), ImGuiDataType_U64, &f, 1.0f);
-  fieldTooltip(doc);
+  fieldTooltip(scope.tip.c_str());
 }
 
 }  // namespace glow::ui

@@ -4,6 +4,8 @@
 // the meaning as the tooltip. Wide positive ranges get logarithmic sliders, as in Houdini.
 #include <functional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include <imgui.h>
 
@@ -29,6 +31,23 @@ struct FieldEditor {
   std::string pointer;
   std::function<void(const WedgeAxisField&)> wedge;
   void offerWedge(const char* key, const WedgeAxisField& axis);
+  // Why a key changes nothing in the current mode, or nullptr (engine: unusedBecause): such a
+  // control is drawn disabled, the reason first in its tooltip. Keys are relative to where the
+  // visit began, nested ones with their struct's key ("solver/tolerance").
+  std::function<const char*(std::string_view key)> unusedBecause;
+  std::string nested;  // "" or the keys of the structs being visited, "solver/"
+
+  // One field's widget scope: disabled (until it ends) when its key is unused; `tip` is its tooltip.
+  struct FieldScope {
+    bool disabled = false;
+    std::string tip;
+    FieldScope(bool disabled_, std::string tip_) : disabled(disabled_), tip(std::move(tip_)) {}
+    FieldScope(const FieldScope&) = delete;
+    ~FieldScope() {
+      if (disabled) ImGui::EndDisabled();
+    }
+  };
+  FieldScope beginField(const char* key, const char* doc) const;
 
   void operator()(const char* k, double& f, Range r, const char* doc);
   void operator()(const char* k, int64_t& f, Range r, const char* doc);
@@ -44,14 +63,17 @@ struct FieldEditor {
     const bool open = ImGui::TreeNodeEx(label.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
     fieldTooltip(doc);
     if (!open) return;
-    const std::string outer = pointer;
+    const std::string outer = pointer, outerNested = nested;
     pointer += std::string("/") + k;
+    nested += std::string(k) + "/";
     f.visitFields(*this);
     pointer = outer;
+    nested = outerNested;
     ImGui::TreePop();
   }
   template <class E>
   void operator()(const char* k, E& f, const Choices<E>& c, const char* doc) {
+    const FieldScope scope = beginField(k, doc);
     const std::string label = fieldLabel(k);
     if (ImGui::BeginCombo(label.c_str(), c.nameOf(f))) {
       for (const auto& [name, value] : c.names)
@@ -61,7 +83,7 @@ struct FieldEditor {
         }
       ImGui::EndCombo();
     }
-    fieldTooltip(doc);
+    fieldTooltip(scope.tip.c_str());
     WedgeAxisField axis;
     for (const auto& [name, value] : c.names) axis.list += (axis.list.empty() ? "" : ",") + std::string(name);
     offerWedge(k, axis);

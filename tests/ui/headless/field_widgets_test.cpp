@@ -14,13 +14,15 @@
 namespace glow::ui {
 namespace {
 
-// FieldEditor that also keeps where each top-level widget was drawn, by key.
+// FieldEditor that also keeps where each top-level widget was drawn, and whether disabled, by key.
 struct PlacedFields : FieldEditor {
   std::map<std::string, ImRect> rects;
+  std::map<std::string, bool> disabled;
   template <class... A>
   void operator()(const char* k, A&&... a) {
     FieldEditor::operator()(k, std::forward<A>(a)...);
     rects[k] = ImRect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    disabled[k] = (GImGui->LastItemData.InFlags & ImGuiItemFlags_Disabled) != 0;
   }
 };
 
@@ -132,6 +134,82 @@ TEST(WedgeAxisField, SpecAndFromSpecReadEachOtherBack) {
   }
   EXPECT_EQ(WedgeAxisField::fromSpec("/x", "log:25:400:5").mode, WedgeAxisField::Mode::Log);
   EXPECT_EQ(WedgeAxisField::fromSpec("/x", "lin:1:2").mode, WedgeAxisField::Mode::List);  // malformed: --vary says why
+}
+
+// Controls that do nothing in the current mode (unusedBecause) are drawn disabled: a click on
+// them changes nothing, hovering shows why; the same click on a control in use changes it.
+TEST(UnusedControls, AreDisabledAClickChangesNothingAndTheTooltipSaysWhy) {
+  for (IonizationSource mode : {IonizationSource::Direct, IonizationSource::Townsend}) {
+    test::HeadlessImGui gui;
+    DischargeSettings d;
+    d.ionization = mode;
+    PlacedFields placed;
+    auto draw = [&] {
+      ImGui::SetNextWindowPos(ImVec2(0, 0));
+      ImGui::SetNextWindowSize(ImVec2(600, 700));
+      ImGui::Begin("Properties");
+      placed.unusedBecause = [&d](std::string_view key) { return unusedBecause(d, key); };
+      d.visitFields(placed);
+      ImGui::End();
+    };
+    gui.frame(draw);
+    const bool direct = mode == IonizationSource::Direct;
+    const char* unused = direct ? "pressure" : "alpha0";
+    const char* used = direct ? "alpha0" : "pressure";
+    EXPECT_TRUE(placed.disabled.at(unused)) << unused;
+    EXPECT_FALSE(placed.disabled.at(used)) << used;
+    EXPECT_FALSE(placed.disabled.at("beta"));
+    const DischargeSettings before = d;
+    // A press and a drag to the left: a slider follows the mouse, a drag field changes with it.
+    auto dragLeft = [&](const ImRect& r) {
+      ImGuiIO& io = ImGui::GetIO();
+      io.MousePos = ImVec2(r.Min.x + 0.3f * r.GetWidth(), r.GetCenter().y);
+      gui.frame(draw);
+      io.MouseDown[0] = true;
+      gui.frame(draw);
+      for (int i = 1; i <= 10; ++i) {
+        io.MousePos.x -= 8.0f;
+        gui.frame(draw);
+      }
+      io.MouseDown[0] = false;
+      gui.frame(draw);
+    };
+    dragLeft(placed.rects.at(unused));
+    EXPECT_EQ(d, before) << "a drag on the disabled " << unused << " changed the settings";
+    dragLeft(placed.rects.at(used));
+    EXPECT_NE(d, before) << "the same drag on " << used << " changes it";
+    const ImRect u = placed.rects.at(unused);
+    // Hovering the disabled control opens its tooltip.
+    ImGui::GetIO().MousePos = u.GetCenter();
+    for (int i = 0; i < 40; ++i) gui.frame(draw);  // past the hover delay
+    ImGuiWindow* tip = ImGui::FindWindowByName("##Tooltip_00");
+    ASSERT_NE(tip, nullptr) << "no tooltip over the disabled " << unused;
+    EXPECT_TRUE(tip->Active || tip->WasActive);
+  }
+}
+
+TEST(UnusedControls, TheReasonsFollowTheMode) {
+  DischargeSettings d;
+  d.ionization = IonizationSource::Direct;
+  EXPECT_NE(unusedBecause(d, "pressure"), nullptr);
+  EXPECT_NE(unusedBecause(d, "root_field"), nullptr);
+  EXPECT_EQ(unusedBecause(d, "alpha0"), nullptr);
+  d.ionization = IonizationSource::Townsend;
+  EXPECT_EQ(unusedBecause(d, "pressure"), nullptr);
+  EXPECT_NE(std::string(unusedBecause(d, "eta")).find("townsend"), std::string::npos);
+  EXPECT_EQ(unusedBecause(d, "falloff_length"), nullptr);
+  d.field = FieldProfile::Uniform;
+  EXPECT_NE(unusedBecause(d, "falloff_length"), nullptr);
+  EXPECT_NE(unusedBecause(d, "solver/tolerance"), nullptr);  // exponential: no per-step tolerance
+  d.solver.integrator = Integrator::DormandPrince45;
+  EXPECT_EQ(unusedBecause(d, "solver/tolerance"), nullptr);
+  d.solver.accuracy = 1e-3;  // the solver chooses: integrator, policy and tolerance do nothing
+  for (const char* key : {"solver/integrator", "solver/policy", "solver/tolerance"})
+    EXPECT_NE(std::string(unusedBecause(d, key)).find("accuracy"), std::string::npos) << key;
+  EXPECT_EQ(unusedBecause(d, "solver/steps"), nullptr);     // its first guess
+  EXPECT_EQ(unusedBecause(d, "solver/accuracy"), nullptr);  // never the key that switches back
+  EXPECT_EQ(unusedBecause(d, "ionization"), nullptr);
+  EXPECT_EQ(unusedBecause(d, "field"), nullptr);
 }
 
 }  // namespace
