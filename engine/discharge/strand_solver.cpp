@@ -85,6 +85,10 @@ struct StrandSolver::March {
   // When set, each table interval is stepped through its middle and the state there recorded:
   // the check points of the table's dense output (accurate_solve.h).
   std::vector<CheckPoint>* midpoints = nullptr;
+  // Under the default policy, steps land on the ion-density profile's knots, where k has kinks:
+  // within a step k is then smooth (polynomial, for a linear profile in a uniform field, which the
+  // exponential step integrates exactly), and the error estimate is not inflated by a kink.
+  std::vector<double> kinks;
 
   March(const StrandCoefficients& coefficients, const SolverSettings& s, StrandDiagnostics& diag, double scale)
       : c(coefficients),
@@ -100,6 +104,9 @@ struct StrandSolver::March {
     y.lnGamma = coefficients.rootCurrent > 0.0 ? std::log(coefficients.rootCurrent) : -kInfinity;
     y.widthSq = sqr(coefficients.rootWidth);
     lnPeak = y.lnGamma;
+    if (controlled() && c.beta > 0.0 && c.ionDensity > 0.0)
+      for (const IonDensityKnot& k : c.ionProfile.knots)
+        if (k.u > 0.0 && k.u < 1.0) kinks.push_back(k.u * c.length);
     // First trial step of the adaptive integrator: where the solution changes by about
     // tolerance^(1/5) (its local error then sits near the tolerance), at most the strand.
     if (s.integrator == Integrator::DormandPrince45) {
@@ -432,12 +439,22 @@ struct StrandSolver::March {
     const LocalRates end = at(sEnd);
     if (y.lnGamma > -kInfinity)
       d.maxStepRate = std::max(d.maxStepRate, (sEnd - here.s) * std::max(std::abs(here.k), std::abs(end.k)));
-    if (midpoints && sEnd > here.s) {  // a step boundary at the interval's middle, and its state
-      const LocalRates middle = at(0.5 * (here.s + sEnd));
-      advanceTo(middle);
-      midpoints->push_back({middle.s, node()});
+    // Landings inside the interval, in order: the profile's kinks, and with `midpoints` the
+    // interval's middle (a step boundary there, and its state recorded).
+    const double middle = 0.5 * (here.s + sEnd);
+    bool checked = !(midpoints && sEnd > here.s);
+    for (auto k = std::upper_bound(kinks.begin(), kinks.end(), here.s); k != kinks.end() && *k < sEnd; ++k) {
+      if (!checked && middle <= *k) checked = recordCheckPoint(middle);
+      advanceTo(at(*k));
     }
+    if (!checked) recordCheckPoint(middle);
     advanceTo(end);
+  }
+
+  bool recordCheckPoint(double s) {
+    if (s > here.s) advanceTo(at(s));
+    midpoints->push_back({here.s, node()});
+    return true;
   }
 
   void advanceTo(const LocalRates& end) {

@@ -158,9 +158,10 @@ std::vector<FixedChoice> fixedChoices() {
 
 // Issue 17 asks for at most twice the cheapest fixed choice. Not met yet, so disabled (gtest
 // reports it as such; run it with --gtest_also_run_disabled_tests): the chosen solve costs 2.6 to
-// 24 times that (docs/solver.md "Accuracy as a setting"), because the check of the table's dense
+// 27 times that (docs/solver.md "Accuracy as a setting"), because the check of the table's dense
 // output steps every interval through its middle (twice the march), the first guess of the table
-// is retried, and a kink of the ion profile inflates the error estimate.
+// is retried, and a profiled strand's table is refined until its dense output is right across
+// the profile's kinks, which errorAgainst (at the reference's nodes) does not sample.
 TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt) {
   for (const NamedStrand& strand : cases()) {
     const StrandSolution ref = reference(strand.c);
