@@ -66,9 +66,7 @@ void writeProfile(std::ostream& out, const GlowField& field, const StrandSet& se
         << "," << d.maxTakenRate << "," << d.clamped << "," << d.saturated << "," << d.unstable << "," << d.stepLimit
         << "," << d.errorEstimate << "," << d.inaccurate << ",";
     if (d.negligibleFrom >= 0.0) out << d.negligibleFrom;
-    // The target is the user's: the chosen solve runs half of it in the march (accurate_solve.h).
-    const double target = d.choice == SolverChoice::Given ? solver.accuracy : 2.0 * solver.accuracy;
-    out << "," << target << "," << describeChoice(d.choice) << "," << describeTerms(strandTerms(g.solver.coefficients()))
+    out << "," << solver.accuracy << "," << describeChoice(d.choice) << "," << describeTerms(strandTerms(g.solver.coefficients()))
         << "," << d.interpolationError << "," << d.evaluations
         << "\n";
   }

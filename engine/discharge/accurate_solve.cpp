@@ -76,11 +76,10 @@ double interpolationError(const StrandTable& table, const std::vector<CheckPoint
 AccurateSolve solveToAccuracy(const StrandCoefficients& c, const SolverSettings& settings) {
   constexpr int64_t kMaxSteps = 1'000'000;
   constexpr int kAttempts = 6;
-  const double half = 0.5 * settings.accuracy;  // to the march, and to the dense output
+  const double half = 0.5 * settings.accuracy;  // the dense output's share; the march has the other
   SolverSettings s = settings;
   s.integrator = Integrator::Exponential;
   s.policy = StabilityPolicy::Default;
-  s.accuracy = half;
   int64_t steps = std::clamp<int64_t>(settings.steps, 1, kMaxSteps);
   int64_t evaluations = 0;
   AccurateSolve best;

@@ -49,8 +49,8 @@ std::optional<Integrator> parseIntegrator(std::string_view n) { return valueOf(k
 std::optional<EvaluationMode> parseEvaluationMode(std::string_view n) { return valueOf(kModeNames, n); }
 std::optional<StabilityPolicy> parseStabilityPolicy(std::string_view n) { return valueOf(kPolicyNames, n); }
 
-double solveTolerance(const SolverSettings& settings) {
-  return settings.accuracy > 0.0 ? settings.accuracy : kPolicyTolerance;
+double marchTolerance(const SolverSettings& settings) {
+  return settings.accuracy > 0.0 ? 0.5 * settings.accuracy : kPolicyTolerance;
 }
 
 const char* unusedBecause(const SolverSettings& s, std::string_view key) {

@@ -33,8 +33,9 @@ enum class StabilityPolicy {
 inline constexpr double kPolicyTolerance = 1e-2;
 
 struct SolverSettings;
-// The tolerance a strand is solved and flagged to: its accuracy target, or the policy's 1%.
-double solveTolerance(const SolverSettings& settings);
+// The error a strand's march is controlled and flagged to: half its accuracy target (the other
+// half is the table's dense output, accurate_solve.h), or the policy's 1% without one.
+double marchTolerance(const SolverSettings& settings);
 
 struct SolverSettings {
   Integrator integrator = Integrator::Exponential;

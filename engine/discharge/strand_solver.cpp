@@ -97,8 +97,8 @@ struct StrandSolver::March {
         ode(coefficients),
         traits(traitsOf(s.integrator)),
         lnGammaSat(std::log(coefficients.rootCurrent) + coefficients.saturation),
-        tolerance(s.integrator == Integrator::DormandPrince45 ? std::min(s.tolerance, solveTolerance(s))
-                                                              : solveTolerance(s)),
+        tolerance(s.integrator == Integrator::DormandPrince45 ? std::min(s.tolerance, marchTolerance(s))
+                                                              : marchTolerance(s)),
         logBudgetScale(scale),
         here(LocalRates::at(coefficients, 0.0)) {
     y.lnGamma = coefficients.rootCurrent > 0.0 ? std::log(coefficients.rootCurrent) : -kInfinity;
@@ -476,7 +476,7 @@ struct StrandSolver::March {
     lastStep = {};
     d.errorEstimate = std::max(
         logError + invisibleLogError + (y.power > 0.0 ? powerError / y.power : 0.0) + tailError, widthError);
-    d.inaccurate = d.errorEstimate > solveTolerance(settings);
+    d.inaccurate = d.errorEstimate > marchTolerance(settings);
   }
 
   // The table node of the current state, with the rates at `at` (its position).

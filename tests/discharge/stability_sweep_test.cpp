@@ -171,7 +171,7 @@ TEST(StabilitySweep, ExtremesWithAnAccuracyTargetStayFiniteNonNegativeAndMeetItO
         SolverSettings ref;
         ref.integrator = Integrator::Exponential;
         ref.steps = 4096;
-        ref.accuracy = 1e-7;  // the march's error control to 1e-7, on a fine table
+        ref.accuracy = 1e-7;  // the march's error control to half of 1e-7, on a fine table
         const StrandSolution reference = StrandSolver(c, ref).solve();
         SolverSettings settings;
         settings.accuracy = 1e-3;

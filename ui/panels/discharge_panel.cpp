@@ -90,8 +90,13 @@ void drawDiagnostics(EditorContext& ctx) {
   const GlowField& glow = *stages->glow;
   size_t substepped = 0, saturated = 0, unstable = 0, clamped = 0, inaccurate = 0, outOfSteps = 0;
   double maxRate = 0.0, maxEstimate = 0.0;
+  SolveSummary chosen;  // only its choice counts: the reasons of an accuracy target's solves
   for (size_t i = 0; i < glow.strandCount(); ++i) {
     const StrandDiagnostics& d = glow.strand(i).diagnostics;
+    if (!glow.strand(i).degenerate()) {
+      ++chosen.strands;
+      ++chosen.choices[static_cast<size_t>(d.choice)];
+    }
     substepped += d.substeps > d.steps;
     saturated += d.saturated;
     unstable += d.unstable;
@@ -115,9 +120,8 @@ void drawDiagnostics(EditorContext& ctx) {
   line("out of steps (rest exponential)", outOfSteps, ImVec4(1.0f, 0.35f, 0.3f, 1));
   ImGui::Text("largest error bound %.2e (the solver's own estimate)", maxEstimate);
   // With solver.accuracy set the solver chose each strand's solve (discharge/accurate_solve.h).
-  const SolveSummary summary = summarizeSolve(glow);
-  if (summary.choices[static_cast<size_t>(SolverChoice::Given)] < summary.strands) {
-    ImGui::TextWrapped("chosen for the accuracy target: %s", describeChoices(summary).c_str());
+  if (chosen.choices[static_cast<size_t>(SolverChoice::Given)] < chosen.strands) {
+    ImGui::TextWrapped("chosen for the accuracy target: %s", describeChoices(chosen).c_str());
     fieldTooltip("Each strand's integrator and table steps, chosen as the cheapest that meet solver.accuracy; "
                  "glow solve's CSV has the choice, the terms each strand has and the evaluations it cost");
   }
