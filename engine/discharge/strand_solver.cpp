@@ -344,14 +344,25 @@ struct StrandSolver::March {
   void adaptiveStep(const LocalRates& end) {
     const double rtol = settings.tolerance;
     const double gamma0 = std::exp(y.lnGamma);
-    for (;;) {
+    double landing = kInfinity;  // a step shortened to end on the saturation crossing
+    for (int landings = 0;;) {
       const double rest = end.s - here.s;
-      const bool last = trialStep >= rest;
-      const double h = last ? rest : trialStep;
+      const bool last = std::min(trialStep, landing) >= rest;
+      const double h = last ? rest : std::min(trialStep, landing);
       const bool sat = saturated();
       const EmbeddedStep trial = dormandPrinceStep(ode, here.s, StrandState{1.0, y.widthSq, 0.0}, h, sat);
       d.evaluations += traitsOf(Integrator::DormandPrince45).evaluationsPerStep;  // its stages
       --budget;
+      // A step that grows past Gamma_sat would emit with an unsaturated current beyond it, and
+      // neither rule of the pair sees the kink of k_sat there: shorten it to end on the crossing
+      // (ln Gamma about linear in s over a step), as the exponential integrator does.
+      const double overshoot = std::log(std::max(trial.solution.gamma, DBL_MIN)) - (lnGammaSat - y.lnGamma);
+      if (!sat && overshoot > 1e-9 && landings < 4 && h > minimumStep() && budget > 0) {
+        const double growth = std::log(trial.solution.gamma);
+        landing = std::max(h * (lnGammaSat - y.lnGamma) / growth, minimumStep());
+        ++landings;
+        continue;
+      }
       const double gained = gamma0 * trial.solution.power, gainError = gamma0 * std::abs(trial.error.power);
       const double err = std::max(
           {std::abs(trial.error.gamma) / (rtol * std::max(1.0, std::abs(trial.solution.gamma))),

@@ -13,6 +13,7 @@ namespace glow {
 namespace {
 
 using test::closedFormStrand;
+using test::exactExponent;
 using test::exactGamma;
 using test::exactPower;
 using test::exactWidthSq;
@@ -96,6 +97,26 @@ TEST(ClosedForm, DormandPrinceMeetsItsTolerance) {
     EXPECT_LE(error, tolerance);
     EXPECT_LE(powerError, tolerance);
   }
+}
+
+// A strand that saturates mid-way (k > 0 throughout, so the closed form holds with the cap): a
+// step growing past Gamma_sat must end on the crossing, where k_sat has its kink; before it did,
+// rk45's error at tolerance 1e-8 was 1e-3 (the step emitted with an uncapped current past it).
+TEST(ClosedForm, DormandPrinceMeetsItsToleranceThroughSaturation) {
+  StrandCoefficients c = closedFormStrand();
+  c.beta = 0.0;
+  c.alpha0 = 30.0;
+  c.eta = 5.0;  // k = 25 / m: saturation at s = 0.8 m of 1
+  ASSERT_GT(exactExponent(c, c.length), c.saturation);
+  for (double tolerance : {1e-4, 1e-6, 1e-8, 1e-10})
+    for (int64_t nodes : {1, 16}) {
+      const StrandSolution sol = solveWith(c, Integrator::DormandPrince45, nodes, StabilityPolicy::Default, tolerance);
+      const double powerError = relativeError(sol.table.totalPower(), exactPower(c, c.length));
+      std::printf("[ rk45  ] saturating, tolerance %.0e, %lld nodes: power error %.2e\n", tolerance,
+                  static_cast<long long>(nodes), powerError);
+      EXPECT_TRUE(sol.diagnostics.saturated);
+      EXPECT_LE(powerError, 10.0 * tolerance) << tolerance << " " << nodes;
+    }
 }
 
 TEST(ClosedForm, ExponentialIsExactForConstantRate) {
