@@ -4,6 +4,7 @@
 // this context; none of them ever waits for the worker threads.
 #include <future>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "document/scene_document.h"
 #include "editor/export_job.h"
 #include "editor/snapshots.h"
+#include "editor/trade_job.h"
 #include "editor/wedge_job.h"
 #include "pipeline/live_session.h"
 #include "viewport/display_image.h"
@@ -80,6 +82,9 @@ struct EditorContext {
   int shownSamples = 0;
   WedgePanelState wedge;
   WedgeJob wedgeJob;
+  TradeJob tradeJob;              // the solve's speed-versus-accuracy trade (panels/trade_plot.h)
+  std::optional<SolverSettings> longSolveChoice;  // a clicked trade point waiting for "Solve"
+  std::string longSolveText;
   bool exportDialogOpen = false;
   std::vector<std::string> errors;  // shown in the error popup, oldest first
   std::string lastMessage;          // the last informational message (an export finished)

@@ -7,6 +7,7 @@
 #include "discharge/solve_summary.h"
 #include "panels/field_widgets.h"
 #include "panels/panels.h"
+#include "panels/trade_plot.h"
 
 namespace glow::ui {
 
@@ -31,6 +32,18 @@ bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& 
   editor.pointer = pointer;
   editor.wedge = [&ctx](const WedgeAxisField& axis) { wedgeThis(ctx, axis); };
   editor.unusedBecause = [&s](std::string_view key) { return unusedBecause(s, key); };
+  // An integrator's item says what the trade measured or estimated for it, before it is chosen.
+  editor.choiceNote = [&ctx, &s](std::string_view key, const char* choice) -> std::string {
+    const auto trade = ctx.tradeJob.latest();
+    if (key != "solver/integrator" || !trade) return "";
+    SolverSettings candidate = s.solver;
+    candidate.accuracy = 0.0;
+    for (const TradePoint& p : trade->trade.points)
+      if (toString(p.solver.integrator) == choice) candidate.integrator = p.solver.integrator;
+    const TradePoint* p = findTradePoint(trade->trade, candidate);
+    if (!p || toString(p->solver.integrator) != choice) return "";
+    return describeTradePoint(trade->trade, *p) + (p->solveMs > kLongSolveMs ? "\nThis solve will take long." : "");
+  };
   bool changed = gasCombo(s.gas);
   WedgeAxisField gases;  // "Wedge this" on the gas: every gas of the library
   for (const Gas& g : GasLibrary::builtin().gases()) gases.list += (gases.list.empty() ? "" : ",") + g.name;
@@ -47,12 +60,76 @@ bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& 
   return changed || editor.changed;
 }
 
+// The trade plot under the solver controls; a click chooses (an undoable edit), asking first when
+// the solve will take long.
+void drawSolveTrade(EditorContext& ctx) {
+  if (!ImGui::TreeNodeEx("Speed and accuracy", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const auto stages = ctx.session->latestStages();
+  ctx.tradeJob.request(stages);
+  const auto measured = ctx.tradeJob.latest();
+  if (!measured) {
+    ImGui::TextDisabled("measuring the trade on a sample of the strands...");
+  } else {
+    const bool stale = !stages || measured->glowVersion != stages->versions.glow;
+    const float width = std::max(240.0f, ImGui::GetContentRegionAvail().x);
+    if (const TradePoint* p = drawTradePlot(measured->trade, stale, ImVec2(width, 0.7f * width)))
+      if (!chooseTradePoint(ctx, measured->trade, *p)) ImGui::OpenPopup("Long solve");
+    if (stale) ImGui::TextDisabled(ctx.tradeJob.measuring() ? "stale: re-measuring..." : "stale");
+    else
+      ImGui::TextDisabled("%zu of %zu strands; vs rk45 at 1e-10", measured->trade.sampled, measured->trade.strands);
+    fieldTooltip("Filled: default policy; ring: raw; hollow on the top edge: estimated from the step bound and not run "
+                 "(too long); the line joins the Pareto front; the large ring is the current choice. Click a point to choose it.");
+  }
+  if (ImGui::BeginPopupModal("Long solve", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("This solve will take long:");
+    ImGui::TextUnformatted(ctx.longSolveText.c_str());
+    if (ImGui::Button("Solve with it")) {
+      confirmLongSolve(ctx);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      ctx.longSolveChoice.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  ImGui::TreePop();
+}
+
 }  // namespace
+
+// What choosing a trade point sets: its integrator, steps and policy, and its accuracy target.
+Scene withSolve(Scene scene, const SolverSettings& chosen) {
+  SolverSettings& s = scene.discharge.solver;
+  s.integrator = chosen.integrator;
+  s.steps = chosen.steps;
+  s.policy = chosen.policy;
+  s.accuracy = chosen.accuracy;
+  return scene;
+}
+
+bool chooseTradePoint(EditorContext& ctx, const SolveTrade& trade, const TradePoint& point) {
+  if (point.solveMs > kLongSolveMs) {
+    ctx.longSolveChoice = point.solver;
+    ctx.longSolveText = describeTradePoint(trade, point);
+    return false;
+  }
+  ctx.document.apply(withSolve(ctx.document.scene(), point.solver));
+  return true;
+}
+
+void confirmLongSolve(EditorContext& ctx) {
+  if (!ctx.longSolveChoice) return;
+  ctx.document.apply(withSolve(ctx.document.scene(), *ctx.longSolveChoice));
+  ctx.longSolveChoice.reset();
+}
 
 bool drawDischargeSection(EditorContext& ctx, Scene& working) {
   if (!ImGui::CollapsingHeader("Discharge", ImGuiTreeNodeFlags_DefaultOpen)) return false;
   ImGui::PushID("scene discharge");
-  const bool changed = editDischarge(ctx, working.discharge, "/discharge");
+  bool changed = editDischarge(ctx, working.discharge, "/discharge");
+  drawSolveTrade(ctx);  // its choices are edits of the document itself (chooseTradePoint)
   ImGui::PopID();
   return changed;
 }
@@ -106,6 +183,13 @@ void drawDiagnostics(EditorContext& ctx) {
     maxRate = std::max(maxRate, d.maxStepRate);
     maxEstimate = std::max(maxEstimate, d.errorEstimate);
   }
+  // A solve still running: how long it will take, from the trade's estimate of that choice.
+  if (status.applied < status.submitted) {
+    const auto trade = ctx.tradeJob.latest();
+    const TradePoint* p = trade ? findTradePoint(trade->trade, ctx.document.scene().discharge.solver) : nullptr;
+    if (p && p->solveMs > kLongSolveMs)
+      ImGui::TextColored(ImVec4(0.9f, 0.8f, 0.3f, 1), "solving: about %.1f s (the trade's estimate)", p->solveMs / 1000.0);
+  }
   ImGui::Text("%zu strands solved in %.2f ms", glow.strandCount(), status.timings.glowMs);
   ImGui::Text("max h|k| %.3g", maxRate);
   auto line = [](const char* what, size_t n, ImVec4 colour) {
@@ -125,8 +209,10 @@ void drawDiagnostics(EditorContext& ctx) {
     fieldTooltip("Each strand's integrator and table steps, chosen as the cheapest that meet solver.accuracy; "
                  "glow solve's CSV has the choice, the terms each strand has and the evaluations it cost");
   }
-  if (status.accuracy.valid)
+  if (status.accuracy.valid && status.accuracy.glowVersion == stages->versions.glow)
     ImGui::Text("estimated error %.2e (vs converged solve, %.2f ms)", status.accuracy.relativeError, status.accuracy.referenceMs);
+  else if (status.accuracy.valid)  // of an earlier solve: greyed until re-measured
+    ImGui::TextDisabled("estimated error %.2e (stale: of the previous solve; re-measuring)", status.accuracy.relativeError);
   else
     ImGui::TextDisabled("estimating error against a converged solve...");
   const StageTimings& t = status.timings;

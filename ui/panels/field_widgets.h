@@ -36,6 +36,9 @@ struct FieldEditor {
   // visit began, nested ones with their struct's key ("solver/tolerance").
   std::function<const char*(std::string_view key)> unusedBecause;
   std::string nested;  // "" or the keys of the structs being visited, "solver/"
+  // What choosing `choice` of the enum `key` would do, shown when its item is hovered in the
+  // combo ("" for nothing): the solve trade's estimate for an integrator, before it runs.
+  std::function<std::string(std::string_view key, const char* choice)> choiceNote;
 
   // One field's widget scope: disabled (until it ends) when its key is unused; `tip` is its tooltip.
   struct FieldScope {
@@ -80,6 +83,9 @@ struct FieldEditor {
         if (ImGui::Selectable(name, value == f)) {
           f = value;
           changed = true;
+        } else if (choiceNote && ImGui::IsItemHovered()) {
+          const std::string note = choiceNote(nested + k, name);
+          if (!note.empty()) ImGui::SetTooltip("%s", note.c_str());
         }
       ImGui::EndCombo();
     }

@@ -42,6 +42,11 @@ void restoreSnapshot(EditorContext& ctx, size_t index);
 // The Wedge panel's actions (panels/wedge_panel.h draws it). "Wedge this": adds (or replaces) the axis of `pointer`, with values to start from.
 void wedgeThis(EditorContext& ctx, const WedgeAxisField& axis);
 bool startWedge(EditorContext& ctx);                     // false (and an error) for a bad value
+// The solve trade's plot (panels/trade_plot.h): choosing a point sets the scene's solver to it
+// as one undoable edit, unless its solve will take long (kLongSolveMs): then it waits in
+// ctx.longSolveChoice for confirmLongSolve (the dialog's "Solve with it") and returns false.
+bool chooseTradePoint(EditorContext& ctx, const SolveTrade& trade, const TradePoint& point);
+void confirmLongSolve(EditorContext& ctx);
 bool adoptWedgeCell(EditorContext& ctx, size_t point);   // the cell's values, one undoable edit
 bool exportWedgeSheet(EditorContext& ctx, const std::string& path);
 bool exportWedgeCommand(EditorContext& ctx, const std::string& path);  // also ctx.wedge.command
