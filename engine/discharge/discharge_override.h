@@ -41,6 +41,8 @@ struct DischargeOverride {
   SolverOverride solver;
   // Not a visitFields key (readDischarge reads it): overridden as a whole.
   std::optional<std::vector<IonDensityKnot>> ionDensityProfile;
+  // Nor is the colour: an override may set one, or (JSON null) go back to the gas's.
+  std::optional<std::optional<Vec3>> colour;
 
   // In DischargeSettings::visitFields order.
   template <class V> void visitFields(V&& v) {

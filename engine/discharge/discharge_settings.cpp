@@ -1,5 +1,7 @@
 #include "discharge/discharge_settings.h"
 
+#include <algorithm>
+
 namespace glow {
 
 const char* unusedBecause(const DischargeSettings& s, std::string_view key) {
@@ -13,6 +15,17 @@ const char* unusedBecause(const DischargeSettings& s, std::string_view key) {
   if (s.field == FieldProfile::Uniform && key == "falloff_length")
     return "field is uniform: only the tip field falls off";
   return nullptr;
+}
+
+}  // namespace glow
+
+namespace glow {
+
+Vec3 emissionColour(const DischargeSettings& settings, const Vec3& gasColour) {
+  if (!settings.colour) return gasColour;
+  const Vec3& c = *settings.colour;
+  const double peak = std::max({c.x, c.y, c.z});
+  return peak > 0.0 ? c / peak : gasColour;  // readDischarge refuses an all-zero colour
 }
 
 }  // namespace glow

@@ -3,10 +3,12 @@
 // preset's "discharge" section and its per-mesh / per-strand overrides hold them. Plain data in
 // SI units; resolveCoefficients() (coefficients.h) turns them, with a gas, into the coefficients
 // of one strand. docs/preset-discharge.md lists every key with its unit, range and default.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/math.h"
 #include "discharge/solver_settings.h"
 
 namespace glow {
@@ -42,6 +44,10 @@ struct DischargeSettings {
   double beta = 2.0e-13;      // [m^3/s], electron-ion recombination coefficient
   double ionDensity = 1.0e15;                    // P [1/m^3]
   std::vector<IonDensityKnot> ionDensityProfile;  // empty: P is constant along the strand
+  // The glow's colour, linear sRGB, instead of the gas's lines (an artist's choice; its scale
+  // does not matter: like the gas's it is used with its largest component 1, so the brightness
+  // stays the physics'). None: the gas's colour.
+  std::optional<Vec3> colour;
   double diffusion = 0.1;        // D [m^2/s], transverse electron diffusion
   double driftSpeed = 1.0e5;     // v0 [m/s], electron drift speed at the root
   FieldProfile field = FieldProfile::Tip;
@@ -55,8 +61,9 @@ struct DischargeSettings {
 
   // Keys, ranges and units of the preset's "discharge" section (docs/preset.md). The ranges are
   // physical, and they keep every product the solver forms finite: Gamma0 exp(K_max) c_x alpha L
-  // stays far below the double range. `gas` and `ion_density_profile` are checked by
-  // readDischarge (the gas against the gas library, the profile's knots for order).
+  // stays far below the double range. `gas`, `ion_density_profile` and `colour` are read by
+  // readDischarge (the gas against the gas library, the profile's knots for order, the colour
+  // optional).
   template <class V> void visitFields(V&& v) {
     v("gas", gas, "gas preset in resources/gases.json: colour, and alpha/eta when ionization is townsend");
     v("ionization", ionization,
@@ -89,5 +96,11 @@ struct DischargeSettings {
 // this as its tooltip. Only keys that a mode switch makes inert; a key never disables the key
 // that would switch it back on.
 const char* unusedBecause(const DischargeSettings& s, std::string_view key);
+
+// The colour a strand's glow takes: `colour` scaled to its largest component 1, or the gas's.
+Vec3 emissionColour(const DischargeSettings& settings, const Vec3& gasColour);
+
+// Range of each component of discharge.colour; at least one must be above zero.
+inline constexpr double kColourComponentMax = 1e3;
 
 }  // namespace glow

@@ -27,7 +27,7 @@ void buildGeometry(GlowStrand& g, const CubicBezier& curve) {
 
 void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLibrary& gases) {
   const Gas& gas = gases.find(settings.gas);
-  g.colour = gas.colour;
+  g.colour = emissionColour(settings, gas.colour);
   g.bounds = Bounds3{};
   const double length = g.curve.length();
   if (!(length > kMinLength)) {

@@ -82,9 +82,11 @@ struct StrandSolver::March {
   double relevantVariation = 0.0;
   struct { double start = 0.0, change = 0.0; } lastStep;  // ln Gamma at its start, and its change
   std::optional<GrowthBound> growth;
-  // When set, each table interval is stepped through its middle and the state there recorded:
+  // When set, the state after every step that ends inside a table interval is recorded, and an
+  // interval the controller would take in one step is stepped through its middle to have one:
   // the check points of the table's dense output (accurate_solve.h).
   std::vector<CheckPoint>* midpoints = nullptr;
+  double intervalEnd = 0.0;  // of the table interval being marched
   // Under the default policy, steps land on the ion-density profile's knots, where k has kinks:
   // within a step k is then smooth (polynomial, for a linear profile in a uniform field, which the
   // exponential step integrates exactly), and the error estimate is not inflated by a kink.
@@ -450,22 +452,16 @@ struct StrandSolver::March {
     const LocalRates end = at(sEnd);
     if (y.lnGamma > -kInfinity)
       d.maxStepRate = std::max(d.maxStepRate, (sEnd - here.s) * std::max(std::abs(here.k), std::abs(end.k)));
-    // Landings inside the interval, in order: the profile's kinks, and with `midpoints` the
-    // interval's middle (a step boundary there, and its state recorded).
-    const double middle = 0.5 * (here.s + sEnd);
-    bool checked = !(midpoints && sEnd > here.s);
-    for (auto k = std::upper_bound(kinks.begin(), kinks.end(), here.s); k != kinks.end() && *k < sEnd; ++k) {
-      if (!checked && middle <= *k) checked = recordCheckPoint(middle);
-      advanceTo(at(*k));
-    }
-    if (!checked) recordCheckPoint(middle);
+    // Landings inside the interval, in order: the profile's kinks, and with `midpoints`, when the
+    // controller's next step would take the whole interval, its middle. With `midpoints` every
+    // step that ends inside the interval records its state there.
+    intervalEnd = sEnd;
+    auto kink = std::upper_bound(kinks.begin(), kinks.end(), here.s);
+    const bool oneStep = trialStep == 0.0 || trialStep >= sEnd - here.s;
+    if (midpoints && oneStep && (kink == kinks.end() || *kink >= sEnd) && sEnd > here.s)
+      advanceTo(at(0.5 * (here.s + sEnd)));
+    for (; kink != kinks.end() && *kink < sEnd; ++kink) advanceTo(at(*kink));
     advanceTo(end);
-  }
-
-  bool recordCheckPoint(double s) {
-    if (s > here.s) advanceTo(at(s));
-    midpoints->push_back({here.s, node()});
-    return true;
   }
 
   void advanceTo(const LocalRates& end) {
@@ -479,6 +475,7 @@ struct StrandSolver::March {
       else if (settings.integrator == Integrator::DormandPrince45) adaptiveStep(end);
       else fixedMethodStep(end);
       updateVisibility();
+      if (midpoints && here.s < intervalEnd) midpoints->push_back({here.s, node()});
     }
   }
 

@@ -35,8 +35,9 @@ class StrandSolver {
   StrandSolver() = default;
   StrandSolver(const StrandCoefficients& coefficients, const SolverSettings& settings);
 
-  // Cached mode: the state at all nodes of nodeGrid(). With `midpoints`, every table interval is
-  // also stepped through its middle and the state there recorded (accurate_solve.h's check).
+  // Cached mode: the state at all nodes of nodeGrid(). With `midpoints`, the state after every
+  // step that ends inside a table interval is also recorded (an interval the controller would
+  // take in one step is stepped through its middle): accurate_solve.h's check of the dense output.
   StrandSolution solve(std::vector<CheckPoint>* midpoints = nullptr) const;
   // Point-wise mode: the state at s in [0, L], integrated from the root.
   StrandState integrateTo(double s, StrandDiagnostics* diagnostics = nullptr) const;

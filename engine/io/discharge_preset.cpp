@@ -1,5 +1,7 @@
 #include "io/discharge_preset.h"
 
+#include <algorithm>
+
 #include "core/field_visitors.h"
 #include "discharge/gas.h"
 
@@ -32,6 +34,18 @@ std::vector<IonDensityKnot> readProfile(ObjectReader& reader, const std::vector<
   return knots;
 }
 
+// "colour": [r, g, b] linear sRGB, or null for the gas's; absent: `base`'s.
+std::optional<Vec3> readColour(ObjectReader& reader, const std::optional<Vec3>& base) {
+  const Json* value = reader.optional("colour");
+  if (!value) return base;
+  if (value->is_null()) return std::nullopt;
+  const Vec3 c = readVec3(*value, reader.pathOf("colour"), Range{0.0, kColourComponentMax}, reader.source());
+  if (!(std::max({c.x, c.y, c.z}) > 0.0))
+    reader.fail("colour", "a colour needs a component above 0 (its scale does not matter: the brightness is the physics'); "
+                          "null for the gas's colour");
+  return c;
+}
+
 void checkGasName(ObjectReader& reader, const std::string& name) {
   const GasLibrary& gases = GasLibrary::builtin();
   if (gases.tryFind(name)) return;
@@ -47,6 +61,7 @@ DischargeSettings readDischarge(ObjectReader& reader, const DischargeSettings& b
   readFields(reader, s);
   checkGasName(reader, s.gas);
   s.ionDensityProfile = readProfile(reader, base.ionDensityProfile);
+  s.colour = readColour(reader, base.colour);
   reader.finish();
   return s;
 }
@@ -65,6 +80,7 @@ Json writeDischarge(const DischargeSettings& s) {
   Json out = Json::object();
   writeFields(s, out);
   out["ion_density_profile"] = profileJson(s.ionDensityProfile);
+  if (s.colour) out["colour"] = toJson(*s.colour);
   return out;
 }
 
@@ -73,6 +89,7 @@ DischargeOverride readDischargeOverride(ObjectReader& reader, const DischargeSet
   DischargeOverride o;
   recordPresentFields(reader, resolved, o);
   if (reader.has("ion_density_profile")) o.ionDensityProfile = resolved.ionDensityProfile;
+  if (reader.has("colour")) o.colour = resolved.colour;
   return o;
 }
 
@@ -80,6 +97,7 @@ Json writeDischargeOverride(const DischargeOverride& o) {
   Json out = Json::object();
   writeOverrides<DischargeSettings>(o, out);
   if (o.ionDensityProfile) out["ion_density_profile"] = profileJson(*o.ionDensityProfile);
+  if (o.colour) out["colour"] = *o.colour ? toJson(**o.colour) : Json(nullptr);
   return out;
 }
 

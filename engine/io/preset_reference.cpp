@@ -57,6 +57,9 @@ std::string presetReferenceMarkdown() {
     std::vector<FieldDoc> rows = documentFields(DischargeSettings{});
     rows.push_back({"ion_density_profile", "array of [u, factor]", "u in [0, 1] strictly increasing, factor in [0, 1e+06]",
                     "[]", "P(s) = ion_density * factor(s / L), piecewise linear; empty: constant"});
+    rows.push_back({"colour", "[r, g, b] or null", "each in [0, 1e+03], one above 0", "null",
+                    "linear sRGB of the glow instead of the gas's lines, used with its largest component 1 (the brightness "
+                    "stays the physics'); null: the gas's colour (in an override: back to it)"});
     table(out, rows);
   }
   out << "### meshes\n\nEach entry:\n\n"

@@ -112,6 +112,13 @@ Json dischargeSchema() {
                                      Json{{"type", "number"}, {"minimum", 0}, {"maximum", 1e6}}})},
         {"minItems", 2},
         {"maxItems", 2}}}};
+  s["properties"]["colour"] = Json{
+      {"description", "linear sRGB of the glow instead of the gas's, used with its largest component 1; null: the gas's"},
+      {"oneOf", Json::array({Json{{"type", "null"}},
+                             Json{{"type", "array"},
+                                  {"items", {{"type", "number"}, {"minimum", 0}, {"maximum", kColourComponentMax}}},
+                                  {"minItems", 3},
+                                  {"maxItems", 3}}})}};
   return s;
 }
 

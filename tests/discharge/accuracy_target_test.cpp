@@ -5,6 +5,8 @@
 // diffusion) and a stiff one. What it costs is compared with the cheapest fixed choice (integrator
 // x table steps x policy, as a user would set them) that also meets it, counting coefficient
 // evaluations of every march it made, its retries included (disabled below: not yet within 2x).
+// Both are judged where the renderer looks: Q(L), and the table's dense output at points between
+// the nodes of any table, against the reference integrated point-wise to them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -86,24 +88,47 @@ std::vector<NamedStrand> cases() {
           {"stiff dip and regrowth", stiffDipAndRegrowth()}};
 }
 
-StrandSolution reference(const StrandCoefficients& c) {
+// The converged reference (rk45 at 1e-10), as states at points spread over the strand: midway
+// between the nodes of no table in particular (the target holds for the dense output between a
+// table's nodes too, where the renderer looks it up), integrated point-wise to each.
+struct Reference {
+  StrandSolution solve;
+  std::vector<CheckPoint> points;
+};
+Reference reference(const StrandCoefficients& c) {
+  constexpr int kPoints = 97;  // prime: no table of 2^k intervals has a node on one of them
   SolverSettings s;
   s.integrator = Integrator::DormandPrince45;
   s.tolerance = 1e-10;
   s.steps = 64;
-  return StrandSolver(c, s).solve();
+  Reference out;
+  const StrandSolver solver(c, s);
+  out.solve = solver.solve();
+  for (int j = 0; j < kPoints; ++j) {
+    const double at = c.length * (j + 0.5) / kPoints;
+    const StrandState y = solver.integrateTo(at);
+    CheckPoint p;
+    p.s = at;
+    p.state.gamma = y.gamma;
+    p.state.widthSq = y.widthSq;
+    p.state.power = y.power;
+    out.points.push_back(p);
+  }
+  return out;
 }
 
-// The largest relative error of a solve against the reference at the reference's nodes: of Q
-// relative to Q(L) (the emitted power the target is about), of w, and of Gamma where visible.
-double errorAgainst(const StrandTable& got, const StrandTable& ref) {
-  double peak = 0.0;
-  for (const StrandNode& n : ref.nodes()) peak = std::max(peak, n.gamma);
-  const double qL = ref.totalPower();
+// The largest relative error of a solve's table against the reference: of Q(L) (the emitted
+// power the target is about), and at the reference's points of Q relative to Q(L), of w, and of
+// Gamma where visible.
+double errorAgainst(const StrandTable& got, const Reference& ref) {
+  double peak = 0.0;  // the current's peak: over the reference's nodes (the root's among them) and points
+  for (const StrandNode& n : ref.solve.table.nodes()) peak = std::max(peak, n.gamma);
+  for (const CheckPoint& p : ref.points) peak = std::max(peak, p.state.gamma);
+  const double qL = ref.solve.table.totalPower();
   double err = qL > 0.0 ? std::abs(got.totalPower() - qL) / qL : 0.0;
-  for (int64_t n = 0; n <= ref.intervals(); ++n) {
-    const StrandState a = got.at(ref.nodePosition(n));
-    const StrandNode& b = ref.nodes()[static_cast<size_t>(n)];
+  for (const CheckPoint& p : ref.points) {
+    const StrandState a = got.at(p.s);
+    const StrandNode& b = p.state;
     if (qL > 0.0) err = std::max(err, std::abs(a.power - b.power) / qL);
     err = std::max(err, std::abs(std::sqrt(a.widthSq) - std::sqrt(b.widthSq)) / std::sqrt(b.widthSq));
     if (b.gamma >= StrandSolver::kVisible * peak && b.gamma > 0.0) err = std::max(err, std::abs(a.gamma - b.gamma) / b.gamma);
@@ -121,15 +146,15 @@ bool sane(const StrandTable& t) {
 
 TEST(AccuracyTarget, TheChosenSolveMeetsTheTargetAgainstAConvergedReference) {
   for (const NamedStrand& strand : cases()) {
-    const StrandSolution ref = reference(strand.c);
-    ASSERT_FALSE(ref.diagnostics.stepLimit || ref.diagnostics.inaccurate) << strand.name << ": the reference";
+    const Reference ref = reference(strand.c);
+    ASSERT_FALSE(ref.solve.diagnostics.stepLimit || ref.solve.diagnostics.inaccurate) << strand.name << ": the reference";
     for (double target : {1e-2, 1e-3, 1e-5}) {
       SolverSettings s;
       s.accuracy = target;
       const AccurateSolve chosen = solveToAccuracy(strand.c, s);
       const StrandDiagnostics& d = chosen.solution.diagnostics;
       ASSERT_TRUE(sane(chosen.solution.table)) << strand.name;
-      const double err = errorAgainst(chosen.solution.table, ref.table);
+      const double err = errorAgainst(chosen.solution.table, ref);
       std::printf("[ target ] %-24s %.0e: error %.2e (estimate %.2e), %lld steps, %lld evaluations, %s\n", strand.name,
                   target, err, d.errorEstimate, static_cast<long long>(chosen.solver.settings().steps),
                   static_cast<long long>(d.evaluations), describeChoice(d.choice));
@@ -157,14 +182,13 @@ std::vector<FixedChoice> fixedChoices() {
 }
 
 // Issue 17 asks for at most twice the cheapest fixed choice. Not met yet, so disabled (gtest
-// reports it as such; run it with --gtest_also_run_disabled_tests): the chosen solve costs 2.6 to
-// 27 times that (docs/solver.md "Accuracy as a setting"), because the check of the table's dense
-// output steps every interval through its middle (twice the march), the first guess of the table
-// is retried, and a profiled strand's table is refined until its dense output is right across
-// the profile's kinks, which errorAgainst (at the reference's nodes) does not sample.
+// reports it as such; run it with --gtest_also_run_disabled_tests): the chosen solve costs 2.5 to
+// 11 times that (docs/solver.md "Accuracy as a setting"), because an interval the controller takes
+// in one step is stepped through its middle to check the dense output there (twice the march),
+// the first guess of the table is retried, and a profiled strand's refinement overshoots.
 TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt) {
   for (const NamedStrand& strand : cases()) {
-    const StrandSolution ref = reference(strand.c);
+    const Reference ref = reference(strand.c);
     for (double target : {1e-3, 1e-5}) {
       int64_t cheapest = -1;
       std::string cheapestName;
@@ -175,7 +199,7 @@ TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt)
         s.policy = f.policy;
         if (f.integrator == Integrator::DormandPrince45) s.tolerance = std::max(1e-12, 0.1 * target);
         const StrandSolution got = StrandSolver(strand.c, s).solve();
-        if (!sane(got.table) || errorAgainst(got.table, ref.table) > target) continue;
+        if (!sane(got.table) || errorAgainst(got.table, ref) > target) continue;
         if (cheapest < 0 || got.diagnostics.evaluations < cheapest) {
           cheapest = got.diagnostics.evaluations;
           cheapestName = std::string(toString(f.integrator)) + " " + std::to_string(f.steps) + " " + std::string(toString(f.policy));

@@ -49,9 +49,11 @@ TEST(DischargePreset, EveryKeyRoundTrips) {
   s.saturation = 15.0;
   s.intensityScale = 2.0;
   s.solver = {Integrator::RK4, 100, 1e-8, 1e-3, EvaluationMode::PointWise, StabilityPolicy::Raw};
+  s.colour = Vec3(2.0, 0.5, 0.0);
   const Json json = writeDischarge(s);
   EXPECT_EQ(writeDischarge(parse(json)), json);
   EXPECT_EQ(parse(json).ionDensityProfile, s.ionDensityProfile);
+  EXPECT_EQ(parse(json).colour, s.colour);
 }
 
 TEST(DischargePreset, OverrideKeepsTheBaseForAbsentKeys) {
@@ -75,6 +77,42 @@ TEST(DischargePreset, StrictErrorsNameThePath) {
   EXPECT_NE(errorOf(Json{{"ion_density_profile", {{0.5, 1.0}, {0.2, 1.0}}}}).find("increase"),
             std::string::npos);
   EXPECT_NE(errorOf(Json{{"drift_speed", 0.0}}).find("drift_speed"), std::string::npos);
+}
+
+// discharge.colour (issue 15): an artist's colour instead of the gas's, optional; an override
+// may set one or go back to the gas's with null; a colour without any component above zero, or
+// out of range, is refused with its path.
+TEST(DischargePreset, TheColourIsOptionalAnOverrideCanSetOrClearItAndBlackIsRefused) {
+  EXPECT_FALSE(parse(Json::object()).colour) << "absent: the gas's colour";
+  EXPECT_FALSE(writeDischarge(DischargeSettings{}).contains("colour")) << "and not written";
+  EXPECT_EQ(parse(Json{{"colour", {0.2, 0.4, 1.0}}}).colour, Vec3(0.2, 0.4, 1.0));
+  EXPECT_FALSE(parse(Json{{"colour", nullptr}}).colour);
+  const std::string black = errorOf(Json{{"colour", {0.0, 0.0, 0.0}}});
+  EXPECT_NE(black.find("$.discharge.colour"), std::string::npos) << black;
+  EXPECT_NE(black.find("a component above 0"), std::string::npos) << black;
+  const std::string negative = errorOf(Json{{"colour", {1.0, -1.0, 0.0}}});
+  EXPECT_NE(negative.find("$.discharge.colour[1]"), std::string::npos) << negative;
+  EXPECT_NE(errorOf(Json{{"colour", "red"}}).find("$.discharge.colour"), std::string::npos);
+
+  DischargeSettings scene;
+  scene.colour = Vec3(1.0, 0.0, 0.0);
+  static const JsonSource source{"test.json"};
+  auto overrideOf = [&](const Json& json) {
+    ObjectReader reader(json, "$.meshes[0].discharge", source);
+    return readDischargeOverride(reader, scene);
+  };
+  const DischargeOverride keeps = overrideOf(Json::object());
+  EXPECT_TRUE(keeps.empty());
+  EXPECT_EQ(applyOverride(scene, keeps).colour, scene.colour);
+  const DischargeOverride clears = overrideOf(Json{{"colour", nullptr}});
+  EXPECT_FALSE(clears.empty());
+  EXPECT_FALSE(applyOverride(scene, clears).colour) << "null in an override: back to the gas's colour";
+  EXPECT_EQ(writeDischargeOverride(clears), (Json{{"colour", nullptr}}));
+  const DischargeOverride blue = overrideOf(Json{{"colour", {0.0, 0.0, 3.0}}});
+  EXPECT_EQ(applyOverride(scene, blue).colour, Vec3(0.0, 0.0, 3.0));
+  // overrideBetween finds the colour as the one difference, both ways.
+  EXPECT_EQ(overrideBetween(applyOverride(scene, blue), scene), blue);
+  EXPECT_EQ(overrideBetween(applyOverride(scene, clears), scene), clears);
 }
 
 }  // namespace

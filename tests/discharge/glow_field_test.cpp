@@ -61,6 +61,25 @@ double bruteForceDistance(const CubicBezier& c, const Vec3& x, int samples = 100
   return best;
 }
 
+// discharge.colour replaces the gas's colour, scaled to its largest component 1, and leaves the
+// physics alone: the same power, the same emission up to the colour (issue 15).
+TEST(GlowField, AnArtistsColourReplacesTheGasColourAndKeepsTheBrightness) {
+  const CubicBezier line{{Vec3(0, 0, 0), Vec3(0, 0.1, 0), Vec3(0, 0.2, 0), Vec3(0, 0.3, 0)}};
+  DischargeSettings own = testSettings();
+  own.colour = Vec3(2.0, 1.0, 0.0);
+  const GlowField gas = fieldOf({line}, testSettings()), coloured = fieldOf({line}, own);
+  EXPECT_EQ(gas.colour(0), GasLibrary::builtin().find("neon").colour);
+  EXPECT_EQ(coloured.colour(0), Vec3(1.0, 0.5, 0.0));
+  EXPECT_EQ(coloured.totalPower(), gas.totalPower());
+  const Vec3 x(0.002, 0.15, 0.0);
+  const Vec3 a = gas.strandEmission(0, x), b = coloured.strandEmission(0, x);
+  ASSERT_GT(a.x, 0.0);
+  // The emission density before colour is the same: b = a / gasColour * (1, 0.5, 0).
+  EXPECT_NEAR(b.x, a.x / gas.colour(0).x, 1e-12 * b.x);
+  EXPECT_NEAR(b.y, 0.5 * a.x / gas.colour(0).x, 1e-12 * b.x);
+  EXPECT_EQ(b.z, 0.0);
+}
+
 TEST(GlowField, ArcLengthMatchesAPolyline) {
   for (const CubicBezier& c : {straightStrand(), curvedStrand()}) {
     const StrandCurve curve(c);

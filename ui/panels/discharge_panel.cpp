@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "discharge/discharge_override.h"
 #include "discharge/gas.h"
 #include "discharge/solve_summary.h"
@@ -27,6 +29,28 @@ bool gasCombo(std::string& gas) {
   return changed;
 }
 
+// discharge.colour: the gas's, or one of the artist's (linear sRGB; its brightness is the physics').
+bool colourOverride(DischargeSettings& s) {
+  bool own = s.colour.has_value(), changed = false;
+  if (ImGui::Checkbox("Own colour", &own)) {
+    s.colour = own ? std::optional<Vec3>(GasLibrary::builtin().find(s.gas).colour) : std::nullopt;
+    changed = true;
+  }
+  fieldTooltip("colour: the glow's colour instead of the gas's lines (linear sRGB, used with its largest component 1, "
+               "so the brightness stays the physics'); off: the gas's colour");
+  if (!s.colour) return changed;
+  ImGui::SameLine();
+  float rgb[3] = {static_cast<float>(s.colour->x), static_cast<float>(s.colour->y), static_cast<float>(s.colour->z)};
+  if (ImGui::ColorEdit3("##colour", rgb, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_NoInputs)) {
+    const Vec3 c(rgb[0], rgb[1], rgb[2]);
+    if (std::max({c.x, c.y, c.z}) > 0.0) {  // black has no hue: the physics' brightness needs one
+      s.colour = c;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& pointer) {
   FieldEditor editor;
   editor.pointer = pointer;
@@ -45,6 +69,7 @@ bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& 
     return describeTradePoint(trade->trade, *p) + (p->solveMs > kLongSolveMs ? "\nThis solve will take long." : "");
   };
   bool changed = gasCombo(s.gas);
+  changed |= colourOverride(s);
   WedgeAxisField gases;  // "Wedge this" on the gas: every gas of the library
   for (const Gas& g : GasLibrary::builtin().gases()) gases.list += (gases.list.empty() ? "" : ",") + g.name;
   editor.offerWedge("gas", gases);
