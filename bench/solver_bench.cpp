@@ -4,6 +4,9 @@
 //  - BM_SolveNeonStrand: the same for the default neon strand (Townsend alpha with kappa = 1, so
 //    no closed form): error of Gamma(L) and of the emitted power Q(L) against the exponential
 //    integrator at 2^16 steps.
+//  - BM_SolveNeonStrandToAccuracy: the same strand with an accuracy target (solver.accuracy
+//    10^-arg) instead of a fixed choice: the solver's own choice, its cost and its error against
+//    the same reference (docs/performance.md plots it beside the fixed choices).
 //  - BM_ResolveScene: re-solving every strand of a 10,000-strand scene in cached mode with the
 //    default settings, as a physics slider tick does (TBB over strands).
 #include <benchmark/benchmark.h>
@@ -14,6 +17,7 @@
 
 #include "../tests/discharge/closed_form.h"
 #include "core/rng.h"
+#include "discharge/accurate_solve.h"
 #include "discharge/coefficients.h"
 #include "discharge/glow_field.h"
 #include "discharge/strand_solver.h"
@@ -56,12 +60,17 @@ StrandCoefficients neonStrand() {
   return resolveCoefficients(defaults, GasLibrary::builtin().find(defaults.gas), 0.2);
 }
 
-void BM_SolveNeonStrand(benchmark::State& state) {
-  const StrandCoefficients c = neonStrand();
+// The converged end state: the exponential integrator at 2^16 raw steps.
+StrandNode neonReference(const StrandCoefficients& c) {
   SolverSettings reference;
   reference.steps = 1 << 16;
   reference.policy = StabilityPolicy::Raw;
-  static const StrandNode exact = StrandSolver(c, reference).solve().table.nodes().back();
+  return StrandSolver(c, reference).solve().table.nodes().back();
+}
+
+void BM_SolveNeonStrand(benchmark::State& state) {
+  const StrandCoefficients c = neonStrand();
+  static const StrandNode exact = neonReference(c);
   SolverSettings settings;
   settings.integrator = kIntegrators[state.range(0)];
   settings.steps = state.range(1);
@@ -79,6 +88,26 @@ void BM_SolveNeonStrand(benchmark::State& state) {
   state.SetLabel(std::string(toString(settings.integrator)) + "/" + std::string(toString(settings.policy)));
 }
 BENCHMARK(BM_SolveNeonStrand)->Apply(solveArguments)->Unit(benchmark::kMicrosecond);
+
+// arg: the target's exponent (solver.accuracy = 10^-arg)
+void BM_SolveNeonStrandToAccuracy(benchmark::State& state) {
+  const StrandCoefficients c = neonStrand();
+  static const StrandNode exact = neonReference(c);
+  SolverSettings settings;
+  settings.accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
+  AccurateSolve chosen = solveToAccuracy(c, settings);
+  for (auto _ : state) {
+    chosen = solveToAccuracy(c, settings);
+    benchmark::DoNotOptimize(chosen.solution.table.nodes().data());
+  }
+  const StrandNode& end = chosen.solution.table.nodes().back();
+  state.counters["error"] = std::abs(end.gamma - exact.gamma) / exact.gamma;
+  state.counters["power_error"] = std::abs(end.power - exact.power) / exact.power;
+  state.counters["substeps"] = static_cast<double>(chosen.solution.diagnostics.substeps);
+  state.counters["steps"] = static_cast<double>(chosen.solution.table.intervals());
+  state.SetLabel(describeChoice(chosen.solution.diagnostics.choice));
+}
+BENCHMARK(BM_SolveNeonStrandToAccuracy)->DenseRange(2, 5)->Unit(benchmark::kMicrosecond);
 
 // 10,000 strands of 2..20 cm on a 1 m scene, neon with the default settings (Townsend
 // coefficients, tip field, exponential integrator, 32 steps, cached, default policy).

@@ -162,9 +162,15 @@ void run(const RenderOptions& o, Report& report) {
   summary["rejected_samples"] = render.rejected;
   summary["seed"] = scene.render.seed;
   summary["denoised"] = !render.denoised.empty();
+  summary["denoise_seconds"] = render.denoiseSeconds;
   summary["half_float"] = scene.render.half_float;
   summary["strands"] = built->glow->strandCount();
   summary["solver"] = solverFlagsJson(solver);
+  // The stages' wall times, as --verbose prints them (the scaling plots of docs/performance.md).
+  summary["stage_seconds"] = {{"meshes", 1e-3 * t.meshesMs},       {"surfaces", 1e-3 * t.surfacesMs},
+                              {"materials", 1e-3 * t.materialsMs}, {"environment", 1e-3 * t.environmentMs},
+                              {"strands", 1e-3 * t.strandsMs},     {"discharge", 1e-3 * t.glowMs},
+                              {"glow_light", 1e-3 * t.glowLightMs}, {"all", 1e-3 * t.renderMs}};
   if (!render.denoiseError.empty())
     throw GlowError(render.denoiseError + "; " + o.out + " was written without the denoised image");
 }

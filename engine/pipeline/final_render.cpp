@@ -55,6 +55,7 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
 }
 
 void denoiseFinal(FinalRender& render, DenoiserKind kind) {
+  const auto start = Clock::now();
   try {
     render.denoised = denoise(denoiserInput(render.film), kind).rgb;
     render.denoisedWith = kind;
@@ -64,6 +65,7 @@ void denoiseFinal(FinalRender& render, DenoiserKind kind) {
     render.denoisedWith.reset();
     render.denoiseError = e.what();
   }
+  render.denoiseSeconds = std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 ExrOptions finalRenderExrOptions(const Scene& scene, const FinalRender& render, bool withSeconds) {

@@ -52,6 +52,7 @@ struct FinalRender {
   std::vector<float> denoised;  // RGB; empty when not asked for, or when the denoiser failed
   std::optional<DenoiserKind> denoisedWith;
   std::string denoiseError;     // why the denoiser failed ("" when it did not)
+  double denoiseSeconds = 0.0;  // wall time of the last denoiseFinal
   bool isTile() const { return !(region == PixelBounds{0, 0, frameWidth, frameHeight}); }
 };
 

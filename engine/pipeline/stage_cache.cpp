@@ -63,6 +63,7 @@ std::shared_ptr<const SceneStages> StageCache::update(const Scene& scene) {
       throw GlowError("$.meshes[" + std::to_string(i) + "].source: " + e.what());
     }
   }
+  timings_.meshesMs = millisecondsSince(start);
   // Drop cached meshes the scene no longer uses.
   std::erase_if(meshes_, [&](const CachedMesh& c) {
     for (const auto& m : next->geometry.meshes)

@@ -47,6 +47,7 @@ struct StageCounters {
 
 // Milliseconds of each stage's latest run.
 struct StageTimings {
+  double meshesMs = 0.0;  // reading (or building) the meshes the cache does not hold yet
   double surfacesMs = 0.0;
   double materialsMs = 0.0;
   double environmentMs = 0.0;
