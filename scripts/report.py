@@ -118,6 +118,8 @@ def save(fig, images, name):
     return f"images/{path.name}"
 
 
+HEADLINES = []  # one line per section for the top of the page, from its own figures
+
 MARKERS = {"euler": "o", "midpoint": "s", "rk4": "^", "rk45": "D", "exponential": "v"}
 COLOURS = {"euler": "tab:red", "midpoint": "tab:orange", "rk4": "tab:green", "rk45": "tab:purple",
            "exponential": "tab:blue"}
@@ -207,6 +209,17 @@ def integrators_section(cfg, images):
             md.append(f"| {t[2]:.0e} | {t[1]:.1e} | {'yes' if t[1] <= t[2] else 'no'} | {fmt_s(t[0])} | {t[3]} | "
                       f"{t[4]} | {cheap} | {t[5]} |")
     md.append("")
+    within = [p for p in points if p[1] <= 1e-3]
+    best = min(within, key=lambda p: p[0])
+    euler = min((p for p in within if p[2] == "euler"), key=lambda p: p[0], default=None)
+    target = next((t for t in targets if t[2] == 1e-3), None)
+    HEADLINES.append(
+        f"Integrators: the cheapest solve of the neon strand with Q(L) within 1e-3 is {best[2]} at {best[3]} steps "
+        f"({best[4]}), {fmt_s(best[0])}; "
+        + (f"Euler's cheapest is {euler[3]} steps ({euler[4]}), {fmt_s(euler[0])}, {euler[0] / best[0]:.0f}x as long"
+           if euler else "Euler meets it at none of the step counts")
+        + (f"; `solver.accuracy` 1e-3 takes {fmt_s(target[0])} ({target[0] / best[0]:.1f}x the cheapest) and "
+           f"reaches {target[1]:.1e}." if target else "."))
     return md
 
 
@@ -327,6 +340,12 @@ def render_modes_section(cfg, glow, images):
            + f" Cached, RK4 renders in {', '.join(f'{r[1]:.2f}x' for r in ratios.values())} Euler's time: the "
            "lookups interpolate the table whatever the integrator, and the integrator's cost moves into the "
            "solve, once per edit (the solve column).", ""]
+    paper = results[("euler", "pointwise", "raw", step_counts[0])]
+    HEADLINES.append(
+        f"Cached against point-wise: RK4 point-wise renders in {', '.join(f'{r[0]:.2f}x' for r in ratios.values())} "
+        f"Euler point-wise's time at {', '.join(map(str, ratios))} steps (the supplement: more than 3x), cached in "
+        f"{', '.join(f'{r[1]:.2f}x' for r in ratios.values())}; raw Euler at {step_counts[0]} steps renders the "
+        f"default scene at {paper['brightness']:.2f} of its brightness.")
     return md
 
 
@@ -392,6 +411,11 @@ def spp_section(cfg, glow, images):
         md.append(f"| {r['spp']} | {r['raw']:.3e} | {r['denoised']:.3e} | {fmt_s(r['render'])} | {fmt_s(r['denoise'])} |")
     md += ["", f"Least-squares slope of log RMSE against log spp: raw {slope_raw:.3f} (Monte Carlo: -1/2), "
            f"denoised {slope_den:.3f}.", ""]
+    mid = rows[len(rows) // 2]
+    HEADLINES.append(
+        f"Samples per pixel: raw RMSE falls as spp^{slope_raw:.2f} (Monte Carlo: -1/2); at {mid['spp']} spp the "
+        f"builtin denoiser takes it from {mid['raw']:.2f} to {mid['denoised']:.2f} (relative to the mean) in "
+        f"{fmt_s(mid['denoise'])} on top of a {fmt_s(mid['render'])} render.")
     return md
 
 
@@ -510,6 +534,10 @@ def scaling_section(cfg, glow, images, scratch):
         md.append(f"| {f} | {s['count']} | {fmt_s(s['meshes'])} | {fmt_s(s['strands'])} | {fmt_s(s['surfaces'])} | "
                   f"{fmt_s(s['discharge'])} | {fmt_s(s['all'])} |")
     md.append("")
+    HEADLINES.append(
+        f"Scaling: the solve grows as strands^{fs['discharge']:.2f} and all stages as strands^{fs['all']:.2f} "
+        f"({by_strands[-1][1]['count']} strands: {fmt_s(by_strands[-1][1]['all'])}); with faces all stages grow "
+        f"as faces^{ff['all']:.2f} ({by_faces[-1][0]} triangles: {fmt_s(by_faces[-1][1]['all'])}).")
     return md
 
 
@@ -593,7 +621,7 @@ def sweep_section(cfg, glow, scratch):
           "The strands of tests/discharge/stability_sweep_test.cpp (`StabilitySweep.*`) as hand-drawn strands of "
           f"one preset ({len(cases)} strands): alpha0, eta, beta P / v0 and D each at 0 and 1e-6 .. 1e7, each on "
           "straight tip-field strands of length and table steps (1e-6 m, 1), (1e-3 m, 40), (1 m, 3), (1e3 m, "
-          "1000), (1e3 m, 1); kappa 0.5, about 5 e-folds of growth where alpha0 is not swept"
+          "1000), (1e3 m, 1) (the test's four 10^5-step cases are left out); kappa 0.5, about 5 e-folds of growth where alpha0 is not swept"
           + (f"; D = 1e7 is outside the preset's range of `diffusion` (at most 1e6), so its {skipped} strands "
              "are left out" if skipped else "") + ". Each row is one `glow solve sweep.json --integrator I "
           "--policy P -o sweep.csv --json` (the last `--accuracy 1e-3`); the reference is the exponential "
@@ -603,6 +631,7 @@ def sweep_section(cfg, glow, scratch):
           "| run | strands | finite and non-negative | unstable | clamped | saturated | step-limit | inaccurate | "
           "unflagged: worst Q error | unflagged within 1% | worst own estimate | steps taken | wall time |",
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    all_sane, solves, default_within, default_unflagged = True, 0, 0, 0
     for label, args in runs:
         result, seconds, j = solve(swept_preset, "run", args)
         flags = {f: sum(s[f] for s in result.values()) for f in ("unstable", "clamped", "saturated", "step_limit",
@@ -616,11 +645,21 @@ def sweep_section(cfg, glow, scratch):
         sane = sum(s["sane"] for s in result.values())
         within = sum(e <= 0.01 for e in errors)
         worst_estimate = max(s["estimate"] for s in result.values())
+        all_sane = all_sane and sane == len(result)
+        solves += len(result)
+        if "default" in label:
+            default_within += within
+            default_unflagged += len(errors)
         md.append(f"| {label} | {len(result)} | {sane} | {flags['unstable']} | {flags['clamped']} | "
                   f"{flags['saturated']} | {flags['step_limit']} | {flags['inaccurate']} | "
                   f"{max(errors) if errors else 0:.1e} | {within} of {len(errors)} | {worst_estimate:.1e} | "
                   f"{j['solver']['substeps']} | {fmt_s(seconds)} |")
     md.append("")
+    HEADLINES.append(
+        f"Extreme sweep: {solves} solves through `glow solve`, "
+        + ("every value finite and non-negative" if all_sane else "NOT every value finite and non-negative")
+        + f"; under the default policy {default_within} of {default_unflagged} unflagged strands within 1% of the "
+        "reference.")
     return md
 
 
@@ -683,7 +722,8 @@ def main():
             "Sections: [integrators x steps](#integrators-x-steps-error-against-cost), "
             "[cached against point-wise](#cached-against-point-wise-evaluation-in-a-render), "
             "[samples per pixel](#samples-per-pixel-against-error-and-time), "
-            "[scaling](#scaling-with-strands-and-mesh-faces), [the extreme sweep](#the-extreme-sweep).", ""]
+            "[scaling](#scaling-with-strands-and-mesh-faces), [the extreme sweep](#the-extreme-sweep).", "",
+            "In short (each from its section below):", ""] + [f"- {h}" for h in HEADLINES] + [""]
     (out / "performance.md").write_text("\n".join(head + body))
     print(f"report: wrote {out / 'performance.md'} in {minutes:.1f} min", file=sys.stderr)
 

@@ -107,6 +107,18 @@ TEST(HandoffCommands, EverySubcommandHasQuietVerboseAndJson) {
   EXPECT_EQ(small["strands"].size(), 1u);
   EXPECT_EQ(summary["strands"], 3 * 20 + 1);
   EXPECT_NE(render.err.find("glow render: strands and discharge: "), std::string::npos) << render.err;
+  // Stage times: each stage's part of the whole update, which also assembles the render scene.
+  const nlohmann::json& stages = summary["stage_seconds"];
+  double parts = 0.0;
+  for (const char* stage : {"meshes", "surfaces", "materials", "environment", "strands", "discharge", "glow_light"}) {
+    ASSERT_TRUE(stages[stage].is_number()) << stage << " " << stages;
+    EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
+    parts += stages[stage].get<double>();
+  }
+  EXPECT_GT(stages["discharge"].get<double>(), 0.0) << "61 strands were solved";
+  EXPECT_LE(parts, stages["all"].get<double>() + 1e-6) << stages;
+  EXPECT_LE(stages["all"].get<double>(), summary["seconds"].get<double>()) << summary;
+  EXPECT_EQ(summary["denoise_seconds"], 0.0) << "not denoised";
   const Split solve = runSplit(test::cli() + " solve " + preset + " -o " + dir.file("p.csv") + " --json", dir);
   EXPECT_EQ(nlohmann::json::parse(solve.out)["solver"]["clamped"], false);
   // A failure at run time still ends in one JSON object, and the error on stderr.
