@@ -229,25 +229,11 @@ def integrators_section(cfg, images):
 
 def render_modes_section(cfg, glow, images):
     width, height, spp = (96, 54, 2) if cfg.quick else (240, 135, 8)
-    reps = 1 if cfg.quick else 3
+    reps = 1 if cfg.quick else 5
     step_counts = [16] if cfg.quick else [16, 256]
     preset = ROOT / "resources" / "default.json"
     res = ["--resolution", f"{width}x{height}", "--spp", str(spp)]
 
-    def measure(tag, sets, seed=None):
-        times, solves = [], []
-        for _ in range(reps):
-            j = glow.render(preset, f"modes-{tag}.exr", sets, res + (["--seed", str(seed)] if seed else []))
-            times.append(j["render_seconds"])
-            solves.append(j["stage_seconds"]["discharge"])
-        buffers = glow.read(f"modes-{tag}.exr")
-        return {"render": median(times), "solve": median(solves), "image": buffers["beauty"],
-                "emission": buffers["emission"], "flags": j["solver"]["flags"]}
-
-    reference = measure("reference", [])  # the preset as saved: exponential, 16 steps, default policy, cached
-    other_seed = measure("reference-seed", [], seed=8)
-    noise = relative_rmse(other_seed["image"], reference["image"])
-    emission_noise = relative_rmse(other_seed["emission"], reference["emission"])
     configs = []
     for steps in step_counts:
         for mode in ("cached", "pointwise"):
@@ -255,12 +241,32 @@ def render_modes_section(cfg, glow, images):
                 configs.append((integrator, mode, "raw", steps))
     for integrator in ("euler", "rk4"):
         configs.append((integrator, "cached", "default", 16))
-    results = {}
+    # Every configuration once per round, the rounds one after another, so that a change of the
+    # machine's load falls on all of them alike (the ratios are what the section reports).
+    runs = [("reference", [], None), ("reference-seed", [], 8)]  # the preset as saved, and another seed
     for c in configs:
         integrator, mode, policy, steps = c
-        sets = [f"/discharge/solver/integrator={integrator}", f"/discharge/solver/mode={mode}",
-                f"/discharge/solver/policy={policy}", f"/discharge/solver/steps={steps}"]
-        r = measure("-".join(map(str, c)), sets)
+        runs.append(("-".join(map(str, c)), [f"/discharge/solver/integrator={integrator}",
+                                             f"/discharge/solver/mode={mode}", f"/discharge/solver/policy={policy}",
+                                             f"/discharge/solver/steps={steps}"], None))
+    times = {tag: [] for tag, _, _ in runs}
+    for _ in range(reps):
+        for tag, sets, seed in runs:
+            j = glow.render(preset, f"modes-{tag}.exr", sets, res + (["--seed", str(seed)] if seed else []))
+            times[tag].append((j["render_seconds"], j["stage_seconds"]["discharge"], j["solver"]["flags"]))
+
+    def measured(tag):
+        buffers = glow.read(f"modes-{tag}.exr")
+        return {"render": median([t[0] for t in times[tag]]), "solve": median([t[1] for t in times[tag]]),
+                "image": buffers["beauty"], "emission": buffers["emission"], "flags": times[tag][0][2]}
+
+    reference = measured("reference")
+    other_seed = measured("reference-seed")
+    noise = relative_rmse(other_seed["image"], reference["image"])
+    emission_noise = relative_rmse(other_seed["emission"], reference["emission"])
+    results = {}
+    for c in configs:
+        r = measured("-".join(map(str, c)))
         r["difference"] = relative_rmse(r["image"], reference["image"])
         r["emission_difference"] = relative_rmse(r["emission"], reference["emission"])
         r["brightness"] = float(np.mean(r["image"]) / np.mean(reference["image"]))
@@ -300,7 +306,7 @@ def render_modes_section(cfg, glow, images):
     md = ["## Cached against point-wise evaluation in a render", "",
           f"`glow render resources/default.json --resolution {width}x{height} --spp {spp} --set "
           "/discharge/solver/mode=MODE --set /discharge/solver/integrator=I --set /discharge/solver/policy=P --set "
-          f"/discharge/solver/steps=N --json`, each {reps} times (medians). Render time is `render_seconds` "
+          f"/discharge/solver/steps=N --json`, {reps} rounds of every configuration in turn (medians). Render time is `render_seconds` "
           "(path tracing), solve time the `discharge` stage of `stage_seconds`. The image difference is the RMSE "
           "of the Emit pass (the glow the camera sees directly) over every pixel and channel against the preset as "
           "saved (exponential integrator, 16 steps, default policy, cached) at the same seed, relative to its "
