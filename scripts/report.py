@@ -26,6 +26,7 @@ import time
 from pathlib import Path
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -399,6 +400,12 @@ def spp_section(cfg, glow, images):
         a1.annotate(f"{r['spp']}", (td, r["denoised"]), textcoords="offset points", xytext=(4, 3), fontsize=7)
     a1.set_xscale("log")
     a1.set_xlabel("wall time [s] (numbers: spp)")
+    # The RMSE spans about a decade: label the 1-2-3-5 ticks, not only the powers of ten.
+    label = matplotlib.ticker.FuncFormatter(
+        lambda v, _: f"{v:g}" if v > 0 and round(v / 10 ** math.floor(math.log10(v))) in (1, 2, 3, 5) else "")
+    for axis in (a0.yaxis,):
+        axis.set_major_formatter(label)
+        axis.set_minor_formatter(label)
     a1.legend(fontsize=8)
     a1.grid(True, which="both", alpha=0.3)
     fig.suptitle(f"default scene at {width}x{height}, 2 threads", fontsize=10)
