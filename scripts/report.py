@@ -703,6 +703,7 @@ def main():
     images = out / "images"
     images.mkdir(parents=True, exist_ok=True)
     start, wall0 = datetime.datetime.now(), time.monotonic()
+    revision = git_revision()  # before the run writes its own (tracked) outputs
     load0 = os.getloadavg()
     cpu, cores = machine()
     command = "nice -n 10 /usr/bin/python3 scripts/report.py" + (" --quick" if cfg.quick else "")
@@ -728,7 +729,7 @@ def main():
             f"- machine: {cpu}, {cores} cores (`nproc`), {platform.system()} {platform.release()}; shared with "
             "other engineers' builds, so absolute times are pessimistic and noisy, ratios measured side by side "
             "hold better",
-            f"- date: {start:%Y-%m-%d %H:%M}; git revision {git_revision()}; build `{os.path.relpath(cfg.build, ROOT)}`",
+            f"- date: {start:%Y-%m-%d %H:%M}; git revision {revision}; build `{os.path.relpath(cfg.build, ROOT)}`",
             f"- load average (1, 5, 15 min): {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f} at the start, "
             f"{load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f} at the end; niceness {os.nice(0)}; the whole run took "
             f"{minutes:.1f} min" + (" (`--quick`: a small version of every section)" if cfg.quick else ""), "",
