@@ -12,26 +12,14 @@
 #include "discharge/gas.h"
 #include "discharge/integrators.h"
 #include "discharge/solve_trade.h"
+#include "io/preset.h"
 
 namespace glow {
 namespace {
 
-// The default scene's discharge (resources/default.json) on strands of its typical lengths.
+// The default scene's discharge (resources/default.json's section), on strands of its typical lengths.
 DischargeSettings defaultDischarge() {
-  DischargeSettings d;
-  d.gas = "neon";
-  d.ionization = IonizationSource::Direct;
-  d.alpha0 = 100.0;
-  d.kappa = 0.15;
-  d.eta = 0.0;
-  d.field = FieldProfile::Tip;
-  d.falloffLength = 0.15;
-  d.rootWidth = 0.003;
-  d.diffusion = 3.0;
-  d.driftSpeed = 1e5;
-  d.rootCurrent = 1.0;
-  d.intensityScale = 3e-12;
-  d.saturation = 20.0;
+  static const DischargeSettings d = readPresetFile(std::string(GLOW_RESOURCE_DIR) + "/default.json").discharge;
   return d;
 }
 

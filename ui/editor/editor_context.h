@@ -85,6 +85,9 @@ struct EditorContext {
   TradeJob tradeJob;              // the solve's speed-versus-accuracy trade (panels/trade_plot.h)
   std::optional<SolverSettings> longSolveChoice;  // a clicked trade point waiting for "Solve"
   std::string longSolveText;
+  // The trade plot is closed until opened (its measurement costs a core for a few seconds after
+  // each physics edit); the script's `trade_plot on|off` opens or closes it.
+  std::optional<bool> tradePlotOpenRequest;
   bool exportDialogOpen = false;
   std::vector<std::string> errors;  // shown in the error popup, oldest first
   std::string lastMessage;          // the last informational message (an export finished)

@@ -88,7 +88,10 @@ bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& 
 // The trade plot under the solver controls; a click chooses (an undoable edit), asking first when
 // the solve will take long.
 void drawSolveTrade(EditorContext& ctx) {
-  if (!ImGui::TreeNodeEx("Speed and accuracy", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (ctx.tradePlotOpenRequest) ImGui::SetNextItemOpen(*ctx.tradePlotOpenRequest);
+  ctx.tradePlotOpenRequest.reset();
+  // Closed, nothing is measured: the trade costs a core for a few seconds after a physics edit.
+  if (!ImGui::TreeNodeEx("Speed and accuracy")) return;
   const auto stages = ctx.session->latestStages();
   ctx.tradeJob.request(stages);
   const auto measured = ctx.tradeJob.latest();

@@ -88,11 +88,15 @@ const TradePoint* drawTradePlot(const SolveTrade& trade, bool stale, ImVec2 size
   const ImU32 axis = ImGui::GetColorU32(ImGuiCol_TextDisabled), text = ImGui::GetColorU32(ImGuiCol_Text, alpha);
   draw->AddRect(min, max, axis);
   // Decade grid and labels.
+  // Every decade gets a line; labels every decade, or every other one when they would crowd.
+  const int labelEvery = l.logTime1 - l.logTime0 > 6.0 ? 2 : 1;
   for (double d = l.logTime0; d <= l.logTime1 + 1e-9; d += 1.0) {
     const float x = min.x + static_cast<float>((d - l.logTime0) / (l.logTime1 - l.logTime0)) * (max.x - min.x);
     draw->AddLine(ImVec2(x, min.y), ImVec2(x, max.y), ImGui::GetColorU32(ImGuiCol_Border, 0.5f));
+    if (static_cast<int>(std::lround(d - l.logTime0)) % labelEvery != 0) continue;
     char label[16];
-    std::snprintf(label, sizeof label, "%g", std::pow(10.0, d));
+    if (d >= 4.0 || d <= -3.0) std::snprintf(label, sizeof label, "1e%d", static_cast<int>(d));
+    else std::snprintf(label, sizeof label, "%g", std::pow(10.0, d));
     draw->AddText(ImVec2(x - 0.5f * ImGui::CalcTextSize(label).x, max.y + 0.1f * font), axis, label);
   }
   for (double d = l.logError0; d <= l.logError1 + 1e-9; d += 2.0) {

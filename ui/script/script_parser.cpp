@@ -24,6 +24,7 @@ const std::vector<Signature>& signatures() {
       {"set", {Arg::Text, Arg::Json}},
       {"display", {Arg::Text}},
       {"overlay", {Arg::OnOff}},
+      {"trade_plot", {Arg::OnOff}},
       {"select", {Arg::Kind, Arg::Count}},
       {"wait_passes", {Arg::Count}},
       {"wait_frames", {Arg::Count}},

@@ -94,6 +94,10 @@ bool ScriptRunner::run(EditorContext& ctx, const Command& c, std::string& screen
     }
     throw GlowError("unknown display buffer \"" + arg(1) + "\"");
   }
+  if (cmd == "trade_plot") {
+    ctx.tradePlotOpenRequest = arg(1) == "on";
+    return true;
+  }
   if (cmd == "overlay") {
     ctx.display.showStrands = arg(1) == "on";
     return true;

@@ -6,6 +6,7 @@
 //                              (io/preset_edit.h: validated like a load; a bare word is a string)
 //   display BUFFER             beauty | denoised | albedo | normal | depth | sharpness
 //   overlay on|off             the strand overlay
+//   trade_plot on|off          opens or closes the solver's Speed and accuracy plot
 //   select mesh|strand N       select in the outliner
 //   wait_passes N              until the viewport shows >= N full-resolution spp of the newest edit
 //   wait_frames N              N more UI frames
