@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "discharge/accurate_solve.h"
+#include "discharge/error_budget.h"
 #include "discharge/integrators.h"
 #include "discharge/node_grid.h"
 
@@ -15,9 +16,6 @@ namespace glow {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The default policy's share of the tolerance for the current's log error (strand_solver.cpp).
-constexpr double kLogShare = 0.4;
 
 // The e-folds of |k| along the strand that the default policy controls, growth stopping at
 // saturation (k_sat = min(k, 0) there), by the midpoint rule on a coarse grid of the table's own
@@ -104,12 +102,8 @@ SolveTrade measureSolveTrade(const GlowField& field, std::span<const DischargeSe
   const auto t0 = Clock::now();
   for (size_t j = 0; j < sample.size(); ++j) {
     if (stop()) return trade;
-    SolverSettings converged = current[sample[j]].solver;
-    converged.integrator = Integrator::DormandPrince45;
-    converged.tolerance = 1e-10;
-    converged.accuracy = 0.0;
-    converged.policy = StabilityPolicy::Default;
-    const StrandSolution s = StrandSolver(field.strand(sample[j]).solver.coefficients(), converged).solve();
+    const StrandSolution s =
+        StrandSolver(field.strand(sample[j]).solver.coefficients(), convergedSolver(current[sample[j]].solver)).solve();
     reference[j] = s.table.totalPower();
     referenceEvaluations += s.diagnostics.evaluations;
   }
@@ -118,7 +112,7 @@ SolveTrade measureSolveTrade(const GlowField& field, std::span<const DischargeSe
 
   // The candidates, and the scene's own settings (if it is not one of them), cheapest estimate first.
   std::vector<TradePoint> points;
-  const SolverSettings& own = current[sample.front()].solver;
+  const SolverSettings& own = ownSolver(field, current);
   for (StabilityPolicy policy : options.policies)
     for (Integrator integrator : options.integrators)
       for (int64_t steps : options.steps) {
@@ -131,14 +125,12 @@ SolveTrade measureSolveTrade(const GlowField& field, std::span<const DischargeSe
         p.solver.mode = EvaluationMode::Cached;
         points.push_back(p);
       }
-  auto isOwn = [&](const TradePoint& p) { return own.accuracy == 0.0 && p.solver == own; };
-  if (std::none_of(points.begin(), points.end(), isOwn)) {
+  if (std::none_of(points.begin(), points.end(), [&](const TradePoint& p) { return p.solver == own; })) {
     TradePoint p;
     p.solver = own;
     points.push_back(p);
   }
   for (TradePoint& p : points) {
-    p.current = p.solver == own;
     for (size_t j : sample) {
       SolverSettings s = p.solver;
       if (s.accuracy > 0.0) s.integrator = Integrator::Exponential;  // what the target chooses (accurate_solve.h)
@@ -170,8 +162,30 @@ SolveTrade measureSolveTrade(const GlowField& field, std::span<const DischargeSe
   }
   markParetoFront(points);
   trade.points = std::move(points);
+  markCurrent(trade, own);
   trade.complete = true;
   return trade;
+}
+
+const SolverSettings& ownSolver(const GlowField& field, std::span<const DischargeSettings> current) {
+  for (size_t i = 0; i < field.strandCount(); ++i)
+    if (!field.strand(i).degenerate()) return current[i].solver;
+  return current.front().solver;
+}
+
+SolverSettings convergedSolver(SolverSettings s) {
+  s.integrator = Integrator::DormandPrince45;
+  s.tolerance = 1e-10;
+  s.accuracy = 0.0;
+  s.mode = EvaluationMode::Cached;
+  s.policy = StabilityPolicy::Default;
+  return s;
+}
+
+bool markCurrent(SolveTrade& trade, const SolverSettings& own) {
+  bool found = false;
+  for (TradePoint& p : trade.points) found |= (p.current = p.solver == own);
+  return found;
 }
 
 void markParetoFront(std::vector<TradePoint>& points) {

@@ -67,6 +67,18 @@ struct TradeOptions {
 SolveTrade measureSolveTrade(const GlowField& field, std::span<const DischargeSettings> current,
                              const TradeOptions& options = {}, const std::function<bool()>& cancelled = {});
 
+// The converged solve errors are measured against (Dormand-Prince at 1e-10, cached, default
+// policy, no target), for a strand whose own settings are `s`: the editor's estimated error and
+// the trade's reference.
+SolverSettings convergedSolver(SolverSettings s);
+
+// The scene's own solver settings as the trade reads them: its first solved strand's (the
+// candidates take everything but integrator, steps, policy and accuracy from it).
+const SolverSettings& ownSolver(const GlowField& field, std::span<const DischargeSettings> current);
+
+// Marks the point whose settings are `own` as the scene's choice (and no other); false when none is.
+bool markCurrent(SolveTrade& trade, const SolverSettings& own);
+
 // Marks the measured points no other measured point dominates (both faster or as fast and more
 // accurate or as accurate, one of them strictly).
 void markParetoFront(std::vector<TradePoint>& points);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "discharge/error_budget.h"
 #include "discharge/growth_bound.h"
 #include "discharge/integrators.h"
 
@@ -33,13 +34,6 @@ struct LogState {
   StrandState linear() const { return {std::exp(lnGamma), widthSq, power}; }
 };
 
-// How the default policy shares the tolerance (docs/solver.md, "Error control"): half to the
-// current's accumulated log error, 0.4 to each step's relative error of the power and of w^2 (so
-// Q, a sum of non-negative increments, keeps that relative error), and a tenth to a negligible tail.
-constexpr double kLogShare = 0.4;
-constexpr double kInvisibleLogShare = 0.1;
-constexpr double kIncrementShare = 0.4;
-constexpr double kTailShare = 0.1;
 // The e-folds of ln Gamma that can matter beyond the growth to saturation: down to invisibility
 // and back. The log budget is spread over at most K_max + this many e-folds (plus the length).
 const double kRelevantEfolds = 2.0 * std::log(1.0 / StrandSolver::kVisible);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "discharge/solve_trade.h"
 #include "pipeline/background_priority.h"
 #include "pipeline/scene_glow.h"
 #include "pipeline/sharpness_view.h"
@@ -34,12 +35,7 @@ std::string describeCurrentException() {
 SolveAccuracy estimateSolveAccuracy(const GlowField& field, const std::vector<DischargeSettings>& settings) {
   const auto t0 = Clock::now();
   std::vector<DischargeSettings> converged = settings;
-  for (DischargeSettings& s : converged) {
-    s.solver.integrator = Integrator::DormandPrince45;
-    s.solver.tolerance = 1e-10;
-    s.solver.mode = EvaluationMode::Cached;
-    s.solver.policy = StabilityPolicy::Default;
-  }
+  for (DischargeSettings& s : converged) s.solver = convergedSolver(s.solver);
   GlowField reference = field;
   reference.resolve(converged);
   SolveAccuracy a;

@@ -70,11 +70,8 @@ void TradeJob::measure(const SceneStages& stages, uint64_t generation, TradePhys
   // Only the solver changed: the same candidates, re-marked for the scene's own choice when it
   // is one of them (otherwise its own point has to be measured: everything is, again).
   if (last && physics == measured && !settings.empty()) {
-    const SolverSettings& own = settings.front().solver;
     auto copy = std::make_shared<MeasuredTrade>(*last);
-    bool found = false;
-    for (TradePoint& p : copy->trade.points) found |= (p.current = p.solver == own);
-    if (found) {
+    if (markCurrent(copy->trade, ownSolver(*stages.glow, settings))) {
       copy->glowVersion = stages.versions.glow;
       std::lock_guard lock(mutex_);
       latest_ = std::move(copy);

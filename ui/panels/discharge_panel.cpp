@@ -60,12 +60,13 @@ bool editDischarge(EditorContext& ctx, DischargeSettings& s, const std::string& 
   editor.choiceNote = [&ctx, &s](std::string_view key, const char* choice) -> std::string {
     const auto trade = ctx.tradeJob.latest();
     if (key != "solver/integrator" || !trade) return "";
-    SolverSettings candidate = s.solver;
-    candidate.accuracy = 0.0;
-    for (const TradePoint& p : trade->trade.points)
-      if (toString(p.solver.integrator) == choice) candidate.integrator = p.solver.integrator;
-    const TradePoint* p = findTradePoint(trade->trade, candidate);
-    if (!p || toString(p->solver.integrator) != choice) return "";
+    // The point of that integrator at the current steps and policy, if the trade has one.
+    const TradePoint* p = nullptr;
+    for (const TradePoint& q : trade->trade.points)
+      if (toString(q.solver.integrator) == choice && q.solver.steps == s.solver.steps &&
+          q.solver.policy == s.solver.policy && q.solver.accuracy == 0.0)
+        p = &q;
+    if (!p) return "";
     return describeTradePoint(trade->trade, *p) + (p->solveMs > kLongSolveMs ? "\nThis solve will take long." : "");
   };
   bool changed = gasCombo(s.gas);

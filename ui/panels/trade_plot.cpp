@@ -63,7 +63,7 @@ std::string describeTradePoint(const SolveTrade& trade, const TradePoint& p) {
   const std::string what = p.solver.accuracy > 0.0
                                ? std::string(target)
                                : std::string(toString(p.solver.integrator)) + ", " + std::to_string(p.solver.steps) +
-                                     " steps, " + (p.solver.policy == StabilityPolicy::Raw ? "raw" : "default") + " policy";
+                                     " steps, " + std::string(toString(p.solver.policy)) + " policy";
   char time[32];
   if (p.solveMs >= 1000.0) std::snprintf(time, sizeof time, "%.3g s", p.solveMs / 1000.0);
   else std::snprintf(time, sizeof time, "%.3g ms", p.solveMs);
@@ -134,8 +134,7 @@ const TradePoint* drawTradePlot(const SolveTrade& trade, bool stale, ImVec2 size
     }
   }
   // The legend under the plot: one swatch per integrator, then the markers.
-  for (Integrator i : {Integrator::ForwardEuler, Integrator::Midpoint, Integrator::RK4, Integrator::DormandPrince45,
-                       Integrator::Exponential}) {
+  for (Integrator i : TradeOptions{}.integrators) {
     const std::string name(toString(i));
     const ImVec2 at = ImGui::GetCursorScreenPos();
     draw->AddCircleFilled(ImVec2(at.x + r, at.y + 0.5f * font), r, integratorColour(i, alpha));
