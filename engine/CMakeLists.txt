@@ -13,8 +13,10 @@ glow_generate_engine_sources(${GLOW_GENERATED_DIR})
 add_library(glow_engine STATIC ${GLOW_ENGINE_SOURCES} ${GLOW_GENERATED_DIR}/discharge/builtin_gases.cpp)
 target_include_directories(glow_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${GLOW_GENERATED_DIR})
 target_compile_definitions(glow_engine PUBLIC _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
+# Images through OpenEXR, libpng and FreeType directly, not OpenImageIO, whose shared library
+# loads 260 others (OpenCV, GDAL, FFmpeg...) into every process at start-up (issue 15).
 target_link_libraries(glow_engine PUBLIC
-  glm::glm TBB::tbb embree OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+  glm::glm TBB::tbb embree OpenEXR::OpenEXR PNG::PNG Freetype::Freetype nlohmann_json::nlohmann_json
   PkgConfig::OCIO Threads::Threads)
 
 add_library(glow_vdb STATIC io/vdb_export.cpp)

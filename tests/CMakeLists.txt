@@ -1,6 +1,4 @@
 find_package(GTest REQUIRED)
-# CONFIG: OpenVDB's module path (CMakeLists.txt) has a FindOpenEXR.cmake of its own.
-find_package(OpenEXR 3 CONFIG REQUIRED)
 include(GoogleTest)
 # ThreadSanitizer (scripts/build.sh tsan): only the tests of the threads Glow starts, the live
 # session, the renderer's cancel and signal flags and the editor's export, with TBB on one thread
@@ -35,7 +33,7 @@ target_compile_definitions(glow_tests PRIVATE
 # GCC 12 warns inside OpenMesh's own property containers (-Wmaybe-uninitialized, a false positive
 # of the ASan build's inlining); our code in that file is checked by every other warning.
 set_source_files_properties(io/mesh_readers_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(glow_tests PRIVATE glow_engine glow_vdb glow_ui_core OpenMeshCore OpenEXR::OpenEXR GTest::gtest_main)
+target_link_libraries(glow_tests PRIVATE glow_engine glow_vdb glow_ui_core OpenMeshCore OpenImageIO::OpenImageIO GTest::gtest_main)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
@@ -56,7 +54,7 @@ if(GLOW_BUILD_EDITOR)
     GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
     GLOW_CLI_PATH="$<TARGET_FILE:glow>"
     GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
-  target_link_libraries(glow_gui_tests PRIVATE glow_engine GTest::gtest_main)
+  target_link_libraries(glow_gui_tests PRIVATE glow_engine OpenImageIO::OpenImageIO GTest::gtest_main)
   add_dependencies(glow_gui_tests glow glow-editor)
   gtest_discover_tests(glow_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

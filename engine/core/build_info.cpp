@@ -2,8 +2,10 @@
 
 #include <OpenColorIO/OpenColorABI.h>
 #include <OpenEXR/OpenEXRConfig.h>
-#include <OpenImageIO/oiioversion.h>
 #include <embree3/rtcore_config.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include <png.h>
 #include <openvdb/version.h>
 
 #include <sstream>
@@ -25,8 +27,8 @@ std::string buildDescription(const std::string& program) {
 #else
       << "denoisers: builtin (Open Image Denoise: off)\n"
 #endif
-      << "libraries: OpenImageIO " << OIIO_VERSION_STRING << ", OpenEXR " << OPENEXR_VERSION_STRING
-      << ", OpenColorIO " << OCIO_VERSION << ", OpenVDB " << OPENVDB_LIBRARY_VERSION_STRING << ", Embree "
+      << "libraries: OpenEXR " << OPENEXR_VERSION_STRING << ", libpng " << PNG_LIBPNG_VER_STRING << ", FreeType "
+      << FREETYPE_MAJOR << "." << FREETYPE_MINOR << "." << FREETYPE_PATCH << ", OpenColorIO " << OCIO_VERSION << ", OpenVDB " << OPENVDB_LIBRARY_VERSION_STRING << ", Embree "
       << RTC_VERSION_STRING << "\n";
   return out.str();
 }

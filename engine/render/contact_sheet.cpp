@@ -1,13 +1,11 @@
 #include "render/contact_sheet.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
+#include "render/text_raster.h"
 
 namespace glow {
 
@@ -18,19 +16,6 @@ constexpr int kTitleSize = 22, kAxisSize = 16, kLabelSize = 14;
 constexpr int kLabelStrip = kLabelSize + 2 * kPad;
 constexpr unsigned char kBackground[3] = {28, 28, 30}, kEmptyCell[3] = {70, 70, 74};
 constexpr float kTextColour[3] = {0.93f, 0.93f, 0.93f}, kDimText[3] = {0.65f, 0.72f, 0.85f};
-
-std::string fontName() {
-  const char* debian = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  return std::filesystem::exists(debian) ? debian : "DejaVuSans";
-}
-
-int textWidth(const std::string& text, int size) {
-  const OIIO::ROI r = OIIO::ImageBufAlgo::text_size(text, size, fontName());
-  if (!r.defined())
-    throw GlowError("contact sheet: cannot rasterise text with the font " + fontName() + " (" + OIIO::geterror() +
-                    "); install Debian's fonts-dejavu-core");
-  return r.width();
-}
 
 // The text cut to fit `width` pixels ("..." at the end when it had to be cut).
 std::string fitted(const std::string& text, int size, int width) {
@@ -81,14 +66,7 @@ class Canvas {
   // Text centred on x (or left-aligned at x), its top at y, cut to `width`.
   void text(const std::string& text, int x, int y, int size, int width, bool centred, const float colour[3]) {
     if (text.empty()) return;
-    OIIO::ImageSpec spec(image_.width, image_.height, 3, OIIO::TypeDesc::UINT8);
-    OIIO::ImageBuf buf(spec, image_.rgb.data());
-    const std::string shown = fitted(text, size, width);
-    if (!OIIO::ImageBufAlgo::render_text(buf, x, y, shown, size, fontName(), {colour, 3},
-                                         centred ? OIIO::ImageBufAlgo::TextAlignX::Center
-                                                 : OIIO::ImageBufAlgo::TextAlignX::Left,
-                                         OIIO::ImageBufAlgo::TextAlignY::Top))
-      throw GlowError("contact sheet: cannot draw text: " + buf.geterror() + "; install Debian's fonts-dejavu-core");
+    drawText({image_.rgb.data(), image_.width, image_.height}, fitted(text, size, width), x, y, size, colour, centred);
   }
   DisplayImage take() { return std::move(image_); }
 

@@ -3,7 +3,7 @@
 // values, under a title and the axes' titles, as one 8-bit image (`glow wedge`'s sheet.png and
 // the editor's exported sheet). With two or more product axes, columns are the last axis and
 // rows the others, and the values head each column and row; otherwise the cells fill rows of
-// about sqrt(N). Text is rasterised with FreeType through OpenImageIO (DejaVu Sans,
+// about sqrt(N). Text is rasterised with FreeType (render/text_raster.h: DejaVu Sans,
 // Debian's fonts-dejavu-core). A pure function of its input: the same bytes on every run.
 #include <array>
 #include <string>

@@ -1,14 +1,12 @@
 #include "render/environment.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
-#include "core/memory_budget.h"
 #include "io/file_access.h"
 #include "render/colour_config.h"
+#include "render/image_input.h"
 #include "render/sampling.h"
 
 namespace glow {
@@ -64,17 +62,17 @@ ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> ra
 
 namespace {
 
-// The image's input colour space: the preset's key, else the file's metadata (OpenImageIO's
-// oiio:ColorSpace), else what its pixel type implies.
-std::string inputColourSpace(const OIIO::ImageSpec& spec, const EnvironmentSettings& s, const ColourConfig& config) {
+// The image's input colour space: the preset's key, else the file's metadata (image_input.h),
+// else what its pixel type implies.
+std::string inputColourSpace(const InputImage& image, const EnvironmentSettings& s, const ColourConfig& config) {
   if (!s.colour_space.empty()) return s.colour_space;
-  const std::string tagged = spec.get_string_attribute("oiio:ColorSpace");
+  const std::string& tagged = image.colourSpace;
   if (tagged == "sRGB" || tagged == "srgb") return config.srgbSpace();
   if (tagged == "Linear" || tagged == "linear" || tagged == "lin_srgb") return config.workingSpace();
   const std::vector<std::string> spaces = config.colourSpaces();
   if (!tagged.empty() && std::find(spaces.begin(), spaces.end(), tagged) != spaces.end()) return tagged;
   // Untagged: integer images are display-encoded (sRGB), float ones scene-linear.
-  return spec.format.is_floating_point() ? config.workingSpace() : config.srgbSpace();
+  return image.floatingPoint ? config.workingSpace() : config.srgbSpace();
 }
 
 }  // namespace
@@ -116,27 +114,15 @@ Environment makeEnvironment(const EnvironmentSettings& s, const std::string& ima
     return makeImageEnvironment(kStudioWidth, kStudioHeight, std::move(radiance), s.rotation_deg);
   }
   if (imagePath.empty()) return ConstantEnvironment{s.color * s.intensity};
-  // Through the checked place for user paths first: OpenImageIO would wait on a FIFO for ever.
+  // Through the checked place for user paths first: a reader would wait on a FIFO for ever.
   if (pathKind(imagePath) != PathKind::RegularFile)
     failPath(imagePath, "the environment image is not a regular file (" + describeKind(imagePath) + ")");
-  auto in = OIIO::ImageInput::open(imagePath);
-  if (!in) throw GlowError("environment image " + imagePath + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  if (w <= 0 || h <= 0 || nc <= 0) throw GlowError("environment image " + imagePath + ": empty image");
-  // The float pixels, their working-space RGB copy, the radiance and the sampling distribution,
-  // before any of them exists.
-  requireMemory(bytesFor(static_cast<uint64_t>(w) * static_cast<uint64_t>(h), 4 * static_cast<uint64_t>(nc) + 12 + 80),
-                "the " + std::to_string(w) + "x" + std::to_string(h) + " environment image " + displayPath(imagePath));
-  std::vector<float> data(static_cast<size_t>(w) * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
-    throw GlowError("environment image " + imagePath + ": " + in->geterror());
+  InputImage image = readImageFile(imagePath);
+  const int w = image.width, h = image.height;
   // To glow's working space (linear Rec.709) through OCIO, from the image's input colour space.
   const std::shared_ptr<const ColourConfig> config = ColourConfig::active();
-  const std::string space = inputColourSpace(spec, s, *config);
-  std::vector<float> rgb(static_cast<size_t>(w) * h * 3);
-  for (size_t i = 0; i < rgb.size() / 3; ++i)
-    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = data[i * nc + (nc >= 3 ? k : 0)];
+  const std::string space = inputColourSpace(image, s, *config);
+  std::vector<float>& rgb = image.rgb;
   try {
     config->toWorkingSpace(space, rgb);
   } catch (const GlowError& e) {

@@ -1,8 +1,8 @@
 #pragma once
 // Light from infinitely far away (scene/render_settings.h EnvironmentSettings): a constant
-// colour, a lat-long HDR image read with OpenImageIO, or the built-in studio (a lat-long image
-// Glow makes itself); images are importance-sampled through a 2D piecewise-constant
-// distribution over their pixels (pbrt-v4 section 12.5.2, ImageInfiniteLight).
+// colour, a lat-long HDR image (EXR, Radiance HDR or PNG: render/image_input.h), or the built-in
+// studio (a lat-long image Glow makes itself); images are importance-sampled through a 2D
+// piecewise-constant distribution over their pixels (pbrt-v4 section 12.5.2, ImageInfiniteLight).
 //
 // Lat-long convention (y up): image column u in [0,1) is the azimuth phi = 2 pi (u - 1/2) about
 // +y measured from -z towards +x, row v the polar angle theta = pi v from +y, so the image centre

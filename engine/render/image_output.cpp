@@ -1,55 +1,83 @@
 #include "render/image_output.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
+#include <ctime>
 #include <limits>
 #include <optional>
+#include <thread>
 
 #include "core/build_info.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "io/atomic_file.h"
 #include "io/file_access.h"
 #include "render/colour_config.h"
+#include "render/png_file.h"
 
 namespace glow {
 
 namespace {
 
-// Writes `pixels` (interleaved, spec.nchannels per pixel, in spec.format) to a temporary file
-// with the plugin `format`, then renames it to `path` (io/atomic_file.h: what may be replaced,
-// stale temporaries, signals), which must end in `extension` (outputFormat). `pixelType` is the
-// pixels' type in memory (UNKNOWN: each channel in its spec.channelformats type). The temporary
-// file's name does not end in the format's extension, so the plugin is chosen by name rather
-// than inferred.
-void writeAtomically(const std::string& path, const char* format, const char* extension, const OIIO::ImageSpec& spec,
-                     OIIO::TypeDesc pixelType, const void* pixels) {
-  outputFormat(path, {extension});
+// An OpenEXR file encoded into memory, then written by TemporaryFile::write, which checks every
+// write and honours SIGINT/SIGTERM between chunks (io/atomic_file.h).
+class EncodedExr : public Imf::OStream {
+ public:
+  EncodedExr() : Imf::OStream("memory") {}
+  void write(const char c[], int n) override {
+    if (at_ + n > bytes_.size()) bytes_.resize(at_ + n);
+    std::memcpy(bytes_.data() + at_, c, n);
+    at_ += n;
+  }
+  uint64_t tellp() override { return at_; }
+  void seekp(uint64_t at) override { at_ = at; }
+  const std::vector<char>& bytes() const { return bytes_; }
+
+ private:
+  std::vector<char> bytes_;
+  uint64_t at_ = 0;
+};
+
+// Writes `bytes` to a temporary file beside `path` and renames it over `path` (io/atomic_file.h:
+// what may be replaced, stale temporaries, signals). The caller has checked the extension
+// (outputFormat) before encoding.
+void writeAtomically(const std::string& path, const std::vector<char>& bytes) {
   TemporaryFile temp(path);
-  auto fail = [&](const std::string& why) { failPath(path, "cannot write: " + why); };
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out) fail(std::string("no ") + format + " writer: " + OIIO::geterror());
-  // Encoded into memory, then written by TemporaryFile::write: OpenImageIO's PNG writer does
-  // not report a failed write (a full disk gave a cut PNG and exit code 0).
-  OIIO::Filesystem::IOVecOutput encoded;
-  if (!out->set_ioproxy(&encoded)) fail(std::string("the ") + format + " writer cannot write to memory");
-  if (!out->open(temp.path(), spec)) fail(out->geterror());
-  const bool wrote = out->write_image(pixelType, pixels);
-  const std::string writeError = wrote ? std::string() : out->geterror();
-  const bool closed = out->close();
-  if (!wrote) fail(writeError.empty() ? "write failed" : writeError);
-  if (!closed) fail(out->geterror().empty() ? "close failed" : out->geterror());
-  out.reset();
-  temp.write(encoded.buffer().data(), encoded.buffer().size());
+  temp.write(bytes.data(), bytes.size());
   temp.commit();
+}
+
+// OpenEXR's compressor threads (ZIP compresses 16 scanlines a block, blocks in parallel).
+int exrThreads() {
+  static const int threads = [] {
+    const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    Imf::setGlobalThreadCount(n);
+    return n;
+  }();
+  return threads;
+}
+
+// OpenEXR's capDate format, "YYYY:MM:DD hh:mm:ss" in local time.
+std::string capDate() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
+  return text;
 }
 
 size_t pixelCount(const FilmBuffers& f) { return static_cast<size_t>(f.width) * f.height; }
@@ -106,187 +134,172 @@ void requireBufferSize(size_t actual, size_t expected, const std::string& what) 
                     std::to_string(expected));
 }
 
-// One pixel's channels in the file's per-channel formats (OIIO's "native" layout).
-class NativePixels {
- public:
-  NativePixels(size_t pixels, const std::vector<OIIO::TypeDesc>& formats) : formats_(formats) {
-    for (const OIIO::TypeDesc& f : formats) stride_ += f.size();
-    bytes_.resize(pixels * stride_);
-  }
-  // Sets channel `c` of pixel `i`; a value beyond the channel's range saturates, NaN becomes 0.
-  void set(size_t i, size_t c, double value) {
-    unsigned char* at = &bytes_[i * stride_ + offset(c)];
+// One file channel's values, planar, as OpenEXR reads them from a float slice. What a pixel
+// cannot hold is made finite first: NaN becomes 0, a value beyond the channel's range saturates
+// (OpenEXR would turn a float above 65504 into a half infinity).
+struct ExrChannel {
+  std::string name;
+  Imf::PixelType type;
+  std::vector<float> values;
+  std::vector<Imath::half> halves;  // values as the file stores a HALF channel (OpenEXR's writer does not convert)
+  void set(size_t i, double value) {
     if (!std::isfinite(value)) value = std::isnan(value) ? 0.0 : std::copysign(1e300, value);
-    if (formats_[c] == OIIO::TypeDesc::HALF) {
-      const Imath::half h(static_cast<float>(std::clamp(value, -65504.0, 65504.0)));
-      std::memcpy(at, &h, sizeof h);
-    } else {
-      const float f = static_cast<float>(std::clamp(value, double(-FLT_MAX), double(FLT_MAX)));
-      std::memcpy(at, &f, sizeof f);
-    }
+    const double limit = type == Imf::HALF ? 65504.0 : double(FLT_MAX);
+    values[i] = static_cast<float>(std::clamp(value, -limit, limit));
   }
-  const void* data() const { return bytes_.data(); }
-
- private:
-  size_t offset(size_t c) {
-    if (offsets_.empty()) {
-      size_t o = 0;
-      for (const OIIO::TypeDesc& f : formats_) {
-        offsets_.push_back(o);
-        o += f.size();
-      }
-    }
-    return offsets_[c];
+  Imf::Slice slice(const Imath::Box2i& window) {
+    if (type == Imf::FLOAT) return Imf::Slice::Make(Imf::FLOAT, values.data(), window);
+    halves.assign(values.begin(), values.end());
+    return Imf::Slice::Make(Imf::HALF, halves.data(), window);
   }
-  std::vector<OIIO::TypeDesc> formats_;
-  std::vector<size_t> offsets_;
-  size_t stride_ = 0;
-  std::vector<unsigned char> bytes_;
 };
 
 }  // namespace
 
 void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions& options) {
+  outputFormat(path, {".exr"});
   requireSize(options.denoised, film, "writeExr: denoised image");
   const size_t n = pixelCount(film);
   requireBufferSize(film.beauty.size(), 3 * n, "R G B");
   requireBufferSize(film.sampleCount.size(), n, "samplecount");
   for (const ExrPass& p : featurePasses()) requireBufferSize((film.*p.buffer).size(), p.channels.size() * n, p.pass);
   const bool denoised = !options.denoised.empty();
-  const OIIO::TypeDesc colour = options.halfColour ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+  const Imf::PixelType colour = options.halfColour ? Imf::HALF : Imf::FLOAT;
+  const ExrWindow& w = options.window;
+  if (w.fullWidth > 0 && (w.x < 0 || w.y < 0 || w.x + film.width > w.fullWidth || w.y + film.height > w.fullHeight))
+    throw GlowError("writeExr: a " + std::to_string(film.width) + "x" + std::to_string(film.height) + " tile at (" +
+                    std::to_string(w.x) + ", " + std::to_string(w.y) + ") does not fit a " +
+                    std::to_string(w.fullWidth) + "x" + std::to_string(w.fullHeight) + " frame");
 
   // Combined is the final image (denoised when there is one) and Noisy Image the raw beauty, as
   // in Cycles; both RGBA.
-  std::vector<std::string> names;
-  std::vector<OIIO::TypeDesc> formats;
-  auto addPass = [&](const char* pass, const std::vector<std::string>& channels, OIIO::TypeDesc format) {
-    for (const std::string& c : channels) {
-      names.push_back(channelName(pass, c));
-      formats.push_back(format);
-    }
+  std::vector<ExrChannel> channels;
+  auto addPass = [&](const char* pass, const std::vector<std::string>& names, Imf::PixelType type) {
+    for (const std::string& c : names) channels.push_back({channelName(pass, c), type, std::vector<float>(n), {}});
   };
   addPass("Combined", {"R", "G", "B", "A"}, colour);
   if (denoised) addPass("Noisy Image", {"R", "G", "B", "A"}, colour);
-  int depthChannel = -1;
-  for (const ExrPass& p : featurePasses()) {
-    if (p.isDepth && depthChannel < 0) depthChannel = static_cast<int>(names.size());
-    addPass(p.pass, p.channels, p.colour ? colour : OIIO::TypeDesc::FLOAT);
-  }
-  addPass("Sample Count", {"X"}, OIIO::TypeDesc::FLOAT);
-  const int nc = static_cast<int>(names.size());
-
-  OIIO::ImageSpec spec(film.width, film.height, nc, colour);
-  if (options.window.fullWidth > 0) {
-    const ExrWindow& w = options.window;
-    if (w.x < 0 || w.y < 0 || w.x + film.width > w.fullWidth || w.y + film.height > w.fullHeight)
-      throw GlowError("writeExr: a " + std::to_string(film.width) + "x" + std::to_string(film.height) +
-                      " tile at (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") does not fit a " +
-                      std::to_string(w.fullWidth) + "x" + std::to_string(w.fullHeight) + " frame");
-    spec.x = w.x;
-    spec.y = w.y;
-    spec.full_x = spec.full_y = 0;
-    spec.full_width = w.fullWidth;
-    spec.full_height = w.fullHeight;
-  }
-  spec.channelnames = names;
-  spec.channelformats = formats;
-  spec.alpha_channel = 3;
-  spec.z_channel = depthChannel;
-  spec.attribute("compression", "zip");
-  if (!options.stampDate) spec.attribute("DateTime", "");  // OpenImageIO stamps the time otherwise
-  // Linear Rec.709 / sRGB primaries with a D65 white: what every colour pass holds.
-  static const float kRec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
-  spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), kRec709);
-  spec.attribute("Software", softwareName());
-  spec.attribute("oiio:ColorSpace", "Linear");
-  spec.attribute(kMissDepthAttribute, static_cast<float>(kMissDepth));
-  spec.attribute(kPresetAttribute, options.presetJson);
-  for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
+  for (const ExrPass& p : featurePasses()) addPass(p.pass, p.channels, p.colour ? colour : Imf::FLOAT);
+  addPass("Sample Count", {"X"}, Imf::FLOAT);
 
   const double s = options.exposureScale;
   const std::span<const float> combined = denoised ? options.denoised : std::span<const float>(film.beauty);
-  NativePixels pixels(n, formats);
   for (size_t i = 0; i < n; ++i) {
     size_t c = 0;
-    for (int k = 0; k < 3; ++k) pixels.set(i, c++, combined[3 * i + k] * s);
-    pixels.set(i, c++, 1.0);
+    for (int k = 0; k < 3; ++k) channels[c++].set(i, combined[3 * i + k] * s);
+    channels[c++].set(i, 1.0);
     if (denoised) {
-      for (int k = 0; k < 3; ++k) pixels.set(i, c++, film.beauty[3 * i + k] * s);
-      pixels.set(i, c++, 1.0);
+      for (int k = 0; k < 3; ++k) channels[c++].set(i, film.beauty[3 * i + k] * s);
+      channels[c++].set(i, 1.0);
     }
     for (const ExrPass& p : featurePasses()) {
       const size_t stride = p.channels.size();
       const double factor = exposureFactor(s, p.exposurePower);
       for (size_t k = 0; k < stride; ++k) {
         const double v = (film.*p.buffer)[stride * i + k];
-        pixels.set(i, c++, p.isDepth && !(v < kMissDepth) ? kMissDepth : v * factor);
+        channels[c++].set(i, p.isDepth && !(v < kMissDepth) ? kMissDepth : v * factor);
       }
     }
-    pixels.set(i, c++, film.sampleCount[i]);
+    channels[c++].set(i, film.sampleCount[i]);
   }
-  writeAtomically(path, "openexr", ".exr", spec, OIIO::TypeDesc::UNKNOWN, pixels.data());
+
+  // The frame is the display window from (0, 0); a tile's pixels are its data window in it.
+  const int fullWidth = w.fullWidth > 0 ? w.fullWidth : film.width, fullHeight = w.fullWidth > 0 ? w.fullHeight : film.height;
+  const Imath::Box2i display({0, 0}, {fullWidth - 1, fullHeight - 1});
+  const Imath::Box2i data({w.x, w.y}, {w.x + film.width - 1, w.y + film.height - 1});
+  Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y, Imf::ZIP_COMPRESSION);
+  // Linear Rec.709 / sRGB primaries with a D65 white: what every colour pass holds.
+  Imf::addChromaticities(header, Imf::Chromaticities({0.64f, 0.33f}, {0.30f, 0.60f}, {0.15f, 0.06f}, {0.3127f, 0.3290f}));
+  header.insert("Software", Imf::StringAttribute(softwareName()));
+  if (options.stampDate) Imf::addCapDate(header, capDate());
+  header.insert(kMissDepthAttribute, Imf::FloatAttribute(static_cast<float>(kMissDepth)));
+  header.insert(kPresetAttribute, Imf::StringAttribute(options.presetJson));
+  for (const auto& [key, value] : options.attributes) header.insert(key, Imf::StringAttribute(value));
+  Imf::FrameBuffer frame;
+  for (ExrChannel& c : channels) {
+    header.channels().insert(c.name, Imf::Channel(c.type));
+    frame.insert(c.name, c.slice(data));
+  }
+  EncodedExr encoded;
+  try {
+    Imf::OutputFile file(encoded, header, exrThreads());
+    file.setFrameBuffer(frame);
+    file.writePixels(film.height);
+  } catch (const std::exception& e) {
+    failPath(path, std::string("cannot write: ") + e.what());
+  }
+  writeAtomically(path, encoded.bytes());
 }
 
 ExrFilm readExr(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw GlowError("cannot read " + path + ": " + OIIO::geterror());
-  const OIIO::ImageSpec spec = in->spec();
-  const size_t n = static_cast<size_t>(spec.width) * spec.height, nc = static_cast<size_t>(spec.nchannels);
-  std::vector<float> data(n * nc);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
-    throw GlowError("cannot read the pixels of " + path + ": " + in->geterror());
-  // OpenEXR stores channels sorted by name: find each by its name (or the name before issue 14).
-  auto find = [&](const std::string& name) -> std::optional<size_t> {
-    for (size_t c = 0; c < nc; ++c)
-      if (spec.channelnames[c] == name) return c;
-    return std::nullopt;
-  };
-  auto channel = [&](const std::string& name, const std::string& legacy) {
-    if (auto c = find(name)) return *c;
-    if (auto c = find(legacy)) return *c;
-    throw GlowError(path + " has no channel '" + name + "' (not written by this version of glow render?)");
-  };
-  auto read = [&](const char* pass, const std::vector<std::string>& channels, const std::vector<std::string>& legacy,
-                  std::vector<float>& out) {
-    out.resize(n * channels.size());
-    for (size_t k = 0; k < channels.size(); ++k) {
-      const size_t c = channel(channelName(pass, channels[k]), legacy[k]);
-      for (size_t i = 0; i < n; ++i) out[channels.size() * i + k] = data[i * nc + c];
+  // Through the checked place for user paths first: a FIFO would block the reader for ever.
+  if (pathKind(path) != PathKind::RegularFile) failPath(path, "cannot read: not a regular file (" + describeKind(path) + ")");
+  try {
+    Imf::InputFile file(path.c_str(), exrThreads());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i data = header.dataWindow(), display = header.displayWindow();
+    const int width = data.max.x - data.min.x + 1, height = data.max.y - data.min.y + 1;
+    if (width < 1 || height < 1) throw GlowError(path + ": empty data window");
+    const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+    // The film glow keeps in memory (about 30 floats a pixel), before any of it exists.
+    requireMemory(bytesFor(n, 4 * 40), "the " + std::to_string(width) + "x" + std::to_string(height) + " image " + displayPath(path));
+    auto has = [&](const std::string& name) { return header.channels().findChannel(name) != nullptr; };
+    auto channel = [&](const std::string& name, const std::string& legacy) {
+      if (has(name)) return name;
+      if (has(legacy)) return legacy;
+      throw GlowError(path + " has no channel '" + name + "' (not written by this version of glow render?)");
+    };
+    // Each buffer is read interleaved straight from the file: channel k of a pass with `stride`
+    // values a pixel lands at out[stride * i + k].
+    Imf::FrameBuffer frame;
+    auto read = [&](const char* pass, const std::vector<std::string>& channels, const std::vector<std::string>& legacy,
+                    std::vector<float>& out) {
+      const size_t stride = channels.size();
+      out.assign(n * stride, 0.0f);
+      for (size_t k = 0; k < stride; ++k)
+        frame.insert(channel(channelName(pass, channels[k]), legacy[k]),
+                     Imf::Slice::Make(Imf::FLOAT, out.data() + k, data, sizeof(float) * stride));
+    };
+    ExrFilm out;
+    out.film.width = width;
+    out.film.height = height;
+    // The raw beauty: Noisy Image when the file was denoised, else Combined.
+    const bool denoised = has(channelName("Noisy Image", "R"));
+    read(denoised ? "Noisy Image" : "Combined", {"R", "G", "B"}, {"R", "G", "B"}, out.film.beauty);
+    for (const ExrPass& p : featurePasses()) read(p.pass, p.channels, p.legacy, out.film.*p.buffer);
+    std::vector<float> count;
+    read("Sample Count", {"X"}, {"samplecount"}, count);
+    // A denoised file's Combined is the denoised image.
+    if (denoised) read("Combined", {"R", "G", "B"}, {"denoised.R", "denoised.G", "denoised.B"}, out.denoised);
+    file.setFrameBuffer(frame);
+    file.readPixels(data.min.y, data.max.y);
+
+    for (const ExrPass& p : featurePasses())
+      if (p.isDepth)  // the file's finite stand-in for a miss is +inf in memory again
+        for (float& z : out.film.*p.buffer)
+          if (z >= static_cast<float>(kMissDepth)) z = std::numeric_limits<float>::infinity();
+    out.film.sampleCount.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      if (!(count[i] >= 0.0f && count[i] <= 4294967295.0f && count[i] == std::floor(count[i])))
+        throw GlowError(path + ": samplecount of pixel (" + std::to_string(i % width) + ", " + std::to_string(i / width) +
+                        ") is " + std::to_string(count[i]) + ", not a whole number of samples");
+      out.film.sampleCount[i] = static_cast<uint32_t>(count[i]);
     }
-  };
-  ExrFilm out;
-  out.film.width = spec.width;
-  out.film.height = spec.height;
-  // The raw beauty: Noisy Image when the file was denoised, else Combined.
-  const bool denoised = find(channelName("Noisy Image", "R")).has_value();
-  read(denoised ? "Noisy Image" : "Combined", {"R", "G", "B"}, {"R", "G", "B"}, out.film.beauty);
-  for (const ExrPass& p : featurePasses()) {
-    std::vector<float>& buffer = out.film.*p.buffer;
-    read(p.pass, p.channels, p.legacy, buffer);
-    if (p.isDepth)  // the file's finite stand-in for a miss is +inf in memory again
-      for (float& z : buffer)
-        if (z >= static_cast<float>(kMissDepth)) z = std::numeric_limits<float>::infinity();
+    out.window = {data.min.x - display.min.x, data.min.y - display.min.y, display.max.x - display.min.x + 1,
+                  display.max.y - display.min.y + 1};
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute());
+      if (!text) continue;
+      const std::string name = it.name();
+      if (name == kPresetAttribute) out.presetJson = text->value();
+      else if (name.rfind("glow:", 0) == 0) out.attributes.emplace_back(name, text->value());
+    }
+    return out;
+  } catch (const GlowError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw GlowError("cannot read " + path + ": " + e.what());
   }
-  std::vector<float> count;
-  read("Sample Count", {"X"}, {"samplecount"}, count);
-  out.film.sampleCount.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    if (!(count[i] >= 0.0f && count[i] <= 4294967295.0f && count[i] == std::floor(count[i])))
-      throw GlowError(path + ": samplecount of pixel (" + std::to_string(i % spec.width) + ", " +
-                      std::to_string(i / spec.width) + ") is " + std::to_string(count[i]) +
-                      ", not a whole number of samples");
-    out.film.sampleCount[i] = static_cast<uint32_t>(count[i]);
-  }
-  // A denoised file's Combined is the denoised image.
-  if (denoised) read("Combined", {"R", "G", "B"}, {"denoised.R", "denoised.G", "denoised.B"}, out.denoised);
-  out.window = {spec.x, spec.y, spec.full_width, spec.full_height};
-  out.presetJson = spec.get_string_attribute(kPresetAttribute);
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    const std::string name = p.name().string();
-    if (name.rfind("glow:", 0) == 0 && name != kPresetAttribute && p.type() == OIIO::TypeDesc::STRING)
-      out.attributes.emplace_back(name, p.get_string());
-  }
-  return out;
 }
 
 std::string ExrFilm::attribute(const std::string& key) const {
@@ -310,17 +323,15 @@ void writePng(const std::string& path, const DisplayImage& image) {
   if (image.width < 1 || image.height < 1 || image.rgb.size() != 3 * static_cast<size_t>(image.width) * image.height)
     throw GlowError("cannot write " + path + ": the image is " + std::to_string(image.width) + "x" +
                     std::to_string(image.height) + " with " + std::to_string(image.rgb.size()) + " bytes");
-  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-  // Display-referred, for viewers that read it.
-  if (!image.display.empty()) spec.attribute("oiio:ColorSpace", image.display);
-  spec.attribute("Software", softwareName());
-  writeAtomically(path, "png", ".png", spec, spec.format, image.rgb.data());
+  // Display-referred: the sRGB chunk when the display is sRGB, for viewers that read it.
+  const bool srgb = image.display == "sRGB" || image.display == "srgb";
+  outputFormat(path, {".png"});
+  writeAtomically(path, encodePng(image.width, image.height, image.rgb.data(), {softwareName(), srgb}));
 }
 
 void writePngBytes(const std::string& path, int width, int height, const uint8_t* rgb) {
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("Software", softwareName());
-  writeAtomically(path, "png", ".png", spec, spec.format, rgb);
+  outputFormat(path, {".png"});
+  writeAtomically(path, encodePng(width, height, rgb, {softwareName(), false}));
 }
 
 }  // namespace glow

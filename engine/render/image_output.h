@@ -55,7 +55,7 @@ struct ExrFilm {
   std::string presetJson;
   std::vector<float> denoised;  // Combined when the file was denoised (it has Noisy Image), else empty
   ExrWindow window;             // fullWidth/fullHeight are the frame's (the film's own when whole)
-  // The file's "glow:..." string attributes other than the preset, in file order.
+  // The file's "glow:..." string attributes other than the preset, by name (OpenEXR keeps them sorted).
   std::vector<std::pair<std::string, std::string>> attributes;
   std::string attribute(const std::string& key) const;  // "" when absent
 };

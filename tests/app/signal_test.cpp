@@ -73,8 +73,8 @@ const std::vector<WritingCommand>& writingCommands() {
       {"strands --out", "strands " + kPreset + " --count 60000 --out @s.json", "s.json"},
       {"strands --heatmap", "strands @sphere.json --out @s.json --heatmap @h.ply", "h.ply"},
       {"solve --out", "solve " + kPreset + " --steps 400 --out @p.csv", "p.csv"},
-      {"render -o EXR", "render " + kPreset + " --spp 1 --resolution 1600x1600 -o @r.exr", "r.exr"},
-      {"render --png", "render " + kPreset + " --spp 1 --resolution 1600x1600 -o @r.exr --png @r.png", "r.png"},
+      {"render -o EXR", "render " + kPreset + " --spp 1 --resolution 1000x1000 -o @r.exr", "r.exr"},
+      {"render --png", "render " + kPreset + " --spp 1 --resolution 1000x1000 -o @r.exr --png @r.png", "r.png"},
   };
   return commands;
 }

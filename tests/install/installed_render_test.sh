@@ -51,7 +51,10 @@ deb=$(ls "$work"/pkg/*.deb)
 dpkg-deb -c "$deb" > "$work/contents.txt"  # listed first: grep -q would stop dpkg-deb with SIGPIPE
 grep -q '\./usr/bin/glow$' "$work/contents.txt" || { echo "FAIL: $deb has no /usr/bin/glow"; cat "$work/contents.txt"; exit 1; }
 depends=$(dpkg-deb -f "$deb" Depends)
-[[ "$depends" == *libopenimageio* ]] || { echo "FAIL: $deb depends on '$depends', not on OpenImageIO"; exit 1; }
+# dpkg-shlibdeps found the libraries glow writes its files with; OpenImageIO, which only the
+# tests use, is not among them (it would load 260 libraries at every start, issue 15).
+[[ "$depends" == *libopenexr* && "$depends" == *libpng* ]] || { echo "FAIL: $deb depends on '$depends', not on OpenEXR and libpng"; exit 1; }
+[[ "$depends" != *libopenimageio* ]] || { echo "FAIL: $deb depends on OpenImageIO: '$depends'"; exit 1; }
 dpkg-deb -x "$deb" "$work/deb"
 render_hidden "$work/deb/usr" "$work/out2"
 echo "package $(basename "$deb"): rendered the default scene from its files; Depends: $depends"

@@ -51,7 +51,7 @@ bool updateLevelGuidePixels(const Illumination& in, const DenoiserGuide& guide, 
                             const TapRows<3>& rows, int y, int begin, int end, LevelGuide& out) {
   const int width = guide.width;  // a local: the stores below might alias guide.width
   const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
-#pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
+  GLOW_INDEPENDENT_ITERATIONS  // each pixel writes only its own outputs and reads only inputs
   for (int x = begin; x < end; ++x) {
     const ptrdiff_t p = row + x;
     float weightSum = 0.0f, varianceSum = 0.0f;
@@ -125,6 +125,7 @@ void copyPixels(const Illumination& in, ptrdiff_t begin, ptrdiff_t end, Illumina
   }
 }
 
+GLOW_DENOISER_HOT_LOOP  // on the first declaration too, as Clang requires
 void filterPixels(const Illumination& in, const LevelGuide& level, const DenoiserGuide& guide,
                   const TapRows<5>& rows, const std::array<std::array<float, 5>, 5>& inverseDistance,
                   int step, int y, int begin, int end, Illumination& out);
@@ -167,7 +168,7 @@ void filterPixels(const Illumination& in, const LevelGuide& level, const Denoise
                   int step, int y, int begin, int end, Illumination& out) {
   const int width = guide.width;  // a local: the stores below might alias guide.width
   const ptrdiff_t row = static_cast<ptrdiff_t>(y) * width;
-#pragma GCC ivdep  // each pixel writes only its own outputs and reads only inputs
+  GLOW_INDEPENDENT_ITERATIONS  // each pixel writes only its own outputs and reads only inputs
   for (int x = begin; x < end; ++x) {
     const ptrdiff_t p = row + x;
     float weightSum = 0.0f, rSum = 0.0f, gSum = 0.0f, bSum = 0.0f, varianceSum = 0.0f;

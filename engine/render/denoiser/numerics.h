@@ -20,6 +20,14 @@
 #define GLOW_DENOISER_HOT_LOOP
 #endif
 
+// Before a loop whose iterations neither read what another writes nor alias: vectorise it
+// without run-time alias checks (GCC's ivdep; Clang's assume_safety, as Clang ignores ivdep).
+#if defined(__clang__)
+#define GLOW_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#else
+#define GLOW_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#endif
+
 namespace glow::denoiser {
 
 // Values beyond this magnitude are treated like non-finite ones: squared (variance) and summed
