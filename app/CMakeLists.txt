@@ -1,7 +1,8 @@
 file(GLOB GLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glow/*.cpp)
 add_executable(glow ${GLOW_CLI_SOURCES})
 target_include_directories(glow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glow PRIVATE glow_engine glow_vdb CLI11::CLI11)
+target_link_libraries(glow PRIVATE glow_engine CLI11::CLI11)
+glow_export_engine(glow)  # glow export-vdb loads the OpenVDB module (engine/CMakeLists.txt)
 set_target_properties(glow PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(GLOW_BUILD_EDITOR)

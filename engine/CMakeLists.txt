@@ -1,9 +1,7 @@
 # glow_engine: every algorithm of the product. Links no GL, GLFW or ImGui (the brief).
 file(GLOB_RECURSE GLOW_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# The OpenVDB export is a library of its own (glow_vdb below): only `glow export-vdb` and its test
-# need it, OpenVDB's headers make it the slowest file to compile by far (3 min under ASan), and a
-# program that does not write volumes should not load OpenVDB's libraries at start-up.
-list(FILTER GLOW_ENGINE_SOURCES EXCLUDE REGEX "/io/vdb_export\\.cpp$")
+# The OpenVDB half of the volume export is a module of its own (glow_vdb below).
+list(FILTER GLOW_ENGINE_SOURCES EXCLUDE REGEX "/io/vdb_grids\\.cpp$")
 
 # Generated sources (generated_sources.cmake): core/build_config.h and the compiled-in gas data.
 include(${CMAKE_CURRENT_SOURCE_DIR}/generated_sources.cmake)
@@ -19,8 +17,23 @@ target_link_libraries(glow_engine PUBLIC
   glm::glm TBB::tbb embree OpenEXR::OpenEXR PNG::PNG Freetype::Freetype nlohmann_json::nlohmann_json
   PkgConfig::OCIO Threads::Threads)
 
-add_library(glow_vdb STATIC io/vdb_export.cpp)
-target_link_libraries(glow_vdb PUBLIC glow_engine OpenVDB::openvdb)
+# The OpenVDB grids of `glow export-vdb` (io/vdb_grids.h): a module that io/vdb_export.cpp loads on
+# the first export, from lib/glow/ beside the executable (build/<config>/lib/glow/) or above it
+# (<prefix>/lib/glow/), so that no other command loads OpenVDB's libraries (60 ms of every start,
+# issue 15). It does not link the engine: it calls the one in the executable, which exports its
+# symbols (glow_export_engine), so the interrupt flags and the rest of the engine's state are one.
+add_library(glow_vdb MODULE io/vdb_grids.cpp)
+target_include_directories(glow_vdb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(glow_vdb PRIVATE _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
+target_link_libraries(glow_vdb PRIVATE OpenVDB::openvdb glm::glm TBB::tbb)
+set_target_properties(glow_vdb PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/glow)
+install(TARGETS glow_vdb LIBRARY DESTINATION lib/glow)
+# An executable that exports the vdb (glow, the tests) exports its engine symbols to the module
+# and builds it with itself.
+function(glow_export_engine target)
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  add_dependencies(${target} glow_vdb)
+endfunction()
 
 # Optional Intel Open Image Denoise (render/oidn_denoiser.h): off by default, and a warning, not
 # an error, when asked for and absent (Debian 12 does not package it).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of tests/fuzz (built by `scripts/build.sh fuzz` into build/fuzz)
-# for SECONDS each (default 8: about a minute for the seven, as CI runs them), under ASan + UBSan.
+# for SECONDS each (default 8: about a minute for the eight, as CI runs them), under ASan + UBSan.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
 # Each target starts from its seed corpus: tests/fuzz/corpus/<target>/ and the crash regressions
 # of tests/fuzz/regressions/<target>/ in the repo, plus, when ../shared is there, the inputs of
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-8}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(preset obj off ply stl om pipeline)
+((${#targets[@]})) || targets=(preset obj off ply stl om image pipeline)
 shared=../shared
 mkdir -p build/fuzz/artifacts
 

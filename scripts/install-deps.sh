@@ -6,7 +6,10 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
-  libembree-dev libopenimageio-dev openimageio-tools libopencv-dev
+  libembree-dev libopenexr-dev libpng-dev libfreetype-dev
+  # The tests' independent image reader and writer (glow itself does not link it); its CMake
+  # config names OpenCV's include folder.
+  libopenimageio-dev openimageio-tools libopencv-dev
   libopenmesh-dev libimgui-dev libglfw3-dev libglm-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgl1-mesa-dev libgl1-mesa-dri xvfb xauth x11-utils fonts-dejavu-core

@@ -33,7 +33,9 @@ target_compile_definitions(glow_tests PRIVATE
 # GCC 12 warns inside OpenMesh's own property containers (-Wmaybe-uninitialized, a false positive
 # of the ASan build's inlining); our code in that file is checked by every other warning.
 set_source_files_properties(io/mesh_readers_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(glow_tests PRIVATE glow_engine glow_vdb glow_ui_core OpenMeshCore OpenImageIO::OpenImageIO GTest::gtest_main)
+# OpenVDB to read the exported volumes back (the export itself loads the module).
+target_link_libraries(glow_tests PRIVATE glow_engine glow_ui_core OpenMeshCore OpenImageIO::OpenImageIO OpenVDB::openvdb GTest::gtest_main)
+glow_export_engine(glow_tests)
 add_dependencies(glow_tests glow)
 if(GLOW_BUILD_EDITOR)
   target_compile_definitions(glow_tests PRIVATE GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")

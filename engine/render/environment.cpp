@@ -66,11 +66,8 @@ namespace {
 // else what its pixel type implies.
 std::string inputColourSpace(const InputImage& image, const EnvironmentSettings& s, const ColourConfig& config) {
   if (!s.colour_space.empty()) return s.colour_space;
-  const std::string& tagged = image.colourSpace;
-  if (tagged == "sRGB" || tagged == "srgb") return config.srgbSpace();
-  if (tagged == "Linear" || tagged == "linear" || tagged == "lin_srgb") return config.workingSpace();
-  const std::vector<std::string> spaces = config.colourSpaces();
-  if (!tagged.empty() && std::find(spaces.begin(), spaces.end(), tagged) != spaces.end()) return tagged;
+  if (image.colourSpace == "sRGB") return config.srgbSpace();
+  if (image.colourSpace == "Linear") return config.workingSpace();
   // Untagged: integer images are display-encoded (sRGB), float ones scene-linear.
   return image.floatingPoint ? config.workingSpace() : config.srgbSpace();
 }

@@ -4,7 +4,6 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfStringAttribute.h>
 
 #include <array>
 #include <cmath>
@@ -60,13 +59,15 @@ InputImage readExrImage(const std::string& path) {
   out.rgb.assign(static_cast<size_t>(out.width) * out.height * 3, 0.0f);
   const std::array<std::string, 3> names = rgbChannels(header.channels(), path);
   Imf::FrameBuffer frame;
-  for (int k = 0; k < 3; ++k)
+  const bool grey = names[1] == names[0];
+  for (int k = 0; k < (grey ? 1 : 3); ++k)
     frame.insert(names[k], Imf::Slice::Make(Imf::FLOAT, out.rgb.data() + k, data, 3 * sizeof(float)));
   file.setFrameBuffer(frame);
   file.readPixels(data.min.y, data.max.y);
+  if (grey)
+    for (size_t i = 0; i < out.rgb.size(); i += 3) out.rgb[i + 1] = out.rgb[i + 2] = out.rgb[i];
   const Imf::PixelType type = header.channels().findChannel(names[0])->type;
   out.floatingPoint = type != Imf::UINT;
-  if (const auto* tag = header.findTypedAttribute<Imf::StringAttribute>("oiio:ColorSpace")) out.colourSpace = tag->value();
   return out;
 }
 

@@ -13,8 +13,8 @@ struct InputImage {
   int width = 0, height = 0;
   std::vector<float> rgb;     // 3 per pixel, rows from the top; grey repeated, alpha dropped
   bool floatingPoint = true;  // float or half samples (EXR, RGBE), not integer codes (PNG)
-  // What the file says its colour space is, in OpenImageIO's words ("sRGB", "Linear", or an
-  // OCIO name an OpenImageIO-written EXR carries in oiio:ColorSpace); "" when it says nothing.
+  // What the file says its colour space is, in OpenImageIO's words: "sRGB" or "Linear" from a
+  // PNG's sRGB or gAMA chunk; "" when it says nothing (EXR and RGBE are scene-linear by convention).
   std::string colourSpace;
 };
 

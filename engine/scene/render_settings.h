@@ -19,7 +19,7 @@ struct EnvironmentSettings {
   double rotation_deg = 0.0;
   template <class V> void visitFields(V&& v) {
     v("color", color, Range{0.0, 1e6}, "linear RGB radiance (used when image is empty)");
-    v("image", image, "lat-long HDR image, path relative to the preset (empty: constant colour)");
+    v("image", image, "lat-long image: OpenEXR, Radiance HDR or PNG, path relative to the preset (empty: constant colour)");
     v("colour_space", colour_space,
       "the image's input colour space, a colour space of the OCIO config (built-in: \"sRGB\", \"Linear Rec.709 "
       "(sRGB)\", \"ACEScg\", \"ACES2065-1\", \"Raw\"); empty: the file's metadata, else sRGB for 8- and 16-bit "

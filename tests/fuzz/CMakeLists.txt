@@ -11,7 +11,9 @@ file(GLOB GLOW_FUZZ_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/engine/strands/*.cpp ${PROJECT_SOURCE_DIR}/engine/discharge/*.cpp)
 # Not reached by the targets, and they need OpenVDB and the build's versions: the VDB export
 # and the --version text.
-list(FILTER GLOW_FUZZ_ENGINE_SOURCES EXCLUDE REGEX "/(io/vdb_export|core/build_info)\\.cpp$")
+list(FILTER GLOW_FUZZ_ENGINE_SOURCES EXCLUDE REGEX "/(io/vdb_export|io/vdb_grids|core/build_info)\\.cpp$")
+# The scene image readers (fuzz_image) and what they use.
+list(APPEND GLOW_FUZZ_ENGINE_SOURCES ${PROJECT_SOURCE_DIR}/engine/render/image_input.cpp ${PROJECT_SOURCE_DIR}/engine/render/png_file.cpp)
 include(${PROJECT_SOURCE_DIR}/engine/generated_sources.cmake)
 glow_generate_engine_sources(${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_library(glow_fuzz_engine STATIC ${GLOW_FUZZ_ENGINE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/discharge/builtin_gases.cpp)
@@ -19,7 +21,7 @@ target_include_directories(glow_fuzz_engine PUBLIC ${PROJECT_SOURCE_DIR}/engine 
 target_compile_definitions(glow_fuzz_engine PUBLIC
   GLOW_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources" _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_compile_options(glow_fuzz_engine PUBLIC ${GLOW_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
-target_link_libraries(glow_fuzz_engine PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(glow_fuzz_engine PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json OpenEXR::OpenEXR PNG::PNG Threads::Threads)
 
 function(glow_fuzzer name source)
   add_executable(${name} ${source})
@@ -30,6 +32,7 @@ endfunction()
 
 glow_fuzzer(fuzz_preset fuzz_preset.cpp)
 glow_fuzzer(fuzz_pipeline fuzz_pipeline.cpp)
+glow_fuzzer(fuzz_image fuzz_image.cpp)
 foreach(format Obj Off Ply Stl Om)
   string(TOLOWER ${format} lower)
   glow_fuzzer(fuzz_${lower} fuzz_mesh.cpp)

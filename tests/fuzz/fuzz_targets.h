@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
+#include <unistd.h>
 #include <string>
 #include <string_view>
 
@@ -13,6 +15,7 @@
 #include "discharge/glow_field.h"
 #include "io/mesh_readers/mesh_readers.h"
 #include "io/preset.h"
+#include "render/image_input.h"
 #include "strands/sharpness.h"
 #include "strands/strand_set.h"
 
@@ -101,6 +104,22 @@ inline bool strandsAndSolve(std::string_view bytes) {
   } catch (const GlowError&) {
   }
   return true;
+}
+
+// Any bytes as a scene image (render/image_input.h): an image whose pixels match its size, or a
+// GlowError. The Radiance reader is glow's own and the PNG one drives libpng; an input with the
+// OpenEXR signature is left to OpenEXR's own fuzzing (a crash inside the system's OpenEXR is
+// not a finding about glow, and would make CI's fuzzing flaky).
+inline bool imageReader(std::string_view bytes) {
+  if (bytes.substr(0, 4) == std::string_view("\x76\x2f\x31\x01", 4)) return true;
+  static const std::string path = "/tmp/glow_fuzz_image_" + std::to_string(::getpid());
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  try {
+    const InputImage image = readImageFile(path);
+    return image.width > 0 && image.height > 0 && image.rgb.size() == 3 * static_cast<size_t>(image.width) * image.height;
+  } catch (const GlowError&) {
+    return true;
+  }
 }
 
 }  // namespace glow::fuzz

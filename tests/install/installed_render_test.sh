@@ -5,7 +5,8 @@
 #    back into the build).
 # 2. In a private mount namespace, hides the build and the source tree under empty tmpfs mounts,
 #    so any path compiled into the binary fails to open; then runs the installed `glow --version`
-#    and renders the installed default scene, and checks the EXR's layers.
+#    and renders the installed default scene, and checks the EXR's layers; exports its volume
+#    (the OpenVDB module, found beside the executable).
 # 3. `cpack -G DEB` builds the .deb; its contents are unpacked and render the same way.
 # Needs root (unshare --mount); exits 77 (ctest: skipped, with the reason) otherwise.
 set -euo pipefail
@@ -33,7 +34,9 @@ render_hidden() {
     cd "$4"
     "$3/bin/glow" --version
     "$3/bin/glow" render "$3/share/glow/default.json" --resolution 48x27 --spp 2 -o "$4/out.exr" --png "$4/out.png" --json > "$4/summary.json"
+    "$3/bin/glow" export-vdb "$3/share/glow/default.json" -o "$4/glow.vdb" --voxel 0.03 --quiet  # the OpenVDB module in lib/glow
   ' hide "$build" "$source" "$prefix" "$out"
+  test -s "$out/glow.vdb" || { echo "FAIL: no volume written"; exit 1; }
   grep -q '"ok": true' "$out/summary.json" || { echo "FAIL: no successful summary"; cat "$out/summary.json"; exit 1; }
   test -s "$out/out.exr" && test -s "$out/out.png" || { echo "FAIL: no image written"; exit 1; }
   # Every channel is in the view layer (the EXR conventions).

@@ -37,6 +37,10 @@ TEST(FuzzCorpus, EverySeedAndRegressionOfEachTargetPassesItsCheck) {
     EXPECT_TRUE(fuzz::presetLoader(readTextFile(f))) << f;
     ++inputs;
   }
+  for (const std::string& f : inputsOf("image")) {
+    EXPECT_TRUE(fuzz::imageReader(readTextFile(f))) << f;
+    ++inputs;
+  }
   for (const std::string& f : inputsOf("pipeline")) {
     EXPECT_TRUE(fuzz::strandsAndSolve(readTextFile(f))) << f;
     ++inputs;

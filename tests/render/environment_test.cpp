@@ -1,6 +1,6 @@
 // Environments (render/environment.h): the lat-long map round trip, importance sampling of an
 // image against its pdf by chi-square, the pdf against the radiance it is built from, and an
-// HDR image read through OpenImageIO.
+// EXR written by OpenImageIO read back (render/image_input.h; its formats in image_input_test.cpp).
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -147,7 +147,7 @@ TEST(EnvironmentStudio, IsNeutralBrightAboveAndSampledByItsPdf) {
   }
 }
 
-TEST(EnvironmentImage, ReadsAnHdrFileThroughOpenImageIO) {
+TEST(EnvironmentImage, ReadsAnExrWrittenByOpenImageIO) {
   const std::string path = (std::filesystem::temp_directory_path() / "glow_env_test.exr").string();
   const int w = 8, h = 4;
   std::vector<float> data(w * h * 3, 0.25f);
