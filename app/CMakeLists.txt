@@ -1,3 +1,8 @@
+# The command line's code (CLI11's, mostly) without optimisation under the sanitizers, as the
+# tests' (tests/CMakeLists.txt): a quarter less compile time; what the commands run is the engine's.
+if(GLOW_SANITIZE)
+  add_compile_options(-O0)
+endif()
 file(GLOB GLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glow/*.cpp)
 add_executable(glow ${GLOW_CLI_SOURCES})
 target_include_directories(glow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -679,6 +679,60 @@ def sweep_section(cfg, glow, scratch):
 # ---------------------------------------------------------------------------------------------
 
 
+def run_timed(args):
+    """Wall and CPU (user + system) seconds of one run of `args`, its output discarded."""
+    start = time.monotonic()
+    child = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(child.pid, 0)
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise RuntimeError(f"{' '.join(args)} failed")
+    return time.monotonic() - start, usage.ru_utime + usage.ru_stime
+
+
+def shared_libraries(path):
+    """The shared libraries the loader maps to start `path` (ldd's list, the vDSO left out)."""
+    out = subprocess.run(["ldd", str(path)], capture_output=True, text=True).stdout
+    return sum(1 for line in out.splitlines() if "=>" in line or line.strip().startswith("/"))
+
+
+def startup_section(cfg, glow, scratch):
+    runs = 5 if cfg.quick else 21
+    default = ROOT / "resources" / "default.json"
+    commands = [
+        ("`glow --help`", [glow.exe, "--help"], 0.05),
+        ("`glow --version`", [glow.exe, "--version"], None),
+        ("`glow render` default scene, 64x36, 1 spp (EXR and PNG)",
+         [glow.exe, "render", str(default), "--resolution", "64x36", "--spp", "1", "-o", str(scratch / "s.exr"),
+          "--png", str(scratch / "s.png"), "--quiet"], 0.2),
+        ("`glow export-vdb` default scene, voxel 0.03 (loads the OpenVDB module)",
+         [glow.exe, "export-vdb", str(default), "-o", str(scratch / "s.vdb"), "--voxel", "0.03", "--quiet"], None),
+    ]
+    libraries = shared_libraries(glow.exe)
+    module = cfg.build / "lib" / "glow" / "libglow_vdb.so"
+    md = ["## Start-up", "",
+          f"What a short command costs before it does anything (issue 15: wedges and farm shards of small images "
+          f"pay it per image). Each command run {runs} times in a row; wall time and the CPU time the kernel "
+          f"accounts to it (user + system, `wait4`). `glow` maps {libraries} shared libraries at start (`ldd`); "
+          f"the OpenVDB writer is a module (`lib/glow/libglow_vdb.so`, whose `ldd` lists {shared_libraries(module)}) that only "
+          "`glow export-vdb` loads, and images go through OpenEXR, libpng and FreeType, not OpenImageIO (whose "
+          "library alone maps about 260).", "",
+          "| command | median wall | 90th percentile wall | median CPU | target |",
+          "|---|---|---|---|---|"]
+    medians = {}
+    for label, args, target in commands:
+        walls, cpus = zip(*(run_timed(args) for _ in range(runs)))
+        walls = sorted(walls)
+        medians[label] = median(walls)
+        md.append(f"| {label} | {fmt_s(median(walls))} | {fmt_s(walls[int(0.9 * (len(walls) - 1))])} | "
+                  f"{fmt_s(median(cpus))} | {'under ' + fmt_s(target) if target else ''} |")
+    md.append("")
+    help_label, render_label = commands[0][0], commands[2][0]
+    HEADLINES.append(
+        f"Start-up: {help_label} {fmt_s(medians[help_label])} ({libraries} shared libraries), a 64x36 1-spp render "
+        f"{fmt_s(medians[render_label])} (median wall; targets 0.05 s and 0.2 s).")
+    return md
+
+
 def machine():
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     return cpu, os.cpu_count()
@@ -715,7 +769,8 @@ def main():
                               ("render modes", lambda: render_modes_section(cfg, glow, images)),
                               ("spp", lambda: spp_section(cfg, glow, images)),
                               ("scaling", lambda: scaling_section(cfg, glow, images, scratch)),
-                              ("sweep", lambda: sweep_section(cfg, glow, scratch))]:
+                              ("sweep", lambda: sweep_section(cfg, glow, scratch)),
+                              ("start-up", lambda: startup_section(cfg, glow, scratch))]:
             t0 = time.monotonic()
             print(f"report: {name} ...", file=sys.stderr, flush=True)
             body += section()
@@ -736,7 +791,8 @@ def main():
             "Sections: [integrators x steps](#integrators-x-steps-error-against-cost), "
             "[cached against point-wise](#cached-against-point-wise-evaluation-in-a-render), "
             "[samples per pixel](#samples-per-pixel-against-error-and-time), "
-            "[scaling](#scaling-with-strands-and-mesh-faces), [the extreme sweep](#the-extreme-sweep).", "",
+            "[scaling](#scaling-with-strands-and-mesh-faces), [the extreme sweep](#the-extreme-sweep), "
+            "[start-up](#start-up).", "",
             "In short (each from its section below):", ""] + [f"- {h}" for h in HEADLINES] + [""]
     (out / "performance.md").write_text("\n".join(head + body))
     print(f"report: wrote {out / 'performance.md'} in {minutes:.1f} min", file=sys.stderr)

@@ -1,4 +1,11 @@
 find_package(GTest REQUIRED)
+# Under the sanitizers the tests' own code is compiled without optimisation: at -O1 it was 40% of
+# the sanitizer build's compile time (gtest's assertions, instrumented), against little of the
+# suite's run time, which the engine it calls (still -O1) and the programs it starts take. -O0
+# compiles it 30-45% faster (docs/testing.md "What CI runs").
+if(GLOW_SANITIZE OR GLOW_TSAN)
+  add_compile_options(-O0)
+endif()
 include(GoogleTest)
 # ThreadSanitizer (scripts/build.sh tsan): only the tests of the threads Glow starts, the live
 # session, the renderer's cancel and signal flags and the editor's export, with TBB on one thread

@@ -112,7 +112,11 @@ void run(const RenderOptions& o, Report& report) {
   request.progress = [&](const FinalRenderProgress& p) {
     if (report.showProgress()) progress.update(p);
   };
-  const FinalRender render = renderFinal(Renderer(built->render, rendererOptions(scene.render)), request);
+  // A PNG without the denoiser reads no feature buffer: no level-set trace (IntegratorSettings).
+  const std::string outFormat = outputFormat(o.out, {".exr", ".png"}, "-o");
+  RendererOptions options = rendererOptions(scene.render);
+  options.integrator.glowSurfaceFeatures = outFormat == ".exr" || denoise;
+  const FinalRender render = renderFinal(Renderer(built->render, options), request);
   if (report.showProgress()) progress.finish();
   throwIfInterrupted();
   if (render.cancelled) throw GlowError("the render was cancelled");
@@ -130,7 +134,6 @@ void run(const RenderOptions& o, Report& report) {
   }
   const auto writeStart = Clock::now();
   const std::string view = o.linearPng ? std::string("Standard") : o.view;
-  const std::string outFormat = outputFormat(o.out, {".exr", ".png"}, "-o");
   if (outFormat == ".exr") writeFinalExr(o.out, render, scene);
   else writeFinalPng(o.out, render, scene, o.display, view);
   report.wrote(o.out, outFormat.substr(1));

@@ -133,10 +133,14 @@ void LiveSession::runLoop() {
   uint64_t samples = 0;
   int spp = 0;
 
+  // The render leaves the glow's level set out, and the denoiser or a feature view wants it.
+  auto needsLevelSet = [&](const LiveSettings& s) {
+    return renderer && stages && (s.denoise || s.featureView) && !renderer->options().integrator.glowSurfaceFeatures;
+  };
   // Called with mutex_ held.
   auto hasWork = [&] {
     const bool wantsSharpness = settings_.sharpnessView && stages && (!sharpness_ || sharpness_->generation != generation);
-    return wantsSharpness || (renderer && spp < settings_.maxSamples && !settings_.paused);
+    return wantsSharpness || needsLevelSet(settings_) || (renderer && spp < settings_.maxSamples && !settings_.paused);
   };
 
   for (;;) {
@@ -156,18 +160,27 @@ void LiveSession::runLoop() {
       }
     }
     const CancelToken cancel{&cancel_, cancelAt};
+    // The denoiser or a feature view turned on while the render leaves the level set out: the
+    // same scene again, which restarts with it (LiveSettings::featureView).
+    const bool features = settings.denoise || settings.featureView;
+    if (!scene && needsLevelSet(settings)) scene = stages->scene;
 
     if (scene) {
       std::shared_ptr<const SceneStages> next;
       std::unique_ptr<Film> nextFilm;  // only for an edit that restarts the accumulation
-      const RendererOptions options = rendererOptions(scene->render);
+      RendererOptions options = rendererOptions(scene->render);
+      options.integrator.glowSurfaceFeatures = features;
+      // Turning the level set off is no reason to start again: the film keeps tracing it until
+      // something else restarts the accumulation.
+      RendererOptions kept = options;
+      if (renderer && renderer->options().integrator.glowSurfaceFeatures) kept.integrator.glowSurfaceFeatures = true;
       bool restart = false;
       try {
         // Refused like any other unusable edit, before anything changes; the film too (its size
         // against the memory budget, and its allocation), so a refused resolution keeps the last image.
         requireDenoiser(scene->render.denoiser);
         next = cache.update(*scene);
-        restart = !renderer || renderer->scenePointer() != next->render || !(renderer->options() == options);
+        restart = !renderer || renderer->scenePointer() != next->render || !(renderer->options() == kept);
         if (restart) nextFilm = std::make_unique<Film>(next->render->width, next->render->height);
       } catch (...) {
         // Anything a stage throws (a GlowError, std::bad_alloc, a library's exception) is this

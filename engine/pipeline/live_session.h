@@ -26,6 +26,10 @@ struct LiveSettings {
   int64_t maxSamples = 4096; // accumulation stops here
   bool denoise = true;       // denoise every published full-resolution pass
   bool sharpnessView = false; // also render the sharpness heat map (pipeline/sharpness_view.h)
+  // The viewport shows a feature buffer (albedo, normal, depth). With it or the denoiser the
+  // render traces the glow's level set into them (IntegratorSettings::glowSurfaceFeatures);
+  // turning either on restarts the accumulation, so no film mixes samples with and without.
+  bool featureView = false;
   bool paused = false;        // no new passes (while the editor draws its drag proxy); setting it stops the pass in flight
 };
 

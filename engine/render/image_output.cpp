@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -17,7 +18,6 @@
 #include <cstring>
 #include <ctime>
 #include <limits>
-#include <optional>
 #include <thread>
 
 #include "core/build_info.h"
@@ -238,8 +238,10 @@ ExrFilm readExr(const std::string& path) {
     Imf::InputFile file(path.c_str(), exrThreads());
     const Imf::Header& header = file.header();
     const Imath::Box2i data = header.dataWindow(), display = header.displayWindow();
-    const int width = data.max.x - data.min.x + 1, height = data.max.y - data.min.y + 1;
-    if (width < 1 || height < 1) throw GlowError(path + ": empty data window");
+    const int64_t wide = int64_t(data.max.x) - data.min.x + 1, high = int64_t(data.max.y) - data.min.y + 1;
+    if (wide < 1 || high < 1 || wide > (1 << 20) || high > (1 << 20))
+      throw GlowError(path + ": a " + std::to_string(wide) + "x" + std::to_string(high) + " data window");
+    const int width = static_cast<int>(wide), height = static_cast<int>(high);
     const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
     // The film glow keeps in memory (about 30 floats a pixel), before any of it exists.
     requireMemory(bytesFor(n, 4 * 40), "the " + std::to_string(width) + "x" + std::to_string(height) + " image " + displayPath(path));

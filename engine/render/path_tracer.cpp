@@ -151,16 +151,18 @@ Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u
 }
 
 // The first hit's feature buffers (MODEL.md section 4): the glow's level set where the camera
-// ray enters an active region before any surface, else the surface's albedo and normal; and the
-// first surface's, looking through the glow (PixelSample::surfaceAlbedo and the rest).
-void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, PixelSample& out) {
+// ray enters an active region before any surface (when `glowSurface`), else the surface's albedo
+// and normal; and the first surface's, looking through the glow (PixelSample::surfaceAlbedo and
+// the rest).
+void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, bool glowSurface,
+                    PixelSample& out) {
   const double tEnd = hit ? hit->t : kInfinity;
   if (hit) {
     out.surfaceAlbedo = bsdfAlbedo(scene.bsdf(hit->mesh));
     out.surfaceNormal = hit->shadingNormal;
     out.surfaceDepth = hit->t;
   }
-  if (scene.glow) {
+  if (scene.glow && glowSurface) {
     if (const auto g = traceActiveRegion(*scene.glow, ray, tEnd)) {
       out.albedo = Rgb(0.0);
       out.normal = g->normal;
@@ -194,7 +196,7 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
   for (int depth = 0;; ++depth) {
     const std::optional<SurfaceHit> hit = scene.surfaces->intersect(ray);
     if (scene.glow) add(beta * glowAlongRay(scene, ray, hit ? hit->t : kInfinity, lineU, last, strategy));
-    if (depth == 0) recordFeatures(scene, ray, hit, out);
+    if (depth == 0) recordFeatures(scene, ray, hit, settings.glowSurfaceFeatures, out);
     if (!hit) {
       const Rgb Le = evalEnvironment(*scene.environment, ray.direction);
       if (!isBlack(Le)) add(beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(*scene.environment, ray.direction)));

@@ -28,6 +28,12 @@ struct IntegratorSettings {
   // Approximate (the refraction's offset and internal reflections are ignored, negligible for
   // thin glass); off: exact but noisy.
   bool transmissiveShadows = true;
+  // Whether the first hit's feature buffers show the glow's level set (render/glow_level_set.h)
+  // where a camera ray enters an active region. Its sphere tracing is about a fifth of a sample's
+  // time on the default scene, so it is left out where nothing reads albedo, normal or depth (a
+  // PNG without the denoiser, the viewport's undenoised beauty); the buffers then hold the first
+  // surface's. It draws no random numbers: the radiance is the same bit for bit either way.
+  bool glowSurfaceFeatures = true;
   bool operator==(const IntegratorSettings&) const = default;
 };
 

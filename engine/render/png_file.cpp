@@ -57,7 +57,11 @@ struct PngHeader {
 bool readHeader(png_structp png, png_infop info, std::FILE* file, PngHeader* header) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
-  png_set_user_limits(png, 1u << 16, 1u << 16);  // 65536 pixels a side, as OpenEXR's readers allow
+  // 65536 pixels a side; no ancillary chunk (text, ICC profile) above 8 MB once decompressed and
+  // at most 1000 of them: a damaged file must not make libpng allocate gigabytes (fuzz_image).
+  png_set_user_limits(png, 1u << 16, 1u << 16);
+  png_set_chunk_malloc_max(png, 8u << 20);
+  png_set_chunk_cache_max(png, 1000);
   png_read_info(png, info);
   header->width = png_get_image_width(png, info);
   header->height = png_get_image_height(png, info);

@@ -282,5 +282,40 @@ TEST(LiveSession, RefusesADenoiserThisBuildDoesNotHave) {
   EXPECT_EQ(session.latestStages()->scene.render.denoiser, DenoiserKind::Builtin);
 }
 
+// LiveSettings::featureView: with neither the denoiser nor a feature buffer on screen, the film's
+// features are the first surface's (no level-set trace, IntegratorSettings::glowSurfaceFeatures);
+// showing a feature buffer restarts the accumulation with the glow's level set in them, also
+// after the render has converged; hiding it again restarts nothing.
+TEST(LiveSession, TheGlowsLevelSetIsTracedOnlyForTheDenoiserOrAFeatureView) {
+  LiveSettings settings{.previewDivisor = 1, .samplesPerPass = 1, .maxSamples = 4, .denoise = false};
+  LiveSession session(settings);
+  const uint64_t g = session.submit(smallScene());
+  const auto plain = fullFrameOf(session, g, 4);  // converged: the worker waits
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->film->albedo, plain->film->surfaceAlbedo);
+  EXPECT_EQ(plain->film->normal, plain->film->surfaceNormal);
+  EXPECT_EQ(plain->film->depth, plain->film->surfaceDepth);
+  const uint64_t restarts = session.status().restarts;
+  settings.featureView = true;
+  session.setSettings(settings);
+  std::shared_ptr<const LiveFrame> traced;
+  ASSERT_TRUE(eventually([&] {
+    traced = session.latestFrame();
+    return traced->accumulation > plain->accumulation && traced->samplesPerPixel == 4;
+  }));
+  EXPECT_EQ(session.status().restarts, restarts + 1);
+  size_t glowPixels = 0;  // where camera rays enter the glow before any surface: its depth
+  for (size_t i = 0; i < traced->film->depth.size(); ++i) glowPixels += traced->film->depth[i] < traced->film->surfaceDepth[i];
+  EXPECT_GT(glowPixels, 0u);
+  EXPECT_EQ(traced->film->beauty, plain->film->beauty) << "the level set changed the radiance";
+  settings.featureView = false;
+  settings.maxSamples = 6;
+  session.setSettings(settings);
+  const auto later = fullFrameOf(session, g, 6);
+  ASSERT_TRUE(later);
+  EXPECT_EQ(later->accumulation, traced->accumulation);
+  EXPECT_EQ(session.status().restarts, restarts + 1);
+}
+
 }  // namespace
 }  // namespace glow

@@ -120,6 +120,35 @@ TEST(RayCount, CountsCameraBounceAndShadowRays) {
   EXPECT_EQ(rays(4, 1).first, paths);
 }
 
+// IntegratorSettings::glowSurfaceFeatures off: every radiance buffer is the same bit for bit (the
+// level-set trace draws no random numbers), and albedo, normal and depth are the first surface's;
+// on, the pixels whose camera rays enter the glow before the surface have the glow's zero albedo.
+TEST(FeatureBuffers, WithoutTheLevelSetTheRadianceIsTheSameAndTheFeaturesAreTheSurfaces) {
+  Scene scene = materialsScene(32, 24);
+  scene.discharge = testing::constantStrandSettings(0.08);
+  scene.strands.push_back(ExplicitStrand{testing::straightCurve(Vec3(-1, 1.2, 0.2), Vec3(1, 0.9, -0.2))});
+  const auto glow = testing::buildGlowScene(scene);
+  auto render = [&](bool levelSet) {
+    RendererOptions options = rendererOptions(scene.render);
+    options.integrator.glowSurfaceFeatures = levelSet;
+    Film film(scene.render.width, scene.render.height);
+    Renderer(glow.render, options).renderPass(film, 4);
+    return film.resolve();
+  };
+  const FilmBuffers on = render(true), off = render(false);
+  EXPECT_EQ(off.beauty, on.beauty);
+  EXPECT_EQ(off.variance, on.variance);
+  EXPECT_EQ(off.emission, on.emission);
+  EXPECT_EQ(off.sampleCount, on.sampleCount);
+  EXPECT_EQ(off.surfaceAlbedo, on.surfaceAlbedo);
+  EXPECT_EQ(off.albedo, off.surfaceAlbedo);
+  EXPECT_EQ(off.normal, off.surfaceNormal);
+  EXPECT_EQ(off.depth, off.surfaceDepth);
+  size_t glowPixels = 0;
+  for (size_t i = 0; i < on.albedo.size(); i += 3) glowPixels += on.albedo[i] < 0.5f * on.surfaceAlbedo[i];
+  EXPECT_GT(glowPixels, 0u) << "the strand is not in view";
+}
+
 // The query log the ray-replay benchmark records a pass with sees every ray the pass counts,
 // closest-hit and any-hit shadow rays both (opaque shadows, so shadow rays are any-hit queries),
 // the glow's bound queries of every ray that collects the glow (after that ray's own closest-hit

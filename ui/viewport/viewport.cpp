@@ -110,6 +110,8 @@ void Viewport::draw(EditorContext& ctx, const WindowLayout& layout) {
   ctx.session->setSettings([&] {
     LiveSettings s = ctx.liveSettings;
     s.sharpnessView = ctx.display.buffer == DisplayBuffer::Sharpness;
+    s.featureView = ctx.display.buffer == DisplayBuffer::Albedo || ctx.display.buffer == DisplayBuffer::Normal ||
+                    ctx.display.buffer == DisplayBuffer::Depth;
     s.paused = ctx.drag.holdRenderer(now);  // the proxy has the cores while the view moves
     return s;
   }());
