@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfInputFile.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -102,9 +103,13 @@ class RgbeReader {
  private:
   [[noreturn]] void fail(const std::string& why) const { failPath(path_, "Radiance HDR: " + why); }
 
+  // One header line, read a byte at a time so a file without line breaks is not read whole.
   std::string line() {
     std::string text;
-    if (!std::getline(in_, text) || text.size() > 4096) fail("the header ends early");
+    for (int c; (c = in_.get()) != '\n';) {
+      if (c == EOF || text.size() >= 4096) fail("the header ends early or has a line over 4096 bytes");
+      text.push_back(static_cast<char>(c));
+    }
     return text;
   }
 

@@ -16,12 +16,12 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <limits>
 #include <thread>
 
 #include "core/build_info.h"
 #include "core/error.h"
+#include "core/local_time.h"
 #include "core/memory_budget.h"
 #include "io/atomic_file.h"
 #include "io/file_access.h"
@@ -68,16 +68,6 @@ int exrThreads() {
     return n;
   }();
   return threads;
-}
-
-// OpenEXR's capDate format, "YYYY:MM:DD hh:mm:ss" in local time.
-std::string capDate() {
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
-  return text;
 }
 
 size_t pixelCount(const FilmBuffers& f) { return static_cast<size_t>(f.width) * f.height; }
@@ -211,7 +201,7 @@ void writeExr(const std::string& path, const FilmBuffers& film, const ExrOptions
   // Linear Rec.709 / sRGB primaries with a D65 white: what every colour pass holds.
   Imf::addChromaticities(header, Imf::Chromaticities({0.64f, 0.33f}, {0.30f, 0.60f}, {0.15f, 0.06f}, {0.3127f, 0.3290f}));
   header.insert("Software", Imf::StringAttribute(softwareName()));
-  if (options.stampDate) Imf::addCapDate(header, capDate());
+  if (options.stampDate) Imf::addCapDate(header, localTimeText("%Y:%m:%d %H:%M:%S"));  // OpenEXR's capDate format
   header.insert(kMissDepthAttribute, Imf::FloatAttribute(static_cast<float>(kMissDepth)));
   header.insert(kPresetAttribute, Imf::StringAttribute(options.presetJson));
   for (const auto& [key, value] : options.attributes) header.insert(key, Imf::StringAttribute(value));

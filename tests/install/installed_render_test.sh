@@ -44,7 +44,13 @@ render_hidden() {
   grep -q "ViewLayer.Combined.R" "$out/info.txt" || { echo "FAIL: no ViewLayer.Combined in the EXR"; cat "$out/info.txt"; exit 1; }
 }
 
-mkdir -p "$work/out1" "$work/out2"
+# Without its module beside it, export-vdb says what it could not load and where it looked.
+mkdir -p "$work/alone/bin" "$work/out1" "$work/out2"
+cp "$work/moved/bin/glow" "$work/alone/bin/"
+if "$work/alone/bin/glow" export-vdb "$work/moved/share/glow/default.json" -o "$work/alone/g.vdb" --voxel 0.03 > "$work/alone.log" 2>&1 ||
+   ! grep -q "cannot load the OpenVDB writer libglow_vdb.so; looked at:" "$work/alone.log"; then
+  echo "FAIL: export-vdb without lib/glow/libglow_vdb.so:"; cat "$work/alone.log"; exit 1
+fi
 render_hidden "$work/moved" "$work/out1"
 echo "installed prefix: rendered the default scene with $build and $source hidden"
 

@@ -10,12 +10,12 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 
 #include "io/atomic_file.h"
 #include "io/file_access.h"
 #include "core/json_reader.h"
+#include "core/local_time.h"
 #include "io/preset.h"
 
 namespace glow {
@@ -23,15 +23,6 @@ namespace glow {
 namespace {
 
 constexpr const char* kFormat = "glow-recovery";
-
-std::string localTime() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &tm);
-  return text;
-}
 
 // True when another process holds the lock of `lockFile` (its editor is running).
 bool lockHeld(const std::string& lockFile) {
@@ -126,7 +117,7 @@ bool RecoverySession::autosave(const SceneDocument& document) {
                  {"version", 1},
                  {"document", document.path()},
                  {"base_dir", absolutePath(document.scene().base_dir)},
-                 {"saved_at", localTime()},
+                 {"saved_at", localTimeText("%Y-%m-%d %H:%M:%S")},
                  {"preset", preset}};
     writeFileAtomically(file_, [&](std::ostream& out) { out << toJsonText(j, 2) << "\n"; });
     lastText_ = text;
