@@ -50,8 +50,10 @@ const DefaultScene& defaultScene() {
   return scene;
 }
 
-void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderScene>& scene) {
-  const Renderer renderer(scene, defaultScene().options);
+void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderScene>& scene, bool levelSet = true) {
+  RendererOptions options = defaultScene().options;
+  options.integrator.glowSurfaceFeatures = levelSet;
+  const Renderer renderer(scene, options);
   Film film(kWidth, kHeight);
   uint64_t rays = 0;
   for (auto _ : state) rays += renderer.renderPass(film, 1).rays;
@@ -66,6 +68,11 @@ void renderSamples(benchmark::State& state, const std::shared_ptr<const RenderSc
 void BM_DefaultScene_CameraPaths(benchmark::State& state) { renderSamples(state, defaultScene().withGlow); }
 // The same without the glow (strands not solved): what the glow costs.
 void BM_DefaultScene_CameraPathsNoGlow(benchmark::State& state) { renderSamples(state, defaultScene().withoutGlow); }
+// With the glow but without its level set in the feature buffers (IntegratorSettings::
+// glowSurfaceFeatures off: a PNG without the denoiser, the undenoised viewport).
+void BM_DefaultScene_CameraPathsNoLevelSet(benchmark::State& state) {
+  renderSamples(state, defaultScene().withGlow, false);
+}
 
 // The queries of one 1-spp pass of the path tracer, in the order it made them. Recorded on one
 // thread (TBB limited to the caller, so one thread-local log sees every tile in turn); the film
@@ -337,6 +344,8 @@ BENCHMARK(BM_DefaultScene_PrimaryRays)->Unit(benchmark::kMillisecond)->UseRealTi
 BENCHMARK(BM_DefaultScene_PrimaryRayStreams)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DefaultScene_CameraPathsNoGlow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DefaultScene_CameraPathsNoLevelSet)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DefaultScene_CameraPaths)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);

@@ -774,7 +774,8 @@ def main():
             t0 = time.monotonic()
             print(f"report: {name} ...", file=sys.stderr, flush=True)
             body += section()
-            body.insert(len(body) - 1, f"(section measured in {time.monotonic() - t0:.0f} s, load average "
+            # After a blank line: right below a table it would be read as one more row.
+            body.insert(len(body) - 1, f"\n(section measured in {time.monotonic() - t0:.0f} s, load average "
                                        f"{os.getloadavg()[0]:.1f} at its end)")
     load1 = os.getloadavg()
     minutes = (time.monotonic() - wall0) / 60.0
