@@ -1,8 +1,8 @@
 find_package(GTest REQUIRED)
-# Under the sanitizers the tests' own code is compiled without optimisation: at -O1 it was 40% of
-# the sanitizer build's compile time (gtest's assertions, instrumented), against little of the
-# suite's run time, which the engine it calls (still -O1) and the programs it starts take. -O0
-# compiles it 30-45% faster (docs/testing.md "What CI runs").
+# Under the sanitizers the tests' own code is compiled without optimisation: it is most of the
+# sanitizer build's compile time (gtest's assertions, instrumented) and little of the suite's run
+# time, which the engine it calls (still -O1) and the programs it starts take (docs/testing.md
+# "What CI runs": the asan build 1039 s -> 814 s with app/ at -O0 too).
 if(GLOW_SANITIZE OR GLOW_TSAN)
   add_compile_options(-O0)
 endif()
