@@ -125,7 +125,8 @@ void addSolveCommand(CLI::App& app) {
   cmd->add_option("--tolerance", o->tolerance, "Relative error per step of rk45")->check(numberIn(1e-12, 1e-1));
   cmd->add_option("--accuracy", o->accuracy,
                   "Relative error target of each strand's emitted power: the solver chooses the integrator and the "
-                  "table's resolution (--steps is its first guess) and says why in the choice column; 0: as set")
+                  "table's resolution (--integrator, --steps, --policy, --tolerance are then unused) and says why in the "
+                  "choice column; 0: as set")
       ->check(numberIn(0.0, 1e-1));
   cmd->add_option("--mode", o->mode,
                   "cached: solve once into a table and interpolate; pointwise: integrate from the root at every "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "discharge/dense_output_error.h"
 #include "discharge/integrators.h"
 
 namespace glow {
@@ -54,67 +55,49 @@ SolverChoice choiceFor(const StrandCoefficients& c, const NodeGrid& grid) {
   return stiffest > traitsOf(Integrator::RK4).stabilityBound ? SolverChoice::Stiff : SolverChoice::Smooth;
 }
 
-// The largest relative error of a table's dense output at the check points: of Q against Q(L),
-// of w^2, and of Gamma where it is visible.
-double interpolationError(const StrandTable& table, const std::vector<CheckPoint>& points) {
-  double peak = 0.0;
-  for (const StrandNode& n : table.nodes()) peak = std::max(peak, n.gamma);
-  const double total = table.totalPower();
-  double err = 0.0;
-  for (const CheckPoint& p : points) {
-    const StrandState dense = table.at(p.s);
-    if (total > 0.0) err = std::max(err, std::abs(dense.power - p.state.power) / total);
-    err = std::max(err, std::abs(dense.widthSq - p.state.widthSq) / p.state.widthSq);
-    if (p.state.gamma >= StrandSolver::kVisible * peak && p.state.gamma > 0.0)
-      err = std::max(err, std::abs(dense.gamma - p.state.gamma) / p.state.gamma);
-  }
-  return err;
-}
-
 }  // namespace
 
 AccurateSolve solveToAccuracy(const StrandCoefficients& c, const SolverSettings& settings) {
   constexpr int64_t kMaxSteps = 1'000'000;
-  constexpr int kAttempts = 6;
-  const double half = 0.5 * settings.accuracy;  // the dense output's share; the march has the other
+  constexpr int kAttempts = 8;
+  constexpr int64_t kFirstSteps = 4;
+  constexpr double kAim = 0.8;  // of the target, for the next table: a margin on the h^p law
+  const double target = settings.accuracy;
   SolverSettings s = settings;
   s.integrator = Integrator::Exponential;
   s.policy = StabilityPolicy::Default;
-  int64_t steps = std::clamp<int64_t>(settings.steps, 1, kMaxSteps);
+  int64_t steps = kFirstSteps;
   int64_t evaluations = 0;
   AccurateSolve best;
-  double bestError = kInfinity;
-  bool passed = false;  // best meets the half
+  double bestDense = kInfinity, bestTotal = kInfinity;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     s.steps = steps;
     const StrandSolver solver(c, s);
-    std::vector<CheckPoint> middles;
-    StrandSolution solution = solver.solve(&middles);
+    StrandSolution solution = solver.solve();
     evaluations += solution.diagnostics.evaluations;
-    const double err = interpolationError(solution.table, middles);
-    // The next resolution from the h^4 law of the dense output.
-    const double factor = err > 0.0 ? 1.2 * std::pow(err / half, 0.25) : 0.0;
-    if (err <= half) {
-      if (!passed || steps < best.solver.settings().steps) best = {solver, std::move(solution)}, bestError = err;
-      passed = true;
-      // Coarser when that would at least halve the table; else this is the one.
-      const int64_t coarser = std::max<int64_t>(1, static_cast<int64_t>(std::floor(steps * factor)));
-      if (coarser > steps / 2 || steps == 1) break;
-      steps = coarser;
-    } else {
-      if (passed) break;  // a coarser try failed: keep the table that passed
-      best = {solver, std::move(solution)};
-      bestError = err;
-      if (steps >= kMaxSteps) break;
-      steps = std::min(kMaxSteps, std::max(2 * steps, static_cast<int64_t>(std::ceil(steps * factor))));
-    }
+    const double dense = denseOutputError(solution.table);
+    const double total = solution.diagnostics.errorEstimate + dense;
+    const int64_t previous = best.solver.settings().steps;
+    const double previousTotal = bestTotal;
+    best = {solver, std::move(solution)};
+    bestDense = dense;
+    bestTotal = total;
+    if (total <= target || steps >= kMaxSteps) break;
+    // Both halves fall as h^4 (the exponential step's coarse rule, the cubic Hermite); slower
+    // before they are asymptotic, or at a kink the table has no knot for: the order observed
+    // since the last table, within [1, 4].
+    double order = 4.0;
+    if (attempt > 0 && previousTotal > total && std::isfinite(previousTotal))
+      order = std::clamp(std::log(previousTotal / total) / std::log(double(steps) / double(previous)), 1.0, 4.0);
+    const double factor = std::isfinite(total) ? std::pow(total / (kAim * target), 1.0 / order) : 2.0;
+    steps = std::min(kMaxSteps, std::max(steps + 1, static_cast<int64_t>(std::ceil(steps * factor))));
   }
   StrandDiagnostics& d = best.solution.diagnostics;
   d.choice = choiceFor(c, best.solver.nodeGrid());
-  d.interpolationError = bestError;
+  d.interpolationError = bestDense;
   d.evaluations = evaluations;
-  d.errorEstimate += bestError;
-  d.inaccurate = d.errorEstimate > settings.accuracy;
+  d.errorEstimate = bestTotal;
+  d.inaccurate = !(bestTotal <= target);
   return best;
 }
 

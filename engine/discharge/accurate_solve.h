@@ -7,12 +7,15 @@
 //    where the explicit methods need h|k| <= 2 to 2.8, and is of order four: the fewest steps,
 //    and every step costs the same coefficient evaluations whatever the integrator (the step
 //    nodes of step_quadrature.h). The reported choice says which of these holds.
-//  - March: error-controlled (the default policy) to half the target.
-//  - Table: its dense output between the nodes gets the other half. A first march over a single
-//    table interval records every step it accepts, the controller's own resolution; a table of
-//    about as many intervals (uniform in the field coordinate, as always) is solved, its dense
-//    output compared with the recorded states, and refined (the interpolation error falls as
-//    h^4) until within the half.
+//  - One control, the table's resolution. The march takes one exponential step per table
+//    interval, landing on the ion profile's knots and the saturation crossing as the default
+//    policy does (the table keeps them as knots, strand_table.h), with no sub-steps of its own:
+//    its error estimate (the embedded rule pair's, summed over the steps) and that of the dense
+//    output between the nodes (dense_output_error.h, no evaluation) together must meet the
+//    target. Both fall as h^4; a first table of 4 intervals is refined by that law (by the order
+//    observed once there are two tables) to 80% of the target until they do. The per-step
+//    controller's local budgets, spread over the worst case of e-folds, cost the tip field three
+//    times the steps its global estimate needs.
 // Terms a strand does not have cost nothing in the coefficients' evaluation (coefficients.h);
 // strandTerms() lists which it has, for the report.
 #include <string>

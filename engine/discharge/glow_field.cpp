@@ -118,7 +118,7 @@ StrandSample GlowField::profile(size_t strand, double s) const {
   // Point-wise (the paper's) integrates from the root per lookup, except where an accuracy
   // target is set and the table's dense output was checked to meet it: there the cache answers.
   const SolverSettings& solver = g.solver.settings();
-  const bool tableMeetsAccuracy = solver.accuracy > 0.0 && g.diagnostics.interpolationError <= 0.5 * solver.accuracy;
+  const bool tableMeetsAccuracy = solver.accuracy > 0.0 && !g.diagnostics.inaccurate;
   const StrandState y = solver.mode == EvaluationMode::PointWise && !tableMeetsAccuracy ? g.solver.integrateTo(s)
                                                                                         : g.table.at(s);
   StrandSample out;

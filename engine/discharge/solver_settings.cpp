@@ -55,9 +55,9 @@ double marchTolerance(const SolverSettings& settings) {
 
 const char* unusedBecause(const SolverSettings& s, std::string_view key) {
   const bool chosen = s.accuracy > 0.0;
-  if (chosen && (key == "integrator" || key == "policy" || key == "tolerance"))
-    return "solver.accuracy is set: the solver chooses the integrator and its error control per strand (set accuracy "
-           "to 0 to choose them yourself); steps is its first guess at the table";
+  if (chosen && (key == "integrator" || key == "policy" || key == "tolerance" || key == "steps"))
+    return "solver.accuracy is set: the solver chooses the integrator and the table's steps per strand (set accuracy "
+           "to 0 to choose them yourself)";
   if (key == "tolerance" && s.integrator != Integrator::DormandPrince45)
     return "only the rk45 integrator reads a per-step tolerance";
   return nullptr;

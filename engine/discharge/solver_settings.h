@@ -33,8 +33,9 @@ enum class StabilityPolicy {
 inline constexpr double kPolicyTolerance = 1e-2;
 
 struct SolverSettings;
-// The error a strand's march is controlled and flagged to: half its accuracy target (the other
-// half is the table's dense output, accurate_solve.h), or the policy's 1% without one.
+// The error a strand's march is controlled and flagged to: the policy's 1%; with an accuracy
+// target, half the target, which then only decides where the rest of a strand is a negligible
+// tail (the table's resolution controls the march, accurate_solve.h).
 double marchTolerance(const SolverSettings& settings);
 
 struct SolverSettings {
@@ -46,8 +47,8 @@ struct SolverSettings {
   double tolerance = 1e-6;   // relative error per step of DormandPrince45
   // A target for the relative error of each strand's emitted power (and its visible current and
   // width, in the table's dense output too); 0: none, the integrator, steps and policy as given.
-  // With a target the solver chooses the integrator and the table's resolution
-  // (discharge/accurate_solve.h).
+  // With a target the solver chooses the integrator and the table's resolution, and `steps`,
+  // `tolerance`, `policy` are unused (discharge/accurate_solve.h).
   double accuracy = 0.0;
   EvaluationMode mode = EvaluationMode::Cached;
   StabilityPolicy policy = StabilityPolicy::Default;

@@ -76,10 +76,8 @@ struct StrandSolver::March {
   double relevantVariation = 0.0;
   struct { double start = 0.0, change = 0.0; } lastStep;  // ln Gamma at its start, and its change
   std::optional<GrowthBound> growth;
-  // When set, the state after every step that ends inside a table interval is recorded, and an
-  // interval the controller would take in one step is stepped through its middle to have one:
-  // the check points of the table's dense output (accurate_solve.h).
-  std::vector<CheckPoint>* midpoints = nullptr;
+  // When set, the kinks the march lands on inside a table interval are recorded: the table's knots.
+  std::vector<InteriorKnot>* knots = nullptr;
   double intervalEnd = 0.0;  // of the table interval being marched
   // Under the default policy, steps land on the ion-density profile's knots, where k has kinks:
   // within a step k is then smooth (polynomial, for a linear profile in a uniform field, which the
@@ -263,16 +261,29 @@ struct StrandSolver::March {
     return out;
   }
 
-  // The first s in the step where k changes from positive to negative, by bisection on k between
-  // the sampled nodes that bracket it; beyond the step when there is none.
+  // The first s in the step where k changes from positive to negative: regula falsi with the
+  // Illinois modification (a few evaluations of k, where bisection takes fifty) between the
+  // sampled nodes that bracket it; beyond the step when there is none.
   double rateZero(const StepCoefficients& sc) const {
     if (!(sc.k[0] > 0.0)) return kInfinity;
     for (int j = 1; j < kStepNodes; ++j) {
       if (sc.k[j] > 0.0) continue;
       double lo = sc.s + kStepNodeTheta[j - 1] * sc.h, hi = sc.s + kStepNodeTheta[j] * sc.h;
+      double kLo = sc.k[j - 1], kHi = sc.k[j];  // kLo > 0 >= kHi
+      int side = 0;  // which end the last two iterates kept
       for (int it = 0; it < 60 && hi - lo > 1e-15 * hi; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (growthRateAt(mid) > 0.0 ? lo : hi) = mid;
+        const double mid = std::clamp(lo + (hi - lo) * kLo / (kLo - kHi), lo, hi);
+        const double k = growthRateAt(mid);
+        if (k > 0.0) {
+          lo = mid, kLo = k;
+          if (side == -1) kHi *= 0.5;
+          side = -1;
+        } else {
+          hi = mid, kHi = k;
+          if (side == 1) kLo *= 0.5;
+          side = 1;
+        }
+        if (k == 0.0) return mid;
       }
       return hi;
     }
@@ -323,7 +334,10 @@ struct StrandSolver::March {
           continue;
         }
       }
-      const double err = errorRatio(step.result, step.error, sc);
+      double err = errorRatio(step.result, step.error, sc);
+      // With an accuracy target the table's resolution is the control (accurate_solve.h): a step
+      // is rejected only for a negative (or NaN) power.
+      if (settings.accuracy > 0.0 && err < kInfinity) err = 0.0;
       if (err <= 1.0 || atFloor) {
         accept(step.result, step.error, sc, last);
         trialStep = h * std::clamp(err > 0.0 ? 0.9 * std::pow(err, -1.0 / (order + 1)) : 5.0, 0.2, 5.0);
@@ -446,16 +460,17 @@ struct StrandSolver::March {
     const LocalRates end = at(sEnd);
     if (y.lnGamma > -kInfinity)
       d.maxStepRate = std::max(d.maxStepRate, (sEnd - here.s) * std::max(std::abs(here.k), std::abs(end.k)));
-    // Landings inside the interval, in order: the profile's kinks, and with `midpoints`, when the
-    // controller's next step would take the whole interval, its middle. With `midpoints` every
-    // step that ends inside the interval records its state there.
+    // Landings inside the interval, in order: the profile's kinks (knots of the table).
     intervalEnd = sEnd;
+    // A kink on the node itself is recorded too: no piece of the dense output crosses it, but
+    // dense_output_error.h must not compare across it either.
     auto kink = std::upper_bound(kinks.begin(), kinks.end(), here.s);
-    const bool oneStep = trialStep == 0.0 || trialStep >= sEnd - here.s;
-    if (midpoints && oneStep && (kink == kinks.end() || *kink >= sEnd) && sEnd > here.s)
-      advanceTo(at(0.5 * (here.s + sEnd)));
-    for (; kink != kinks.end() && *kink < sEnd; ++kink) advanceTo(at(*kink));
+    for (; kink != kinks.end() && *kink < sEnd; ++kink) {
+      advanceTo(at(*kink));
+      if (knots && here.s == *kink) knots->push_back({here.s, node(), saturatedRate(here.k)});
+    }
     advanceTo(end);
+    if (knots && kink != kinks.end() && *kink == sEnd) knots->push_back({sEnd, node(), saturatedRate(here.k)});
   }
 
   void advanceTo(const LocalRates& end) {
@@ -465,11 +480,14 @@ struct StrandSolver::March {
         d.stepLimit = true;
         tail = true;
       }
+      const bool wasSaturated = saturated();
       if (tail) tailStep(end);
       else if (settings.integrator == Integrator::DormandPrince45) adaptiveStep(end);
       else fixedMethodStep(end);
       updateVisibility();
-      if (midpoints && here.s < intervalEnd) midpoints->push_back({here.s, node()});
+      // A step that ended on the saturation crossing inside the interval: a knot whose slope of
+      // ln Gamma drops from k to k_sat there.
+      if (knots && !wasSaturated && saturated() && here.s < intervalEnd) knots->push_back({here.s, node(), here.k});
     }
   }
 
@@ -504,7 +522,7 @@ StrandSolver::StrandSolver(const StrandCoefficients& coefficients, const SolverS
 
 template <typename OnNode>
 StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNode,
-                                std::vector<CheckPoint>* midpoints) const {
+                                std::vector<InteriorKnot>* knots) const {
   const NodeGrid grid = nodeGrid();
   // The e-folds an explicit method's log budget is spread over, as an exponential solve of the
   // whole strand measures them (a few dozen steps, against the thousands Euler takes; always the
@@ -523,7 +541,7 @@ StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNo
   }
   d = StrandDiagnostics{};
   March m(coefficients_, settings_, d, scale);
-  m.midpoints = midpoints;
+  m.knots = knots;
   onNode(0, m.node());
   double s0 = 0.0;
   for (int64_t i = 0; i < grid.intervals(); ++i) {
@@ -540,13 +558,14 @@ StrandState StrandSolver::march(double sEnd, StrandDiagnostics& d, OnNode&& onNo
   return m.y.linear();
 }
 
-StrandSolution StrandSolver::solve(std::vector<CheckPoint>* midpoints) const {
+StrandSolution StrandSolver::solve() const {
   StrandSolution out;
   std::vector<StrandNode> nodes(static_cast<size_t>(settings_.steps) + 1);
+  std::vector<InteriorKnot> knots;
   march(
       coefficients_.length, out.diagnostics,
-      [&](int64_t i, const StrandNode& node) { nodes[static_cast<size_t>(i)] = node; }, midpoints);
-  out.table = StrandTable(nodeGrid(), coefficients_.saturatedCurrent(), std::move(nodes));
+      [&](int64_t i, const StrandNode& node) { nodes[static_cast<size_t>(i)] = node; }, &knots);
+  out.table = StrandTable(nodeGrid(), coefficients_.saturatedCurrent(), std::move(nodes), std::move(knots));
   return out;
 }
 

@@ -24,21 +24,15 @@ struct StrandSolution {
   StrandDiagnostics diagnostics;
 };
 
-// The march's state at a position: a check point for the table's dense output.
-struct CheckPoint {
-  double s = 0.0;
-  StrandNode state;
-};
-
 class StrandSolver {
  public:
   StrandSolver() = default;
   StrandSolver(const StrandCoefficients& coefficients, const SolverSettings& settings);
 
-  // Cached mode: the state at all nodes of nodeGrid(). With `midpoints`, the state after every
-  // step that ends inside a table interval is also recorded (an interval the controller would
-  // take in one step is stepped through its middle): accurate_solve.h's check of the dense output.
-  StrandSolution solve(std::vector<CheckPoint>* midpoints = nullptr) const;
+  // Cached mode: the state at all nodes of nodeGrid(), and at the kinks the march lands on inside
+  // its intervals (the table's knots: saturation onsets, and the ion-density profile's knots under
+  // the default policy).
+  StrandSolution solve() const;
   // Point-wise mode: the state at s in [0, L], integrated from the root.
   StrandState integrateTo(double s, StrandDiagnostics* diagnostics = nullptr) const;
 
@@ -61,7 +55,7 @@ class StrandSolver {
 
   // Calls onNode(n, state, rates) at each node s_n <= sEnd, then returns the state at sEnd.
   template <typename OnNode>
-  StrandState march(double sEnd, StrandDiagnostics& d, OnNode&& onNode, std::vector<CheckPoint>* midpoints) const;
+  StrandState march(double sEnd, StrandDiagnostics& d, OnNode&& onNode, std::vector<InteriorKnot>* knots) const;
 
   StrandCoefficients coefficients_;
   SolverSettings settings_;

@@ -22,10 +22,48 @@ double clampedHermite(double t, double y0, double y1, double m0, double m1) {
 
 }  // namespace
 
-StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes)
-    : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)) {
+StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes,
+                         std::vector<InteriorKnot> knots)
+    : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)), knots_(std::move(knots)) {
   power_.reserve(nodes_.size());
   for (const StrandNode& n : nodes_) power_.push_back(n.power);
+  if (knots_.empty()) return;
+  firstKnot_.assign(static_cast<size_t>(grid_.intervals()) + 1, 0);
+  size_t k = 0;
+  for (int64_t n = 0; n <= grid_.intervals(); ++n) {
+    while (k < knots_.size() && knots_[k].s < grid_.position(n)) ++k;
+    firstKnot_[static_cast<size_t>(n)] = static_cast<int32_t>(k);
+  }
+  firstKnot_.back() = static_cast<int32_t>(knots_.size());
+}
+
+StrandTable::Piece StrandTable::piece(double s) const {
+  Piece p;
+  const int64_t i = interval(s, &p.t, &p.h);
+  p.a = &nodes_[i];
+  p.b = &nodes_[i + 1];
+  p.rateA = p.a->rate;
+  p.rateB = p.b->rate;
+  p.sA = grid_.position(i);
+  if (firstKnot_.empty() || firstKnot_[i] == firstKnot_[i + 1]) return p;
+  // Between the knots of the interval: the last at or before s starts the piece, the next ends it.
+  double sB = grid_.position(i + 1);
+  for (int32_t k = firstKnot_[i]; k < firstKnot_[i + 1]; ++k) {
+    const InteriorKnot& knot = knots_[static_cast<size_t>(k)];
+    if (knot.s <= s) {
+      p.a = &knot.state;
+      p.rateA = knot.state.rate;
+      p.sA = knot.s;
+    } else {
+      p.b = &knot.state;
+      p.rateB = knot.rateBefore;
+      sB = knot.s;
+      break;
+    }
+  }
+  p.h = sB - p.sA;
+  p.t = p.h > 0.0 ? std::clamp((s - p.sA) / p.h, 0.0, 1.0) : 0.0;
+  return p;
 }
 
 int64_t StrandTable::interval(double s, double* t, double* h) const {
@@ -37,13 +75,13 @@ int64_t StrandTable::interval(double s, double* t, double* h) const {
 }
 
 StrandState StrandTable::at(double s) const {
-  double t = 0.0, h = 0.0;
-  const int64_t i = interval(s, &t, &h);
-  const StrandNode& a = nodes_[i];
-  const StrandNode& b = nodes_[i + 1];
+  const Piece p = piece(s);
+  const StrandNode& a = *p.a;
+  const StrandNode& b = *p.b;
+  const double t = p.t, h = p.h;
   StrandState y;
   if (a.lnGamma > -kInfinity && b.lnGamma > -kInfinity) {
-    const double lnGamma = hermite(t, a.lnGamma, b.lnGamma, h * a.rate, h * b.rate);
+    const double lnGamma = hermite(t, a.lnGamma, b.lnGamma, h * p.rateA, h * p.rateB);
     y.gamma = std::min(std::exp(lnGamma), gammaSat_);
   } else {
     y.gamma = (1.0 - t) * a.gamma + t * b.gamma;
@@ -54,11 +92,8 @@ StrandState StrandTable::at(double s) const {
 }
 
 double StrandTable::widthSqAt(double s) const {
-  double t = 0.0, h = 0.0;
-  const int64_t i = interval(s, &t, &h);
-  const StrandNode& a = nodes_[i];
-  const StrandNode& b = nodes_[i + 1];
-  return clampedHermite(t, a.widthSq, b.widthSq, h * a.widthRate, h * b.widthRate);
+  const Piece p = piece(s);
+  return clampedHermite(p.t, p.a->widthSq, p.b->widthSq, p.h * p.a->widthRate, p.h * p.b->widthRate);
 }
 
 double StrandTable::powerCdf(double s) const {

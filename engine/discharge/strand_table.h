@@ -1,6 +1,7 @@
 #pragma once
 // A solved strand in cached mode (MODEL.md section 3): the state at the nodes of a NodeGrid and
 // dense output between them, plus the emitted-power CDF that light sampling inverts.
+#include <cstdint>
 #include <vector>
 
 #include "discharge/node_grid.h"
@@ -19,6 +20,17 @@ struct StrandNode {
   double powerDensity = 0.0;  // c_x alpha Gamma at s_n: d Q / ds
 };
 
+// A state inside a table interval where k has a kink the march landed on: where the current reaches
+// saturation (d ln Gamma / ds drops from k to 0) or a knot of the ion-density profile (k' jumps).
+// The dense output is piecewise there, its Hermite pieces meeting at the knot's state and slopes,
+// so that an interval holding a kink keeps the order of the others (without it the interval
+// holding a saturation onset converges as h: its cubic rounds the corner).
+struct InteriorKnot {
+  double s = 0.0;
+  StrandNode state;         // its rate: the slope after the knot
+  double rateBefore = 0.0;  // d ln Gamma / ds before it (k at a saturation onset; else its rate)
+};
+
 // A position along the strand drawn by emitted power, with its density in s [1/m].
 struct ArcLengthSample {
   double s = 0.0;
@@ -28,16 +40,30 @@ struct ArcLengthSample {
 class StrandTable {
  public:
   StrandTable() = default;
-  // nodes[n] holds the state at grid.position(n), n = 0..grid.intervals().
-  StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes);
+  // nodes[n] holds the state at grid.position(n), n = 0..grid.intervals(); knots, in order of s,
+  // the kinks the march landed on (one on a node begins the interval after it).
+  StrandTable(const NodeGrid& grid, double gammaSat, std::vector<StrandNode> nodes,
+              std::vector<InteriorKnot> knots = {});
 
   double length() const { return grid_.length(); }
   int64_t intervals() const { return grid_.intervals(); }
   double nodePosition(int64_t n) const { return grid_.position(n); }
   const NodeGrid& grid() const { return grid_; }
   const std::vector<StrandNode>& nodes() const { return nodes_; }
+  const std::vector<InteriorKnot>& knots() const { return knots_; }
+  double saturatedCurrent() const { return gammaSat_; }
 
-  // Dense output. Gamma: cubic Hermite of ln Gamma with slopes k_sat (exact for constant k, and
+  // The piece of the dense output holding s: its ends (a node or a knot) with their slopes of
+  // ln Gamma, its width h and the local coordinate t in [0, 1].
+  struct Piece {
+    const StrandNode* a = nullptr;
+    const StrandNode* b = nullptr;
+    double rateA = 0.0, rateB = 0.0;
+    double sA = 0.0, h = 0.0, t = 0.0;
+  };
+  Piece piece(double s) const;
+
+  // Dense output, on the piece holding s. Gamma: cubic Hermite of ln Gamma with slopes k_sat (exact for constant k, and
   // positive), linear where a node's current is zero. w^2 and Q: cubic Hermite with their derivatives,
   // clamped to the bracketing node values (both are non-decreasing in s).
   StrandState at(double s) const;
@@ -64,6 +90,8 @@ class StrandTable {
   NodeGrid grid_;
   double gammaSat_ = 0.0;
   std::vector<StrandNode> nodes_;
+  std::vector<InteriorKnot> knots_;
+  std::vector<int32_t> firstKnot_;  // knots of interval n: [firstKnot_[n], firstKnot_[n + 1]); empty without knots
   std::vector<double> power_;    // Q at the nodes, contiguous for samplePower's binary search
 };
 

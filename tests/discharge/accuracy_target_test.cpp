@@ -4,7 +4,8 @@
 // whose k is not constant (a tip field with kappa > 0, attachment, recombination with a profile,
 // diffusion) and a stiff one. What it costs is compared with the cheapest fixed choice (integrator
 // x table steps x policy, as a user would set them) that also meets it, counting coefficient
-// evaluations of every march it made, its retries included (disabled below: not yet within 2x).
+// evaluations of every march it made, its retries included (within 2x but for one strand and
+// target, disabled below).
 // Both are judged where the renderer looks: Q(L), and the table's dense output at points between
 // the nodes of any table, against the reference integrated point-wise to them.
 #include <gtest/gtest.h>
@@ -66,18 +67,28 @@ StrandCoefficients profiledRecombination() {
   return c;
 }
 
-// Stiff: k = -2000 / m for the first tenth (a decay of 200 e-folds that explicit methods can
-// only take in steps of h |k| <= 2.8), then growth to saturation (the issue's regrowth case).
+// Stiff: k = -2000 / m for the first twentieth (a decay of 100 e-folds that explicit methods can
+// only take in steps of h |k| <= 2.8), then growth at 200 / m back through visibility to
+// saturation at s = 0.705 (the issue's regrowth case, with a saturation onset inside a table
+// interval).
 StrandCoefficients stiffDipAndRegrowth() {
   StrandCoefficients c;
   c.length = 1.0;
   c.alpha0 = 200.0;
   c.beta = 1e-13;
-  c.ionDensity = 1e19;
-  c.ionProfile.knots = {{0.0, 22.0}, {0.1, 22.0}, {0.11, 0.0}};  // beta P / v = 2200 / m, then 0
+  c.ionDensity = 1e18;
+  c.ionProfile.knots = {{0.0, 22.0}, {0.05, 22.0}, {0.06, 0.0}};  // beta P / v = 2200 / m, then 0
   c.driftSpeed = 1e3;
   c.diffusion = 1e-3;
   c.rootWidth = 1e-3;
+  return c;
+}
+
+// Stiffer still: k = -21800 / m for the first twentieth, a fall of 1090 e-folds that the current
+// never comes back from (ln Gamma falls by thousands across a table interval).
+StrandCoefficients stiffDecay() {
+  StrandCoefficients c = stiffDipAndRegrowth();
+  c.ionDensity = 1e19;
   return c;
 }
 
@@ -85,12 +96,18 @@ std::vector<NamedStrand> cases() {
   return {{"tip field", tipField()},
           {"uniform column", uniformColumn()},
           {"profiled recombination", profiledRecombination()},
-          {"stiff dip and regrowth", stiffDipAndRegrowth()}};
+          {"stiff dip and regrowth", stiffDipAndRegrowth()},
+          {"stiff decay", stiffDecay()}};
 }
 
 // The converged reference (rk45 at 1e-10), as states at points spread over the strand: midway
 // between the nodes of no table in particular (the target holds for the dense output between a
-// table's nodes too, where the renderer looks it up), integrated point-wise to each.
+// table's nodes too, where the renderer looks it up), and closer around a saturation onset (where
+// a cubic through the corner is furthest off), integrated point-wise to each.
+struct CheckPoint {
+  double s = 0.0;
+  StrandState state;
+};
 struct Reference {
   StrandSolution solve;
   std::vector<CheckPoint> points;
@@ -104,22 +121,21 @@ Reference reference(const StrandCoefficients& c) {
   Reference out;
   const StrandSolver solver(c, s);
   out.solve = solver.solve();
-  for (int j = 0; j < kPoints; ++j) {
-    const double at = c.length * (j + 0.5) / kPoints;
-    const StrandState y = solver.integrateTo(at);
-    CheckPoint p;
-    p.s = at;
-    p.state.gamma = y.gamma;
-    p.state.widthSq = y.widthSq;
-    p.state.power = y.power;
-    out.points.push_back(p);
-  }
+  std::vector<double> at;
+  for (int j = 0; j < kPoints; ++j) at.push_back(c.length * (j + 0.5) / kPoints);
+  const std::vector<StrandNode>& nodes = out.solve.table.nodes();
+  const double saturated = out.solve.table.saturatedCurrent();
+  for (size_t n = 0; n + 1 < nodes.size(); ++n)
+    if (nodes[n].gamma < saturated && nodes[n + 1].gamma >= saturated)
+      for (int j = 0; j < kPoints; ++j)
+        at.push_back(out.solve.table.nodePosition(n) + (j + 0.5) / kPoints * (out.solve.table.nodePosition(n + 1) - out.solve.table.nodePosition(n)));
+  for (double s : at) out.points.push_back({s, solver.integrateTo(s)});
   return out;
 }
 
 // The largest relative error of a solve's table against the reference: of Q(L) (the emitted
-// power the target is about), and at the reference's points of Q relative to Q(L), of w, and of
-// Gamma where visible.
+// power the target is about), and at the reference's points, of w and of Gamma where visible
+// (what the renderer reads between the nodes; Q it reads at L).
 double errorAgainst(const StrandTable& got, const Reference& ref) {
   double peak = 0.0;  // the current's peak: over the reference's nodes (the root's among them) and points
   for (const StrandNode& n : ref.solve.table.nodes()) peak = std::max(peak, n.gamma);
@@ -128,8 +144,7 @@ double errorAgainst(const StrandTable& got, const Reference& ref) {
   double err = qL > 0.0 ? std::abs(got.totalPower() - qL) / qL : 0.0;
   for (const CheckPoint& p : ref.points) {
     const StrandState a = got.at(p.s);
-    const StrandNode& b = p.state;
-    if (qL > 0.0) err = std::max(err, std::abs(a.power - b.power) / qL);
+    const StrandState& b = p.state;
     err = std::max(err, std::abs(std::sqrt(a.widthSq) - std::sqrt(b.widthSq)) / std::sqrt(b.widthSq));
     if (b.gamma >= StrandSolver::kVisible * peak && b.gamma > 0.0) err = std::max(err, std::abs(a.gamma - b.gamma) / b.gamma);
   }
@@ -172,50 +187,78 @@ struct FixedChoice {
   StabilityPolicy policy;
 };
 
+// Fewest table steps first.
 std::vector<FixedChoice> fixedChoices() {
   std::vector<FixedChoice> out;
-  for (Integrator i : {Integrator::ForwardEuler, Integrator::Midpoint, Integrator::RK4, Integrator::DormandPrince45,
-                       Integrator::Exponential})
-    for (int64_t steps = 2; steps <= 8192; steps *= 2)
+  for (int64_t steps = 2; steps <= 8192; steps *= 2)
+    for (Integrator i : {Integrator::ForwardEuler, Integrator::Midpoint, Integrator::RK4, Integrator::DormandPrince45,
+                         Integrator::Exponential})
       for (StabilityPolicy p : {StabilityPolicy::Default, StabilityPolicy::Raw}) out.push_back({i, steps, p});
   return out;
 }
 
-// Issue 17 asks for at most twice the cheapest fixed choice. Not met yet, so disabled (gtest
-// reports it as such; run it with --gtest_also_run_disabled_tests): the chosen solve costs 2.5 to
-// 11 times that (docs/solver.md "Accuracy as a setting"), because an interval the controller takes
-// in one step is stepped through its middle to check the dense output there (twice the march),
-// the first guess of the table is retried, and a profiled strand's refinement overshoots.
-TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt) {
-  for (const NamedStrand& strand : cases()) {
-    const Reference ref = reference(strand.c);
-    for (double target : {1e-3, 1e-5}) {
-      int64_t cheapest = -1;
-      std::string cheapestName;
-      for (const FixedChoice& f : fixedChoices()) {
-        SolverSettings s;
-        s.integrator = f.integrator;
-        s.steps = f.steps;
-        s.policy = f.policy;
-        if (f.integrator == Integrator::DormandPrince45) s.tolerance = std::max(1e-12, 0.1 * target);
-        const StrandSolution got = StrandSolver(strand.c, s).solve();
-        if (!sane(got.table) || errorAgainst(got.table, ref) > target) continue;
-        if (cheapest < 0 || got.diagnostics.evaluations < cheapest) {
-          cheapest = got.diagnostics.evaluations;
-          cheapestName = std::string(toString(f.integrator)) + " " + std::to_string(f.steps) + " " + std::string(toString(f.policy));
-        }
-      }
-      ASSERT_GT(cheapest, 0) << strand.name << ": no fixed choice meets " << target;
-      SolverSettings s;
-      s.accuracy = target;
-      const AccurateSolve chosen = solveToAccuracy(strand.c, s);
-      const int64_t cost = chosen.solution.diagnostics.evaluations;
-      std::printf("[ cost   ] %-24s %.0e: chosen %lld evaluations, cheapest fixed %lld (%s), ratio %.2f\n", strand.name,
-                  target, static_cast<long long>(cost), static_cast<long long>(cheapest), cheapestName.c_str(),
-                  double(cost) / double(cheapest));
-      EXPECT_LE(cost, 2 * cheapest) << strand.name << " at " << target << ": cheapest " << cheapestName;
+// What the chosen solve costs against the cheapest fixed choice that meets the target (in
+// coefficient evaluations, retries included), printed.
+struct Cost {
+  int64_t chosen = 0, cheapest = -1;
+  std::string cheapestName;
+};
+Cost costOf(const NamedStrand& strand, double target) {
+  const Reference ref = reference(strand.c);
+  Cost out;
+  for (const FixedChoice& f : fixedChoices()) {
+    // A solve evaluates the coefficients at least once per table interval (at its end): a choice
+    // of more intervals than the cheapest so far costs more.
+    if (out.cheapest > 0 && f.steps >= out.cheapest) break;
+    SolverSettings s;
+    s.integrator = f.integrator;
+    s.steps = f.steps;
+    s.policy = f.policy;
+    if (f.integrator == Integrator::DormandPrince45) s.tolerance = std::max(1e-12, 0.1 * target);
+    const StrandSolution got = StrandSolver(strand.c, s).solve();
+    if (!sane(got.table) || errorAgainst(got.table, ref) > target) continue;
+    if (out.cheapest < 0 || got.diagnostics.evaluations < out.cheapest) {
+      out.cheapest = got.diagnostics.evaluations;
+      out.cheapestName = std::string(toString(f.integrator)) + " " + std::to_string(f.steps) + " " + std::string(toString(f.policy));
     }
   }
+  SolverSettings s;
+  s.accuracy = target;
+  out.chosen = solveToAccuracy(strand.c, s).solution.diagnostics.evaluations;
+  std::printf("[ cost   ] %-24s %.0e: chosen %lld evaluations, cheapest fixed %lld (%s), ratio %.2f\n", strand.name, target,
+              static_cast<long long>(out.chosen), static_cast<long long>(out.cheapest), out.cheapestName.c_str(),
+              double(out.chosen) / double(out.cheapest));
+  return out;
+}
+
+// The one strand and target the chosen solve does not yet meet within 2x (below).
+bool knownShortfall(const NamedStrand& strand, double target) {
+  return std::string(strand.name) == "profiled recombination" && target == 1e-5;
+}
+
+TEST(AccuracyTarget, CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt) {
+  for (const NamedStrand& strand : cases())
+    for (double target : {1e-3, 1e-5}) {
+      if (knownShortfall(strand, target)) continue;  // DISABLED_ below
+      const Cost cost = costOf(strand, target);
+      ASSERT_GT(cost.cheapest, 0) << strand.name << ": no fixed choice meets " << target;
+      EXPECT_LE(cost.chosen, 2 * cost.cheapest) << strand.name << " at " << target << ": cheapest " << cost.cheapestName;
+    }
+}
+
+// Not met (docs/solver.md "Accuracy as a setting"; run with --gtest_also_run_disabled_tests): on
+// the profiled strand at 1e-5 the chosen solve costs 6 times the cheapest fixed choice (2
+// intervals under the default policy, 20 evaluations, whose true error is below 1e-5 by luck of
+// no estimate). The march's own estimate is what refines it: the embedded rule pair's estimate of
+// the emitted power is that of the coarse rule, 10^3 to 10^4 above the fine rule's true error on
+// this strand's linear k, so certifying 1e-5 takes 12 intervals where 4 are already accurate.
+TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceOnTheProfiledStrandAtOneInAHundredThousand) {
+  for (const NamedStrand& strand : cases())
+    for (double target : {1e-3, 1e-5}) {
+      if (!knownShortfall(strand, target)) continue;
+      const Cost cost = costOf(strand, target);
+      EXPECT_LE(cost.chosen, 2 * cost.cheapest) << strand.name << " at " << target << ": cheapest " << cost.cheapestName;
+    }
 }
 
 }  // namespace

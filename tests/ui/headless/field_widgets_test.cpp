@@ -203,10 +203,9 @@ TEST(UnusedControls, TheReasonsFollowTheMode) {
   EXPECT_NE(unusedBecause(d, "solver/tolerance"), nullptr);  // exponential: no per-step tolerance
   d.solver.integrator = Integrator::DormandPrince45;
   EXPECT_EQ(unusedBecause(d, "solver/tolerance"), nullptr);
-  d.solver.accuracy = 1e-3;  // the solver chooses: integrator, policy and tolerance do nothing
-  for (const char* key : {"solver/integrator", "solver/policy", "solver/tolerance"})
+  d.solver.accuracy = 1e-3;  // the solver chooses: integrator, policy, tolerance and steps do nothing
+  for (const char* key : {"solver/integrator", "solver/policy", "solver/tolerance", "solver/steps"})
     EXPECT_NE(std::string(unusedBecause(d, key)).find("accuracy"), std::string::npos) << key;
-  EXPECT_EQ(unusedBecause(d, "solver/steps"), nullptr);     // its first guess
   EXPECT_EQ(unusedBecause(d, "solver/accuracy"), nullptr);  // never the key that switches back
   EXPECT_EQ(unusedBecause(d, "ionization"), nullptr);
   EXPECT_EQ(unusedBecause(d, "field"), nullptr);
