@@ -11,7 +11,10 @@
 // whose estimate ends above it is flagged `inaccurate`. Where the current has fallen so far below
 // its peak that no regrowth allowed by the coefficients (growth_bound.h) can make it visible
 // again, nor add more than a tenth of the tolerance to Q, the rest is a negligible tail: it is
-// integrated with exponential steps and no error control.
+// integrated with exponential steps and no error control. With an accuracy target
+// (settings.accuracy > 0, as accurate_solve.h sets it) the steps are the table's with the default
+// policy's landings but no sub-steps: the table's resolution is the control, the estimate the
+// same.
 #include "discharge/coefficients.h"
 #include "discharge/diagnostics.h"
 #include "discharge/solver_settings.h"

@@ -163,15 +163,16 @@ TEST(StabilitySweep, ExtremesStayFiniteNonNegativeAndAccurate) {
 TEST(StabilitySweep, ExtremesWithAnAccuracyTargetStayFiniteNonNegativeAndMeetItOrFlag) {
   std::vector<double> values{0.0};
   for (int e = -6; e <= 7; ++e) values.push_back(std::pow(10.0, e));
-  int solves = 0, flagged = 0;
+  int solves = 0, flagged = 0, unjudged = 0;
   for (Swept p : {Swept::Alpha, Swept::Eta, Swept::Recombination, Swept::Diffusion})
     for (double value : values)
       for (double length : {1e-6, 1.0, 1e3}) {
         const StrandCoefficients c = sweptStrand(p, value, length);
+        // The reference: the exponential integrator on a fine table under the default policy,
+        // used where its own estimate is below 1e-6 (a thousandth of the target).
         SolverSettings ref;
         ref.integrator = Integrator::Exponential;
         ref.steps = 4096;
-        ref.accuracy = 1e-7;  // the march's error control to half of 1e-7, on a fine table
         const StrandSolution reference = StrandSolver(c, ref).solve();
         SolverSettings settings;
         settings.accuracy = 1e-3;
@@ -184,12 +185,16 @@ TEST(StabilitySweep, ExtremesWithAnAccuracyTargetStayFiniteNonNegativeAndMeetItO
           ++flagged;
           continue;
         }
-        if (reference.diagnostics.inaccurate || reference.diagnostics.stepLimit) continue;
+        if (reference.diagnostics.inaccurate || reference.diagnostics.stepLimit || !(reference.diagnostics.errorEstimate <= 1e-6)) {
+          ++unjudged;
+          continue;
+        }
         const double q = chosen.solution.table.totalPower(), qRef = reference.table.totalPower();
         EXPECT_LE(std::abs(q - qRef), 1e-3 * qRef + 1e-300) << label << " Q " << q << " vs " << qRef;
       }
-  std::printf("[ sweep ] accuracy 1e-3: %d solves, %d flagged\n", solves, flagged);
+  std::printf("[ sweep ] accuracy 1e-3: %d solves, %d flagged, %d without a reference to 1e-6\n", solves, flagged, unjudged);
   EXPECT_LE(flagged, solves / 10);
+  EXPECT_LE(unjudged, solves / 10);
 }
 
 TEST(StabilitySweep, RawExplicitBeyondTheBoundIsReportedUnstable) {
