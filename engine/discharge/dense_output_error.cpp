@@ -75,6 +75,7 @@ double denseOutputError(const StrandTable& table) {
   for (const PieceEnd& e : ends) peak = std::max(peak, e.state->gamma);
   const double lnSaturation = std::log(std::max(table.saturatedCurrent(), 1e-300));
   double err = 0.0;
+  auto worse = [&err](double e) { err = std::isnan(e) ? kInfinity : std::max(err, e); };  // NaN: unknown
   for (size_t j = 0; j + 1 < ends.size(); ++j) {
     const PieceEnd &a = ends[j], &b = ends[j + 1];
     // A piece within rounding of no width (a knot on a node) has no error to speak of.
@@ -82,47 +83,49 @@ double denseOutputError(const StrandTable& table) {
     // A neighbour on either side within the piece's smooth run (no knot between), at least an
     // eighth of the piece away (closer, the quintic's divided differences amplify rounding);
     // without one, across the knot (conservative: the quintic then sees the kink).
-    std::vector<size_t> neighbours;
+    size_t neighbours[2];
+    int count = 0;
     const double minGap = 0.125 * (b.s - a.s);
     auto left = [&](bool withinRun) {
       for (size_t i = j; i > 0; --i) {
         if (withinRun && ends[i].knot) return;
-        if (a.s - ends[i - 1].s >= minGap) return neighbours.push_back(i - 1);
+        if (a.s - ends[i - 1].s >= minGap) return void(neighbours[count++] = i - 1);
       }
     };
     auto right = [&](bool withinRun) {
       for (size_t i = j + 1; i + 1 < ends.size(); ++i) {
         if (withinRun && ends[i].knot) return;
-        if (ends[i + 1].s - b.s >= minGap) return neighbours.push_back(i + 1);
+        if (ends[i + 1].s - b.s >= minGap) return void(neighbours[count++] = i + 1);
       }
     };
     left(true);
     right(true);
-    if (neighbours.empty()) {
+    if (count == 0) {
       left(false);
       right(false);
     }
-    const bool finite = a.state->lnGamma > -kInfinity && b.state->lnGamma > -kInfinity;
     const double lnVisible = std::log(StrandSolver::kVisible * peak);
-    for (size_t other : neighbours) {
-      const Triple t = tripleFor(ends, j, other);
+    for (int k = 0; k < count; ++k) {
+      const Triple t = tripleFor(ends, j, neighbours[k]);
       double x[3], lnGamma[3], widthSq[3], widthRate[3];
+      bool finite = true;  // a current of zero (ln Gamma = -inf) has no relative error to judge
       for (int i = 0; i < 3; ++i) {
         const StrandNode& n = *t.e[i]->state;
         x[i] = t.e[i]->s;
         lnGamma[i] = n.lnGamma;
         widthSq[i] = n.widthSq;
         widthRate[i] = n.widthRate;
+        finite = finite && std::isfinite(n.lnGamma);
       }
       for (double theta : {0.25, 0.5, 0.75}) {
         const double s = a.s + theta * (b.s - a.s);
         const StrandState dense = table.at(s);
         const double w = std::clamp(quinticHermite(x, widthSq, widthRate, s), a.state->widthSq, b.state->widthSq);
-        err = std::max(err, std::abs(dense.widthSq - w) / w);
+        if (w > 0.0) worse(std::abs(dense.widthSq - w) / w);
         if (finite && dense.gamma > 0.0) {  // where either is visible
           const double l = std::min(quinticHermite(x, lnGamma, t.rate, s), lnSaturation);
           const double lnDense = std::min(std::log(dense.gamma), lnSaturation);
-          if (std::max(l, lnDense) >= lnVisible) err = std::max(err, std::abs(lnDense - l));
+          if (std::isnan(l) || l >= lnVisible || lnDense >= lnVisible) worse(std::abs(lnDense - l));
         }
       }
     }
