@@ -199,7 +199,11 @@ def integrators_section(cfg, images):
         for p in fronts[policy]:
             md.append(f"| {policy} | {p[2]} | {p[3]} | {p[5]} | {fmt_s(p[0])} | {p[1]:.1e} |")
     if targets:
-        md += ["", "With an accuracy target instead (default policy's controller, the solver's choice):", "",
+        md += ["", "With an accuracy target instead (the solver's choice, engine/discharge/accurate_solve.h). Its "
+               "target also holds for the visible current and the width between the table's nodes, and it "
+               "estimates its own error, where the fixed choices here are judged on Q(L) alone against the "
+               "reference (the test AccuracyTarget.CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt judges both "
+               "alike, in coefficient evaluations):", "",
                "| solver.accuracy | error of Q(L) | met | CPU time | table steps | steps taken | cheapest fixed choice that meets it | its time | ratio | choice |",
                "|---|---|---|---|---|---|---|---|---|---|"]
         for t in targets:

@@ -117,8 +117,8 @@ double denseOutputError(const StrandTable& table) {
         widthRate[i] = n.widthRate;
         finite = finite && std::isfinite(n.lnGamma);
       }
-      for (double theta : {0.25, 0.5, 0.75}) {
-        const double s = a.s + theta * (b.s - a.s);
+      {
+        const double s = 0.5 * (a.s + b.s);
         const StrandState dense = table.at(s);
         const double w = std::clamp(quinticHermite(x, widthSq, widthRate, s), a.state->widthSq, b.state->widthSq);
         if (w > 0.0) worse(std::abs(dense.widthSq - w) / w);

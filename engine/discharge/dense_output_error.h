@@ -6,7 +6,7 @@
 // accurate, so the difference is the cubic's error to leading order (h^4 f^(4) / 384 at the
 // middle); a knot (a kink of k) bounds the smooth run a neighbour may come from. Measured as
 // accurate_solve.h judges a table: Q against Q(L), w^2 relative, and Gamma relative where it is
-// visible, each at a quarter, the middle and three quarters of every piece.
+// visible, at the middle of every piece (where the cubic's error kernel t^2 (1 - t)^2 peaks).
 #include "discharge/strand_table.h"
 
 namespace glow {
