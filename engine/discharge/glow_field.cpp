@@ -116,7 +116,7 @@ StrandSample GlowField::profile(size_t strand, double s) const {
   if (g.degenerate()) return {};
   const StrandCoefficients& c = g.solver.coefficients();
   // Point-wise (the paper's) integrates from the root per lookup, except where an accuracy
-  // target is set and the table's dense output was checked to meet it: there the cache answers.
+  // target is set and the table's own estimate meets it: there the cache answers.
   const SolverSettings& solver = g.solver.settings();
   const bool tableMeetsAccuracy = solver.accuracy > 0.0 && !g.diagnostics.inaccurate;
   const StrandState y = solver.mode == EvaluationMode::PointWise && !tableMeetsAccuracy ? g.solver.integrateTo(s)

@@ -63,9 +63,9 @@ class StrandTable {
   };
   Piece piece(double s) const;
 
-  // Dense output, on the piece holding s. Gamma: cubic Hermite of ln Gamma with slopes k_sat (exact for constant k, and
-  // positive), linear where a node's current is zero. w^2 and Q: cubic Hermite with their derivatives,
-  // clamped to the bracketing node values (both are non-decreasing in s).
+  // Dense output, on the piece holding s. Gamma: cubic Hermite of ln Gamma with slopes k_sat
+  // (exact for constant k, and positive), linear where a node's current is zero. w^2 and Q: cubic
+  // Hermite with their derivatives, clamped to the bracketing values (both are non-decreasing).
   StrandState at(double s) const;
   // Only w^2(s) of at(s): what the line sampler and light sampling need, without Gamma's logs.
   double widthSqAt(double s) const;
