@@ -32,28 +32,36 @@ Vec3 rotateY(const Vec3& d, double angle) {
 
 // Image lookups are nearest-pixel, so the radiance is exactly the piecewise-constant function
 // the sampling distribution was built from (its pdf is then proportional to what it samples).
+Rgb texel(const ImageEnvironment& e, size_t pixel) {
+  const float* p = &e.texels[3 * pixel];
+  return Rgb(p[0], p[1], p[2]) * e.intensity;
+}
+
 Rgb lookup(const ImageEnvironment& e, const Vec2& uv) {
   const int x = std::clamp(static_cast<int>(uv.x * e.width), 0, e.width - 1);
   const int y = std::clamp(static_cast<int>(uv.y * e.height), 0, e.height - 1);
-  return e.pixels[static_cast<size_t>(y) * e.width + x];
+  return texel(e, static_cast<size_t>(y) * e.width + x);
 }
 
 }  // namespace
 
-ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> radiance, double rotationDeg) {
+ImageEnvironment makeImageEnvironment(int width, int height, std::vector<float> texels, double intensity,
+                                      double rotationDeg) {
   ImageEnvironment e;
   e.width = width;
   e.height = height;
-  e.pixels = std::move(radiance);
+  e.texels = std::move(texels);
+  e.intensity = intensity;
   e.rotation = glm::radians(rotationDeg);
   // Density over (u, v) proportional to the channel mean times sin(theta), the Jacobian of the
   // lat-long map, so directions are drawn in proportion to radiance per solid angle.
-  std::vector<double> f(e.pixels.size());
+  std::vector<double> f(static_cast<size_t>(width) * height);
   for (int y = 0; y < height; ++y) {
     const double sinTheta = std::sin(kPi * (y + 0.5) / height);
     for (int x = 0; x < width; ++x) {
-      const Rgb& c = e.pixels[static_cast<size_t>(y) * width + x];
-      f[static_cast<size_t>(y) * width + x] = (c.x + c.y + c.z) / 3.0 * sinTheta;
+      const size_t i = static_cast<size_t>(y) * width + x;
+      const Rgb c = texel(e, i);
+      f[i] = (c.x + c.y + c.z) / 3.0 * sinTheta;
     }
   }
   e.distribution = std::make_shared<PiecewiseConstant2D>(f, width, height);
@@ -74,7 +82,7 @@ std::string inputColourSpace(const InputImage& image, const EnvironmentSettings&
 
 }  // namespace
 
-std::vector<Rgb> studioRadiance(int width, int height) {
+std::vector<float> studioRadiance(int width, int height) {
   struct SoftLight {
     Vec3 direction;   // towards the light
     double radius;    // angular radius [rad]
@@ -85,7 +93,7 @@ std::vector<Rgb> studioRadiance(int width, int height) {
   const SoftLight lights[] = {{glm::normalize(Vec3(-0.55, 0.75, 0.65)), glm::radians(18.0), 9.0},
                               {glm::normalize(Vec3(0.85, 0.25, 0.45)), glm::radians(24.0), 2.5},
                               {glm::normalize(Vec3(0.1, 0.55, -1.0)), glm::radians(14.0), 5.0}};
-  std::vector<Rgb> out(static_cast<size_t>(width) * height);
+  std::vector<float> out(3 * static_cast<size_t>(width) * height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const Vec3 d = latLongToDirection(Vec2((x + 0.5) / width, (y + 0.5) / height));
@@ -99,17 +107,16 @@ std::vector<Rgb> studioRadiance(int width, int height) {
         const double edge = std::clamp((l.radius - angle) / (0.35 * l.radius) + 0.5, 0.0, 1.0);
         value += l.radiance * edge * edge * (3.0 - 2.0 * edge);  // smoothstep falloff
       }
-      out[static_cast<size_t>(y) * width + x] = Rgb(value);
+      float* texel = &out[3 * (static_cast<size_t>(y) * width + x)];
+      texel[0] = texel[1] = texel[2] = static_cast<float>(value);
     }
   return out;
 }
 
 Environment makeEnvironment(const EnvironmentSettings& s, const std::string& imagePath) {
-  if (s.studio) {
-    std::vector<Rgb> radiance = studioRadiance(kStudioWidth, kStudioHeight);
-    for (Rgb& c : radiance) c *= s.intensity;
-    return makeImageEnvironment(kStudioWidth, kStudioHeight, std::move(radiance), s.rotation_deg);
-  }
+  if (s.studio)
+    return makeImageEnvironment(kStudioWidth, kStudioHeight, studioRadiance(kStudioWidth, kStudioHeight), s.intensity,
+                                s.rotation_deg);
   if (imagePath.empty()) return ConstantEnvironment{s.color * s.intensity};
   // Through the checked place for user paths first: a reader would wait on a FIFO for ever.
   if (pathKind(imagePath) != PathKind::RegularFile)
@@ -125,15 +132,9 @@ Environment makeEnvironment(const EnvironmentSettings& s, const std::string& ima
   } catch (const GlowError& e) {
     throw GlowError("environment image " + imagePath + ": " + e.what());
   }
-  std::vector<Rgb> radiance(static_cast<size_t>(w) * h);
-  for (size_t i = 0; i < radiance.size(); ++i) {
-    const float* p = &rgb[i * 3];
-    Rgb c(p[0], p[1], p[2]);
-    // Non-finite or negative texels would poison every path that sees them.
-    for (int k = 0; k < 3; ++k) c[k] = std::isfinite(c[k]) ? std::max(c[k], 0.0) : 0.0;
-    radiance[i] = c * s.intensity;
-  }
-  return makeImageEnvironment(w, h, std::move(radiance), s.rotation_deg);
+  // Non-finite or negative texels would poison every path that sees them.
+  for (float& c : rgb) c = std::isfinite(c) ? std::max(c, 0.0f) : 0.0f;
+  return makeImageEnvironment(w, h, std::move(rgb), s.intensity, s.rotation_deg);
 }
 
 namespace {

@@ -26,8 +26,11 @@ struct ConstantEnvironment {
 struct ImageEnvironment {
   int width = 0;
   int height = 0;
-  std::vector<Rgb> pixels;  // radiance (intensity applied), row-major from the top row
-  double rotation = 0.0;    // radians about +y
+  // The image's linear RGB, three floats a pixel, row-major from the top row: its own precision
+  // (an 8k x 4k sky is 400 MB of them, where doubles took twice that beside the file's copy).
+  std::vector<float> texels;
+  double intensity = 1.0;  // radiance = texel * intensity
+  double rotation = 0.0;   // radians about +y
   // Shared so copying the environment (it lives in the RenderScene) is cheap.
   std::shared_ptr<const PiecewiseConstant2D> distribution;
 };
@@ -43,8 +46,10 @@ struct EnvironmentSample {
 // `imagePath` is the resolved path of settings.image (empty for a constant colour; ignored with
 // settings.studio). Throws GlowError when the image cannot be read.
 Environment makeEnvironment(const EnvironmentSettings& settings, const std::string& imagePath);
-// An image environment from pixels already in memory (tests, procedural skies).
-ImageEnvironment makeImageEnvironment(int width, int height, std::vector<Rgb> radiance, double rotationDeg);
+// An image environment from linear RGB texels already in memory (3 a pixel, finite and >= 0:
+// images, the studio, tests), radiance texel * intensity.
+ImageEnvironment makeImageEnvironment(int width, int height, std::vector<float> texels, double intensity,
+                                      double rotationDeg);
 
 Rgb evalEnvironment(const Environment& env, const Vec3& direction);
 std::optional<EnvironmentSample> sampleEnvironment(const Environment& env, const Vec2& u);
@@ -52,7 +57,7 @@ double pdfEnvironment(const Environment& env, const Vec3& direction);
 // The built-in studio's radiance (intensity 1) as a lat-long image of width x height: a grey
 // backdrop brighter towards the zenith, a darker floor, and three soft round lights (key above
 // the camera's side, fill to the right, rim behind), all neutral (R = G = B).
-std::vector<Rgb> studioRadiance(int width, int height);
+std::vector<float> studioRadiance(int width, int height);
 inline constexpr int kStudioWidth = 1024, kStudioHeight = 512;  // fine enough that the backdrop shows no bands
 
 // True when the environment emits nothing, so light sampling can skip it.

@@ -35,11 +35,14 @@ TEST(LatLong, MapsDirectionsAndBack) {
 // A small, very uneven sky: a bright sun-like texel, a gradient, and a black band.
 ImageEnvironment testSky(double rotationDeg) {
   const int w = 16, h = 8;
-  std::vector<Rgb> px(w * h);
+  std::vector<float> px(3 * w * h);
+  auto set = [&](int x, int y, Rgb c) {
+    for (int k = 0; k < 3; ++k) px[3 * (y * w + x) + k] = static_cast<float>(c[k]);
+  };
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) px[y * w + x] = y == 5 ? Rgb(0.0) : Rgb(0.1 + x * 0.05, 0.2, 0.3 + y * 0.1);
-  px[2 * w + 11] = Rgb(200.0, 180.0, 150.0);
-  return makeImageEnvironment(w, h, std::move(px), rotationDeg);
+    for (int x = 0; x < w; ++x) set(x, y, y == 5 ? Rgb(0.0) : Rgb(0.1 + x * 0.05, 0.2, 0.3 + y * 0.1));
+  set(11, 2, Rgb(200.0, 180.0, 150.0));
+  return makeImageEnvironment(w, h, std::move(px), 1.0, rotationDeg);
 }
 
 // Rotation about +y, as EnvironmentSettings::rotation_deg is documented to turn the image.
