@@ -13,9 +13,9 @@
 //    its error estimate (the embedded rule pair's, summed over the steps) and that of the dense
 //    output between the nodes (dense_output_error.h, no evaluation) together must meet the
 //    target. Both fall as h^4; a first table of 4 intervals is refined by that law (by the order
-//    observed once there are two tables) to 80% of the target until they do. The per-step
-//    controller's local budgets, spread over the worst case of e-folds, cost the tip field three
-//    times the steps its global estimate needs.
+//    observed once there are two tables) to 80% of the target until they do. (The per-step
+//    controller is not used: its local budgets, spread over the worst case of e-folds, sub-step
+//    where the summed estimate would not need it.)
 // Terms a strand does not have cost nothing in the coefficients' evaluation (coefficients.h);
 // strandTerms() lists which it has, for the report.
 #include <string>

@@ -17,6 +17,7 @@
 
 #include "discharge/accurate_solve.h"
 #include "discharge/strand_solver.h"
+#include "discharge/test_strands.h"
 
 namespace glow {
 namespace {
@@ -25,25 +26,6 @@ struct NamedStrand {
   const char* name;
   StrandCoefficients c;
 };
-
-// A tip field (l = L / 4) with field-dependent ionisation, attachment, recombination and diffusion.
-StrandCoefficients tipField() {
-  StrandCoefficients c;
-  c.length = 0.05;
-  c.falloffLength = 0.0125;
-  c.alpha0 = 600.0;  // about 12 e-folds near the tip, falling off with the field
-  c.kappa = 0.8;
-  c.eta = 40.0;
-  c.beta = 1e-13;
-  c.ionDensity = 2e15;  // beta P / v0 = 2 / m
-  c.driftSpeed = 1e2;
-  c.diffusion = 0.1;
-  c.rootCurrent = 1e3;
-  c.rootWidth = 2e-4;
-  c.saturation = 20.0;
-  c.intensityScale = 1e-6;
-  return c;
-}
 
 // The uniform column: k constant along s, so the exponential step is exact.
 StrandCoefficients uniformColumn() {
@@ -93,7 +75,7 @@ StrandCoefficients stiffDecay() {
 }
 
 std::vector<NamedStrand> cases() {
-  return {{"tip field", tipField()},
+  return {{"tip field", test::tipField()},
           {"uniform column", uniformColumn()},
           {"profiled recombination", profiledRecombination()},
           {"stiff dip and regrowth", stiffDipAndRegrowth()},
@@ -202,6 +184,7 @@ std::vector<FixedChoice> fixedChoices() {
 struct Cost {
   int64_t chosen = 0, cheapest = -1;
   std::string cheapestName;
+  double cheapestEstimate = 0.0;  // the cheapest fixed choice's estimate of its own march's error
 };
 Cost costOf(const NamedStrand& strand, double target) {
   const Reference ref = reference(strand.c);
@@ -219,15 +202,16 @@ Cost costOf(const NamedStrand& strand, double target) {
     if (!sane(got.table) || errorAgainst(got.table, ref) > target) continue;
     if (out.cheapest < 0 || got.diagnostics.evaluations < out.cheapest) {
       out.cheapest = got.diagnostics.evaluations;
+      out.cheapestEstimate = got.diagnostics.errorEstimate;
       out.cheapestName = std::string(toString(f.integrator)) + " " + std::to_string(f.steps) + " " + std::string(toString(f.policy));
     }
   }
   SolverSettings s;
   s.accuracy = target;
   out.chosen = solveToAccuracy(strand.c, s).solution.diagnostics.evaluations;
-  std::printf("[ cost   ] %-24s %.0e: chosen %lld evaluations, cheapest fixed %lld (%s), ratio %.2f\n", strand.name, target,
-              static_cast<long long>(out.chosen), static_cast<long long>(out.cheapest), out.cheapestName.c_str(),
-              double(out.chosen) / double(out.cheapest));
+  std::printf("[ cost   ] %-24s %.0e: chosen %lld evaluations, cheapest fixed %lld (%s, its own estimate %.1e), ratio %.2f\n",
+              strand.name, target, static_cast<long long>(out.chosen), static_cast<long long>(out.cheapest),
+              out.cheapestName.c_str(), out.cheapestEstimate, double(out.chosen) / double(out.cheapest));
   return out;
 }
 
@@ -248,10 +232,10 @@ TEST(AccuracyTarget, CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt) {
 
 // Not met (docs/solver.md "Accuracy as a setting"; run with --gtest_also_run_disabled_tests): on
 // the profiled strand at 1e-5 the chosen solve costs 6 times the cheapest fixed choice (2
-// intervals under the default policy, 20 evaluations, whose true error is below 1e-5 by luck of
-// no estimate). The march's own estimate is what refines it: the embedded rule pair's estimate of
-// the emitted power is that of the coarse rule, 10^3 to 10^4 above the fine rule's true error on
-// this strand's linear k, so certifying 1e-5 takes 12 intervals where 4 are already accurate.
+// intervals under the default policy, 20 evaluations, whose own estimate is far above 1e-5). The
+// march's own estimate is what refines it: the embedded rule pair's estimate of the emitted power
+// is that of the coarse rule, 280 to 4000 times the fine rule's true error on this strand's
+// linear k (the [ target ] lines), so certifying 1e-5 takes 12 intervals where 4 are accurate.
 TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceOnTheProfiledStrandAtOneInAHundredThousand) {
   for (const NamedStrand& strand : cases())
     for (double target : {1e-3, 1e-5}) {

@@ -7,6 +7,7 @@
 
 #include "discharge/dense_output_error.h"
 #include "discharge/strand_solver.h"
+#include "discharge/test_strands.h"
 
 namespace glow {
 namespace {
@@ -66,19 +67,11 @@ TEST(DenseOutput, ThroughAProfileKnotInsideAnIntervalIsTheClosedForm) {
   EXPECT_LT(worst, 1e-10);
 }
 
-// On a smooth strand (a tip field with kappa > 0: alpha, the drift and so k and 4 D / v all vary)
+// On a smooth strand (the tip field: alpha, the drift and so k and 4 D / v all vary)
 // the estimate follows the dense output's true error, measured against rk45 at 1e-10 integrated
 // point-wise to points between the nodes: never below it, and at most twice it.
 TEST(DenseOutputError, FollowsTheTrueErrorOnASmoothStrand) {
-  StrandCoefficients c;
-  c.length = 0.05;
-  c.falloffLength = 0.0125;
-  c.alpha0 = 600.0;
-  c.kappa = 0.8;
-  c.eta = 40.0;
-  c.diffusion = 0.1;
-  c.driftSpeed = 1e2;
-  c.rootWidth = 2e-4;
+  const StrandCoefficients c = test::tipField();
   SolverSettings fine;
   fine.integrator = Integrator::DormandPrince45;
   fine.tolerance = 1e-10;
