@@ -120,6 +120,9 @@ struct StrandSolver::March {
   }
 
   bool controlled() const { return settings.policy == StabilityPolicy::Default; }
+  // Whether a step whose error is over its budget is split. Not with an accuracy target: there the
+  // table's resolution is the control (accurate_solve.h), the landings and the estimate the same.
+  bool errorSubSteps() const { return controlled() && !(settings.accuracy > 0.0); }
   // rk45 is error-controlled under either policy, so it may also end in a negligible tail.
   bool mayEndInTail() const { return controlled() || settings.integrator == Integrator::DormandPrince45; }
   bool saturated() const { return y.lnGamma >= lnGammaSat; }
@@ -334,10 +337,10 @@ struct StrandSolver::March {
           continue;
         }
       }
-      double err = errorRatio(step.result, step.error, sc);
-      // With an accuracy target the table's resolution is the control (accurate_solve.h): a step
-      // is rejected only for a negative (or NaN) power.
-      if (settings.accuracy > 0.0 && err < kInfinity) err = 0.0;
+      // Without error sub-steps (an accuracy target) a step is rejected only for a negative or
+      // NaN power (an infinite ratio); else it is within budget.
+      const double ratio = errorRatio(step.result, step.error, sc);
+      const double err = errorSubSteps() || !(ratio < kInfinity) ? ratio : 0.0;
       if (err <= 1.0 || atFloor) {
         accept(step.result, step.error, sc, last);
         trialStep = h * std::clamp(err > 0.0 ? 0.9 * std::pow(err, -1.0 / (order + 1)) : 5.0, 0.2, 5.0);
