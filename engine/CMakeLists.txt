@@ -26,6 +26,12 @@ add_library(glow_vdb MODULE io/vdb_grids.cpp)
 target_include_directories(glow_vdb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glow_vdb PRIVATE _USE_MATH_DEFINES GLM_FORCE_XYZW_ONLY)
 target_link_libraries(glow_vdb PRIVATE OpenVDB::openvdb glm::glm TBB::tbb)
+# Under the sanitizers the module compiles without optimisation: OpenVDB's templates made it the
+# sanitizer build's longest file (106 s at -O1, 58 s at -O0, docs/testing.md "What CI runs"),
+# and the volume export tests spend their time in the engine, not here.
+if(GLOW_SANITIZE OR GLOW_TSAN)
+  target_compile_options(glow_vdb PRIVATE -O0)
+endif()
 set_target_properties(glow_vdb PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/glow)
 install(TARGETS glow_vdb LIBRARY DESTINATION lib/glow)
 # An executable that exports the vdb (glow, the tests) exports its engine symbols to the module

@@ -50,9 +50,11 @@ if(GLOW_BUILD_EDITOR)
 endif()
 gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The tests of the real editor window under Xvfb (tests/gui) run one at a time: the editor
-# renders at nice 19 (pipeline/background_priority.h), so beside another test it would get almost
-# no CPU and a 40 s test would take minutes.
+# The tests of the real editor window under Xvfb (tests/gui) run one at a time among themselves
+# (each starts an X server with `xvfb-run -a`, whose choice of a free display races with another
+# starting at once) and beside the other tests. The editor they start renders at the other tests'
+# priority (--background-nice 0): at its default nice 19 it got almost no CPU beside another
+# test, and they had to run alone, with one of CI's two cores idle (docs/testing.md).
 if(GLOW_BUILD_EDITOR)
   file(GLOB GLOW_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp)
   add_executable(glow_gui_tests ${GLOW_GUI_TEST_SOURCES})
@@ -65,7 +67,7 @@ if(GLOW_BUILD_EDITOR)
     GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
   target_link_libraries(glow_gui_tests PRIVATE glow_engine OpenImageIO::OpenImageIO GTest::gtest_main)
   add_dependencies(glow_gui_tests glow glow-editor)
-  gtest_discover_tests(glow_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  gtest_discover_tests(glow_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RESOURCE_LOCK xvfb)
 endif()
 
 if(GLOW_BUILD_EDITOR)

@@ -4,6 +4,9 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>
 
@@ -24,7 +27,7 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:tbb::detail:
 
 namespace {
 
-constexpr int kBackgroundNiceness = 19;
+std::atomic<int> gBackgroundNiceness{19};
 
 class BackgroundObserver : public tbb::task_scheduler_observer {
  public:
@@ -35,8 +38,12 @@ class BackgroundObserver : public tbb::task_scheduler_observer {
 
 }  // namespace
 
+void setBackgroundNiceness(int niceness) { gBackgroundNiceness = std::clamp(niceness, 0, 19); }
+
+int backgroundNiceness() { return gBackgroundNiceness; }
+
 void lowerThisThreadsPriority() {
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kBackgroundNiceness);
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), gBackgroundNiceness);
 }
 
 void runInBackground(const std::function<void()>& work) {

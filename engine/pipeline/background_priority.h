@@ -7,7 +7,14 @@
 
 namespace glow {
 
-// Lowers the calling thread's priority (Linux nice 19 for this thread only).
+// The niceness background threads take (Linux nice, 0 .. 19, for the thread only): 19 unless the
+// editor's --background-nice chose another (docs/editor.md). At 0 the editor's renders compete
+// with other processes as equals: the window tests run so beside other tests (docs/testing.md).
+// Values outside 0 .. 19 are clamped into it.
+void setBackgroundNiceness(int niceness);
+int backgroundNiceness();
+
+// Lowers the calling thread's priority to backgroundNiceness().
 void lowerThisThreadsPriority();
 
 // Runs `work` on the calling thread (lowered) inside a TBB arena whose worker threads are all

@@ -23,10 +23,11 @@ const std::string kPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
 
 using test::logLines;
 
-// The editor under Xvfb, its recovery folder inside the test's folder.
+// The editor under Xvfb, its recovery folder inside the test's folder, at the other tests'
+// priority (editor_window.h).
 std::string editorCommand(const test::TempDir& dir, const std::string& args) {
   return "env XDG_STATE_HOME=" + dir.file("state") + " ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a -s '-screen 0 1280x720x24' " +
-         std::string(GLOW_EDITOR_PATH) + " --size 1280x720 " + args;
+         std::string(GLOW_EDITOR_PATH) + " --size 1280x720 --background-nice 0 " + args;
 }
 
 // A preset whose only mesh is `mesh`, so a mesh case goes through the editor's File > Open.

@@ -31,10 +31,11 @@ inline Screenshot readPng(const std::string& path) {
 // glow-editor ARGS in a 1600x900 window on a fresh Xvfb display, without offering recovery files
 // of other runs (the recovery tests start the editor themselves). Under the sanitizer build the
 // editor runs without LeakSanitizer: Mesa's OpenGL and X11 keep allocations until exit that are
-// not Glow's. Glow's own code is leak-checked by every other test.
+// not Glow's. Glow's own code is leak-checked by every other test. The editor renders at the
+// priority of the other tests (--background-nice 0): ctest runs them beside it.
 inline CommandResult runEditor(const std::string& args) {
   return runCommand("ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a -s '-screen 0 1600x900x24' " +
-                    std::string(GLOW_EDITOR_PATH) + " --size 1600x900 --no-recovery " + args);
+                    std::string(GLOW_EDITOR_PATH) + " --size 1600x900 --no-recovery --background-nice 0 " + args);
 }
 
 }  // namespace glow::test
