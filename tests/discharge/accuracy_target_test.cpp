@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "discharge/accurate_solve.h"
+#include "discharge/solve_trade.h"
 #include "discharge/strand_solver.h"
 #include "discharge/test_strands.h"
 
@@ -189,6 +190,9 @@ struct Cost {
 Cost costOf(const NamedStrand& strand, double target) {
   const Reference ref = reference(strand.c);
   Cost out;
+  SolverSettings chosen;
+  chosen.accuracy = target;
+  out.chosen = solveToAccuracy(strand.c, chosen).solution.diagnostics.evaluations;
   for (const FixedChoice& f : fixedChoices()) {
     // A solve evaluates the coefficients at least once per table interval (at its end): a choice
     // of more intervals than the cheapest so far costs more.
@@ -198,6 +202,11 @@ Cost costOf(const NamedStrand& strand, double target) {
     s.steps = f.steps;
     s.policy = f.policy;
     if (f.integrator == Integrator::DormandPrince45) s.tolerance = std::max(1e-12, 0.1 * target);
+    // Not run: a choice the step bound says costs more than four times the chosen solve (it
+    // counts at least 1/1.1 of its estimate, solve_trade.h), which cannot be the cheapest below
+    // it. Euler under the default policy on the stiff strands would spend its whole sub-step
+    // budget, most of this test's time.
+    if (estimateEvaluations(strand.c, s) > 4 * out.chosen) continue;
     const StrandSolution got = StrandSolver(strand.c, s).solve();
     if (!sane(got.table) || errorAgainst(got.table, ref) > target) continue;
     if (out.cheapest < 0 || got.diagnostics.evaluations < out.cheapest) {
@@ -206,9 +215,6 @@ Cost costOf(const NamedStrand& strand, double target) {
       out.cheapestName = std::string(toString(f.integrator)) + " " + std::to_string(f.steps) + " " + std::string(toString(f.policy));
     }
   }
-  SolverSettings s;
-  s.accuracy = target;
-  out.chosen = solveToAccuracy(strand.c, s).solution.diagnostics.evaluations;
   std::printf("[ cost   ] %-24s %.0e: chosen %lld evaluations, cheapest fixed %lld (%s, its own estimate %.1e), ratio %.2f\n",
               strand.name, target, static_cast<long long>(out.chosen), static_cast<long long>(out.cheapest),
               out.cheapestName.c_str(), out.cheapestEstimate, double(out.chosen) / double(out.cheapest));
