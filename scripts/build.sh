@@ -15,8 +15,13 @@ esac
 # The sanitizer builds keep line tables only (-g1) and optimise at -O1, as the sanitizers' own
 # documentation recommends: their reports still name file and line, and
 # the compile and link take much less time and disk than full debug information.
+# They are CI's builds, made from scratch, so they compile in unity batches of eight files: each
+# header (gtest's, CLI11's, the engine's) is parsed and instantiated once per batch, not per file
+# (the asan build's compile: 1679 CPU-s -> about 1150, docs/testing.md "What CI runs"). The
+# release build, the one developers rebuild file by file, does not.
 case "$config" in
-  asan|fuzz|tsan) flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG") ;;
+  asan|fuzz|tsan) flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+                          -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8) ;;
 esac
 targets=()
 # TSan: only the threaded parts' tests (tests/CMakeLists.txt, docs/testing.md).

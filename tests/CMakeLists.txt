@@ -54,7 +54,10 @@ gtest_discover_tests(glow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # (each starts an X server with `xvfb-run -a`, whose choice of a free display races with another
 # starting at once) and beside the other tests. The editor they start renders at the other tests'
 # priority (--background-nice 0): at its default nice 19 it got almost no CPU beside another
-# test, and they had to run alone, with one of CI's two cores idle (docs/testing.md).
+# test, and they had to run alone, with one of CI's two cores idle (docs/testing.md). Their COST
+# starts them first on a fresh machine (ctest runs tests without a recorded time by descending
+# COST, then in order): one after another on one core while the rest share the other, instead of
+# one after another at the end with the other core idle.
 if(GLOW_BUILD_EDITOR)
   file(GLOB GLOW_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp)
   add_executable(glow_gui_tests ${GLOW_GUI_TEST_SOURCES})
@@ -67,7 +70,7 @@ if(GLOW_BUILD_EDITOR)
     GLOW_EDITOR_PATH="$<TARGET_FILE:glow-editor>")
   target_link_libraries(glow_gui_tests PRIVATE glow_engine OpenImageIO::OpenImageIO GTest::gtest_main)
   add_dependencies(glow_gui_tests glow glow-editor)
-  gtest_discover_tests(glow_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RESOURCE_LOCK xvfb)
+  gtest_discover_tests(glow_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RESOURCE_LOCK xvfb COST 100)
 endif()
 
 if(GLOW_BUILD_EDITOR)
@@ -103,7 +106,7 @@ endif()
 
 # The Slurm scripts on a real one-node cluster on localhost (docs/farm.md).
 add_test(NAME slurm.local_cluster COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm/test-local-cluster.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 COST 40)  # started early too
 
 # Issue 14: install into a staging prefix, build the .deb, and render from each with the build
 # and the source hidden (tests/install/installed_render_test.sh). It needs root for a private
@@ -111,4 +114,4 @@ set_tests_properties(slurm.local_cluster PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE
 # reason is in its output).
 add_test(NAME Install.InstalledGlowRendersWithBuildAndSourceHidden
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_render_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(Install.InstalledGlowRendersWithBuildAndSourceHidden PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 60)

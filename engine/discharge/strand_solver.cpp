@@ -11,7 +11,9 @@
 
 namespace glow {
 
-namespace {
+// The march's own types, members of StrandSolver::March: named, not file-local, as a member of a
+// class with linkage must be (GCC's -Wsubobject-linkage, which a unity build reports).
+namespace march {
 
 // The coefficients at one position.
 struct LocalRates {
@@ -33,6 +35,13 @@ struct LogState {
   double power = 0.0;
   StrandState linear() const { return {std::exp(lnGamma), widthSq, power}; }
 };
+
+}  // namespace march
+
+using march::LocalRates;
+using march::LogState;
+
+namespace {
 
 // The e-folds of ln Gamma that can matter beyond the growth to saturation: down to invisibility
 // and back. The log budget is spread over at most K_max + this many e-folds (plus the length).

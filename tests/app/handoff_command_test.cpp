@@ -18,7 +18,7 @@
 namespace glow {
 namespace {
 
-const std::string kDefaultPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 // Runs a command with stdout and stderr apart (grouped, so runCommand's own 2>&1 does not send
 // the command's stderr into stdout.txt).

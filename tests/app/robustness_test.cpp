@@ -17,7 +17,7 @@ namespace glow {
 namespace {
 
 const std::string kCases = std::string(GLOW_SHARED_MESH_DIR) + "/../robustness-cases";
-const std::string kPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 #define GLOW_REQUIRE_CASES()                                     \
   if (!std::filesystem::exists(kCases + "/README.md"))           \
@@ -64,7 +64,7 @@ TEST(Robustness, TheResourceCasesRenderAsARefusalNamingTheSetting) {
   expectCleanError(r, "steps1e6.json: solving 1001 strands with up to 1000001 table nodes each (discharge.solver.steps = 1000000)");
   r = test::runCommand(test::limited(test::cli() + " solve " + kCases + "/steps1e6.json --out " + dir.file("p.csv")));
   expectCleanError(r, "discharge.solver.steps = 1000000");
-  r = test::runCommand(test::limited(test::cli() + " render " + kPreset + " --spp 1 --resolution 16384x16384 -o " + dir.file("x.exr")));
+  r = test::runCommand(test::limited(test::cli() + " render " + kDefaultPreset + " --spp 1 --resolution 16384x16384 -o " + dir.file("x.exr")));
   expectCleanError(r, "a 16384x16384 film (render.width x render.height, or --resolution) needs");
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.exr")));
 }
@@ -83,7 +83,7 @@ TEST(Robustness, SourcesThatAreNotRegularFilesAreRefusedAtOnce) {
 
 // A preset whose mesh source is `source` (a symlink loop, a long name, a non-UTF-8 name).
 std::string presetWithMesh(const test::TempDir& dir, const std::string& source) {
-  nlohmann::json j = nlohmann::json::parse(readTextFile(kPreset));
+  nlohmann::json j = nlohmann::json::parse(readTextFile(kDefaultPreset));
   j["meshes"] = nlohmann::json::array({{{"name", "m"}, {"source", {{"file", source}}}}});
   const std::string path = dir.file("p.json");
   std::ofstream(path) << j.dump();
@@ -134,7 +134,7 @@ TEST(Robustness, DeeplyNestedPresetsGiveACleanError) {
 
 TEST(Robustness, OutputsOnlyReplaceRegularFilesAndTheFormatComesFromTheExtension) {
   test::TempDir dir;
-  const std::string render = test::cli() + " render " + kPreset + " --spp 1 --resolution 32x18 ";
+  const std::string render = test::cli() + " render " + kDefaultPreset + " --spp 1 --resolution 32x18 ";
   expectCleanError(test::runCommand(render + "-o /dev/stdout"), "/dev/stdout: it is a system path");
   expectCleanError(test::runCommand(render + "-o -"), "-: writing to standard output is not supported");
   EXPECT_FALSE(std::filesystem::exists("-"));
@@ -152,7 +152,7 @@ TEST(Robustness, OutputsOnlyReplaceRegularFilesAndTheFormatComesFromTheExtension
 TEST(Robustness, CommandLineValuesAreCheckedByTheParser) {
   for (const char* size : {"abc", "99999999999x1", "0x0", "-5x-5", "16x", "x9", "16x9x2", "16 x9"}) {
     SCOPED_TRACE(size);
-    const auto r = test::runCommand(test::cli() + " render " + kPreset + " --resolution '" + size + "' -o /tmp/never.exr");
+    const auto r = test::runCommand(test::cli() + " render " + kDefaultPreset + " --resolution '" + size + "' -o /tmp/never.exr");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("--resolution"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
@@ -165,7 +165,7 @@ TEST(Robustness, CommandLineValuesAreCheckedByTheParser) {
   }
   for (const char* seed : {"-1", "1.5", "x", "18446744073709551616"}) {
     SCOPED_TRACE(seed);
-    const auto r = test::runCommand(test::cli() + " render " + kPreset + " --spp 1 --resolution 8x8 --seed " + seed + " -o /tmp/never.exr");
+    const auto r = test::runCommand(test::cli() + " render " + kDefaultPreset + " --spp 1 --resolution 8x8 --seed " + seed + " -o /tmp/never.exr");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("--seed"), std::string::npos) << r.output;
   }
@@ -176,7 +176,7 @@ TEST(Robustness, CommandLineValuesAreCheckedByTheParser) {
 TEST(Robustness, TimeIsHonouredWithinAPass) {
   test::TempDir dir;
   const auto start = std::chrono::steady_clock::now();
-  const auto r = test::runCommand(test::cli() + " render " + kPreset + " --resolution 2560x1440 --time 1 -o " + dir.file("t.png"));
+  const auto r = test::runCommand(test::cli() + " render " + kDefaultPreset + " --resolution 2560x1440 --time 1 -o " + dir.file("t.png"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("--time ran out during pass 1"), std::string::npos) << r.output;
@@ -195,7 +195,7 @@ TEST(Robustness, AnEscapingExceptionIsOneLineAndExitCodeOne) {
 #endif
   test::TempDir dir;
   const std::string limits = "ulimit -v 1048576; ";
-  const auto r = test::runCommand(limits + "GLOW_MEMORY_LIMIT=1T " + test::cli() + " render " + kPreset +
+  const auto r = test::runCommand(limits + "GLOW_MEMORY_LIMIT=1T " + test::cli() + " render " + kDefaultPreset +
                                   " --spp 1 --resolution 8192x8192 -o " + dir.file("x.exr"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("glow: error: out of memory"), std::string::npos) << r.output;

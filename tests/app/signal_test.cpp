@@ -18,7 +18,7 @@
 namespace glow {
 namespace {
 
-const std::string kPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 // True once a temporary of `name` holding data exists in `folder` (the writability probe at
 // start-up is empty, so it does not count).
@@ -70,11 +70,11 @@ void interruptMidWrite(const WritingCommand& c, int sig) {
 // Outputs big enough that writing them takes a while on this machine (tens of megabytes).
 const std::vector<WritingCommand>& writingCommands() {
   static const std::vector<WritingCommand> commands = {
-      {"strands --out", "strands " + kPreset + " --count 60000 --out @s.json", "s.json"},
+      {"strands --out", "strands " + kDefaultPreset + " --count 60000 --out @s.json", "s.json"},
       {"strands --heatmap", "strands @sphere.json --out @s.json --heatmap @h.ply", "h.ply"},
-      {"solve --out", "solve " + kPreset + " --steps 400 --out @p.csv", "p.csv"},
-      {"render -o EXR", "render " + kPreset + " --spp 1 --resolution 1000x1000 -o @r.exr", "r.exr"},
-      {"render --png", "render " + kPreset + " --spp 1 --resolution 1000x1000 -o @r.exr --png @r.png", "r.png"},
+      {"solve --out", "solve " + kDefaultPreset + " --steps 400 --out @p.csv", "p.csv"},
+      {"render -o EXR", "render " + kDefaultPreset + " --spp 1 --resolution 1000x1000 -o @r.exr", "r.exr"},
+      {"render --png", "render " + kDefaultPreset + " --spp 1 --resolution 1000x1000 -o @r.exr --png @r.png", "r.png"},
   };
   return commands;
 }
@@ -97,7 +97,7 @@ TEST(Signals, SigtermMidWriteOfEveryWritingSubcommand) {
 TEST(Signals, SigtermDuringTheRenderStopsItAndWritesNothing) {
   test::TempDir dir;
   std::ofstream(dir.file("r.exr")) << "old";
-  test::ChildProcess child(test::cli() + " render " + kPreset + " --spp 100000 --resolution 320x180 -o " + dir.file("r.exr"));
+  test::ChildProcess child(test::cli() + " render " + kDefaultPreset + " --spp 100000 --resolution 320x180 -o " + dir.file("r.exr"));
   ASSERT_TRUE(child.waitForOutput("spp", 300)) << child.output();
   const auto sent = std::chrono::steady_clock::now();
   child.signal(SIGTERM);

@@ -17,7 +17,7 @@
 namespace glow {
 namespace {
 
-const std::string kPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 // A child editing the default preset in `folder`: it sets render.spp to `spp`, autosaves, saves
 // the preset to `saveTo` when given, tells the parent, and waits to be killed.
@@ -29,7 +29,7 @@ pid_t editingSession(const std::string& folder, int spp, const std::string& save
     close(ready[0]);
     RecoverySession session(folder);
     SceneDocument document;
-    document.reset(readPresetFile(kPreset), kPreset);
+    document.reset(readPresetFile(kDefaultPreset), kDefaultPreset);
     Scene edited = document.scene();
     edited.render.spp = spp;
     document.apply(edited);
@@ -71,10 +71,10 @@ TEST(Recovery, AKilledSessionIsOfferedWithItsUnsavedSceneAndARunningOneIsNot) {
   RecoverySession next(folder);
   const std::vector<RecoveredScene> offered = next.leftOver();
   ASSERT_EQ(offered.size(), 1u) << "only the session that is gone; the running one holds its lock";
-  EXPECT_EQ(offered[0].documentPath, kPreset);
+  EXPECT_EQ(offered[0].documentPath, kDefaultPreset);
   const Scene restored = parseRecoveredScene(offered[0]);
   EXPECT_EQ(restored.render.spp, 77);
-  EXPECT_EQ(restored.meshes.size(), readPresetFile(kPreset).meshes.size());
+  EXPECT_EQ(restored.meshes.size(), readPresetFile(kDefaultPreset).meshes.size());
 
   // Declined (or restored): the file goes, and it is not offered again.
   next.discard(offered[0]);
@@ -103,7 +103,7 @@ TEST(Recovery, ACleanExitLeavesNothingAndNothingUnsavedWritesNothing) {
   {
     RecoverySession session(folder);
     SceneDocument document;
-    document.reset(readPresetFile(kPreset), kPreset);
+    document.reset(readPresetFile(kDefaultPreset), kDefaultPreset);
     ASSERT_TRUE(session.autosave(document));
     EXPECT_FALSE(std::filesystem::exists(session.path())) << "a document with no unsaved change";
     Scene edited = document.scene();
@@ -125,7 +125,7 @@ TEST(Recovery, AnUnusableFolderTurnsAutosaveOffWithAReason) {
   EXPECT_NE(session.error().find("autosave is off: cannot use " + dir.file("file") + "/recovery"), std::string::npos)
       << session.error();
   SceneDocument document;
-  document.reset(readPresetFile(kPreset), kPreset);
+  document.reset(readPresetFile(kDefaultPreset), kDefaultPreset);
   EXPECT_FALSE(session.autosave(document));
   EXPECT_TRUE(session.leftOver().empty());
 }

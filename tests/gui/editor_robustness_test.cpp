@@ -19,7 +19,7 @@ namespace glow {
 namespace {
 
 const std::string kCases = std::string(GLOW_SHARED_MESH_DIR) + "/../robustness-cases";
-const std::string kPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 using test::logLines;
 
@@ -32,7 +32,7 @@ std::string editorCommand(const test::TempDir& dir, const std::string& args) {
 
 // A preset whose only mesh is `mesh`, so a mesh case goes through the editor's File > Open.
 std::string presetWithMesh(const test::TempDir& dir, const std::string& mesh, const std::string& name) {
-  nlohmann::json j = nlohmann::json::parse(readTextFile(kPreset));
+  nlohmann::json j = nlohmann::json::parse(readTextFile(kDefaultPreset));
   j["meshes"] = nlohmann::json::array({{{"name", "m"}, {"source", {{"file", mesh}}}, {"strands", {{"count", 10}}}}});
   const std::string path = dir.file(name);
   std::ofstream(path) << j.dump();
@@ -122,7 +122,7 @@ TEST(EditorRobustness, AMeshThatCannotBeReadIsAPipelineErrorAndTheEditIsUndone) 
   const std::string error = logs[0]["errors"].empty() ? "" : logs[0]["errors"].back().get<std::string>();
   EXPECT_NE(error.find("a.obj: cannot open the mesh file: Too many levels of symbolic links"), std::string::npos) << r.output;
   const nlohmann::json after = nlohmann::json::parse(readTextFile(dir.file("after.json")));
-  const nlohmann::json before = nlohmann::json::parse(readTextFile(kPreset));
+  const nlohmann::json before = nlohmann::json::parse(readTextFile(kDefaultPreset));
   EXPECT_EQ(after["meshes"][1]["source"], before["meshes"][1]["source"]) << "the edit was undone";
 }
 
@@ -157,7 +157,7 @@ TEST(EditorRobustness, AKilledSessionIsOfferedBackAtTheNextStart) {
   ASSERT_EQ(test::runCommand("command -v xvfb-run").exit_code, 0) << "xvfb-run is required (package xvfb)";
   test::TempDir dir;
   const std::string preset = dir.file("scene.json");
-  std::filesystem::copy_file(kPreset, preset);
+  std::filesystem::copy_file(kDefaultPreset, preset);
   std::ofstream(dir.file("edit.script")) << "set /render/width 160\nset /render/height 90\nset /render/spp 77\n"
                                             "autosave\nlog saved\nwait_seconds 600\n";
   test::ChildProcess first(editorCommand(dir, preset + " --script " + dir.file("edit.script")));

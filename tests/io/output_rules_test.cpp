@@ -29,7 +29,7 @@ std::vector<std::string> filesIn(const test::TempDir& dir) {
   return names;
 }
 
-void writeText(const std::string& path, const std::string& text) {
+void writeAtomically(const std::string& path, const std::string& text) {
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
 }
 
@@ -39,9 +39,9 @@ TEST(OutputRules, NewNamesAndRegularFilesAreOutputsAndTheProbeLeavesNothing) {
   EXPECT_EQ(errorOf([&] { checkOutputWritable(dir.file("LOUD.EXR"), {".exr"}); }), "");  // case-insensitive
   EXPECT_EQ(outputFormat(dir.file("LOUD.EXR"), {".exr", ".png"}), ".exr");
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{}) << "the folder probe left a file";
-  writeText(dir.file("old.csv"), "old");
+  writeAtomically(dir.file("old.csv"), "old");
   EXPECT_EQ(errorOf([&] { checkOutputWritable(dir.file("old.csv"), {".csv"}); }), "");
-  writeText(dir.file("old.csv"), "new");  // a regular file is replaced
+  writeAtomically(dir.file("old.csv"), "new");  // a regular file is replaced
   EXPECT_EQ(readTextFile(dir.file("old.csv")), "new");
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{"old.csv"});
 }
@@ -60,7 +60,7 @@ TEST(OutputRules, StandardOutputAndForeignExtensionsAreRefused) {
 
 TEST(OutputRules, LinksDevicesPipesAndFoldersAreNeverReplaced) {
   test::TempDir dir;
-  writeText(dir.file("target.csv"), "keep");
+  writeAtomically(dir.file("target.csv"), "keep");
   fs::create_directory(dir.file("folder.csv"));
   ASSERT_EQ(::mkfifo(dir.file("pipe.csv").c_str(), 0644), 0);
   fs::create_symlink(dir.file("folder.csv"), dir.file("to_folder.csv"));
@@ -81,7 +81,7 @@ TEST(OutputRules, LinksDevicesPipesAndFoldersAreNeverReplaced) {
     EXPECT_NE(early.find(path + ": " + kind), std::string::npos) << early;
     EXPECT_NE(early.find("; an output only replaces a regular file or creates a new one"), std::string::npos) << early;
     // The writer refuses too, before it writes anything.
-    const std::string writer = errorOf([&] { writeText(path, "lost"); });
+    const std::string writer = errorOf([&] { writeAtomically(path, "lost"); });
     EXPECT_NE(writer.find(kind), std::string::npos) << writer;
   }
   EXPECT_EQ(readTextFile(dir.file("target.csv")), "keep");
@@ -97,7 +97,7 @@ TEST(OutputRules, LinksDevicesPipesAndFoldersAreNeverReplaced) {
 // goes away.
 TEST(OutputRules, TheRenameRefusesWhatTheNameBecameWhileTheFileWasWritten) {
   test::TempDir dir;
-  writeText(dir.file("elsewhere.csv"), "keep");
+  writeAtomically(dir.file("elsewhere.csv"), "keep");
   const std::vector<std::pair<std::string, std::function<void(const std::string&)>>> changes = {
       {"a symbolic link", [&](const std::string& p) { fs::create_symlink(dir.file("elsewhere.csv"), p); }},
       {"a FIFO", [](const std::string& p) { ASSERT_EQ(::mkfifo(p.c_str(), 0644), 0); }},
@@ -127,7 +127,7 @@ TEST(OutputRules, AFolderThatTakesNoFileIsReportedBeforeAnyWork) {
   test::TempDir dir;
   const std::string missing = errorOf([&] { checkOutputWritable(dir.file("no/such/out.exr"), {".exr"}); });
   EXPECT_NE(missing.find("the folder " + dir.file("no/such") + " does not exist"), std::string::npos) << missing;
-  writeText(dir.file("file"), "");
+  writeAtomically(dir.file("file"), "");
   const std::string notFolder = errorOf([&] { checkOutputWritable(dir.file("file/out.exr"), {".exr"}); });
   EXPECT_NE(notFolder.find("Not a directory"), std::string::npos) << notFolder;
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{"file"});

@@ -13,7 +13,7 @@
 namespace glow {
 namespace {
 
-const std::string kDefaultPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 // Applying `assignment` ("POINTER=VALUE") to the default scene must fail with every needle in
 // the message, the first being the --set label that names the pointer.

@@ -13,7 +13,7 @@
 namespace glow {
 namespace {
 
-const std::string kDefaultPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 std::string minimalPreset(const std::string& extra) {
   return R"({"format": "glow-preset", "version": 1)" + (extra.empty() ? "" : ", " + extra) + "}";
@@ -29,7 +29,6 @@ void expectError(const std::string& text, const std::vector<std::string>& needle
   }
 }
 
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(Preset, DefaultSceneLoadsWithAllItsMeshes) {
   const LoadedScene loaded = loadScene(kDefaultPreset);
@@ -54,8 +53,8 @@ TEST(Preset, SaveAsElsewhereKeepsMeshPathsPointingAtTheSameFiles) {
   test::TempDir dir;
   std::filesystem::create_directories(dir.path / "a" / "meshes");
   std::filesystem::create_directories(dir.path / "b" / "deeper");
-  writeText(dir.file("a/meshes/tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  writeText(dir.file("a/scene.json"), minimalPreset(R"("meshes": [{"source": {"file": "meshes/tri.obj"}}])"));
+  test::writeTextFile(dir.file("a/meshes/tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  test::writeTextFile(dir.file("a/scene.json"), minimalPreset(R"("meshes": [{"source": {"file": "meshes/tri.obj"}}])"));
   const LoadedScene a = loadScene(dir.file("a/scene.json"));
   savePreset(a.scene, dir.file("b/deeper/scene.json"));
   const LoadedScene b = loadScene(dir.file("b/deeper/scene.json"));
@@ -113,7 +112,7 @@ TEST(PresetErrors, ExplicitStrandsNeedFourDistinctControlPoints) {
 
 TEST(PresetErrors, MissingMeshFileNamesTheSourceAndTheFile) {
   test::TempDir dir;
-  writeText(dir.file("scene.json"), minimalPreset(R"("meshes": [{"source": {"file": "nowhere.obj"}}])"));
+  test::writeTextFile(dir.file("scene.json"), minimalPreset(R"("meshes": [{"source": {"file": "nowhere.obj"}}])"));
   try {
     loadScene(dir.file("scene.json"));
     ADD_FAILURE() << "expected an error";
@@ -126,10 +125,10 @@ TEST(PresetErrors, MissingMeshFileNamesTheSourceAndTheFile) {
 
 TEST(PresetErrors, MalformedMeshFileNamesItsLine) {
   test::TempDir dir;
-  writeText(dir.file("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
-  writeText(dir.file("bad2.obj"), "v 0 0 0\nv 1 zero 0\n");
-  writeText(dir.file("bad.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
-  writeText(dir.file("bad.xyz"), "");
+  test::writeTextFile(dir.file("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  test::writeTextFile(dir.file("bad2.obj"), "v 0 0 0\nv 1 zero 0\n");
+  test::writeTextFile(dir.file("bad.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  test::writeTextFile(dir.file("bad.xyz"), "");
   auto message = [](const std::string& path) {
     try {
       loadMeshFile(path);
@@ -147,7 +146,7 @@ TEST(PresetErrors, MalformedMeshFileNamesItsLine) {
 TEST(AtomicSave, AFailedWriteLeavesTheOldFileAndNoTemporaryFile) {
   test::TempDir dir;
   const std::string path = dir.file("scene.json");
-  writeText(path, "old contents");
+  test::writeTextFile(path, "old contents");
   EXPECT_THROW(writeFileAtomically(path, [](std::ostream& out) {
                  out << "half of the new";
                  throw GlowError("interrupted");

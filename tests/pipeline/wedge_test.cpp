@@ -8,11 +8,12 @@
 
 #include "pipeline/shard.h"
 #include "pipeline/stage_cache.h"
+#include "support/test_paths.h"
 
 namespace glow {
 namespace {
 
-const std::string kDefaultPreset = std::string(GLOW_RESOURCE_DIR) + "/default.json";
+using test::kDefaultPreset;
 
 Json defaultPreset() { return presetToJson(readPresetFile(kDefaultPreset)); }
 

@@ -30,12 +30,12 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr double kLuminanceWeight[3] = {0.2126, 0.7152, 0.0722};
 
 // The buffers a DenoiserInput points into.
-struct Film {
+struct DenoiserBuffers {
   int width = 0, height = 0;
   std::vector<float> beauty, albedo, normal, depth, variance;
   std::vector<uint32_t> sampleCount;
 
-  Film(int w, int h)
+  DenoiserBuffers(int w, int h)
       : width(w),
         height(h),
         beauty(3 * size_t(w) * h),
@@ -68,8 +68,8 @@ double gaussian(Pcg32& rng) {  // Box-Muller; 1 - u keeps the logarithm finite
 
 // `truth` plus independent Gaussian noise of standard deviation sigma(pixel) on each channel,
 // with the variance of the luminance that noise implies.
-Film addNoise(const Film& truth, const std::function<double(size_t)>& sigma, uint64_t seed) {
-  Film noisy = truth;
+DenoiserBuffers addNoise(const DenoiserBuffers& truth, const std::function<double(size_t)>& sigma, uint64_t seed) {
+  DenoiserBuffers noisy = truth;
   double luminanceVariancePerSigma2 = 0.0;
   for (double w : kLuminanceWeight) luminanceVariancePerSigma2 += w * w;
   for (size_t p = 0; p < truth.depth.size(); ++p) {
@@ -107,7 +107,7 @@ bool anyPixel(size_t) { return true; }
 // own albedo, normal, depth and light level, all under one smooth shading field.
 struct RegionScene {
   static constexpr int kWidth = 192, kHeight = 128, kSplitX = 80, kSplitY = 64;
-  Film truth{kWidth, kHeight};
+  DenoiserBuffers truth{kWidth, kHeight};
   std::vector<int> region;  // 0, 1, 2 per pixel
 
   RegionScene() : region(truth.depth.size()) {
@@ -157,7 +157,7 @@ struct RegionScene {
   }
 
   // Shot-noise-like: standard deviation grows with the square root of the signal.
-  Film noisy(uint64_t seed) const {
+  DenoiserBuffers noisy(uint64_t seed) const {
     return addNoise(
         truth, [&](size_t p) { return 0.25 * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
   }
@@ -165,7 +165,7 @@ struct RegionScene {
 
 TEST(Denoiser, ReducesNoise) {
   const RegionScene scene;
-  const Film noisy = scene.noisy(7);
+  const DenoiserBuffers noisy = scene.noisy(7);
   const DenoisedImage denoised = denoise(noisy.input());
   auto nearEdge = [&](size_t p) { return scene.nearEdge(p, 2); };
 
@@ -222,7 +222,7 @@ TEST(Denoiser, DoesNotBlurRegionEdges) {
 
 TEST(Denoiser, KeepsAConvergedImage) {
   const RegionScene scene;
-  Film converged = scene.truth;
+  DenoiserBuffers converged = scene.truth;
   for (float& v : converged.variance) v = 1e-10f;  // a converged render: almost no variance
   const DenoisedImage denoised = denoise(converged.input());
   double truthPower = 0.0;
@@ -245,7 +245,7 @@ struct StrandScene {
   static constexpr double kPixelSize = 0.01, kAxisDepth = 3.0;  // world units
   const double activeRadius = kWidthW * std::sqrt(std::log(1e3));
   const double colour[3] = {1.0, 0.55, 0.25};
-  Film truth{kWidth, kHeight};
+  DenoiserBuffers truth{kWidth, kHeight};
 
   StrandScene() {
     for (int y = 0; y < kHeight; ++y)
@@ -283,7 +283,7 @@ struct StrandScene {
 };
 
 // 10% of the peak on the axis, falling with the square root of the signal.
-Film noisyStrand(const StrandScene& scene) {
+DenoiserBuffers noisyStrand(const StrandScene& scene) {
   return addNoise(
       scene.truth,
       [&](size_t p) {
@@ -306,7 +306,7 @@ double maxBackgroundError(const StrandScene& scene, const DenoisedImage& denoise
 
 TEST(Denoiser, KeepsAGlowingStrandSharp) {
   const StrandScene scene;
-  const Film noisy = noisyStrand(scene);
+  const DenoiserBuffers noisy = noisyStrand(scene);
   const DenoisedImage denoised = denoise(noisy.input());
 
   const double truthWidth = scene.measuredWidth(scene.truth.beauty);
@@ -359,7 +359,7 @@ struct MixedPixelScene {
   const double activeRadius = kWidthW * std::sqrt(std::log(1e3));
   const double colour[3] = {1.0, 0.55, 0.25};
   const float wallAlbedo[3] = {0.8f, 0.6f, 0.4f};
-  Film truth{kWidth, kHeight};
+  DenoiserBuffers truth{kWidth, kHeight};
   std::vector<double> coverage;  // of each column by the active region
 
   MixedPixelScene() : coverage(kWidth) {
@@ -394,8 +394,8 @@ struct MixedPixelScene {
   // Shot-like noise of `scale` times the square root of the signal, split between emission and
   // scattered light in proportion to their luminance (so their variances are share^2 and
   // (1 - share)^2 of the beauty's).
-  Film noisy(double scale, uint64_t seed) const {
-    Film film = addNoise(truth, [&](size_t p) { return scale * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
+  DenoiserBuffers noisy(double scale, uint64_t seed) const {
+    DenoiserBuffers film = addNoise(truth, [&](size_t p) { return scale * std::sqrt(luminanceOf(truth.beauty, p)); }, seed);
     for (size_t p = 0; p < truth.depth.size(); ++p) {
       const double share = luminanceOf(truth.emission, p) / luminanceOf(truth.beauty, p);
       film.emissionVariance[p] = float(share * share * film.variance[p]);
@@ -407,13 +407,13 @@ struct MixedPixelScene {
     return film;
   }
   // Almost converged: noise of 0.3% of the signal's square root.
-  Film nearlyConverged(uint64_t seed) const { return noisy(3e-3, seed); }
+  DenoiserBuffers nearlyConverged(uint64_t seed) const { return noisy(3e-3, seed); }
 };
 
 TEST(Denoiser, LightPathSplitKeepsANearlyConvergedImageWithMixedPixels) {
   // Issue 5: denoising an already converged image must not raise its error by more than 5%.
   const MixedPixelScene scene;
-  const Film film = scene.nearlyConverged(21);
+  const DenoiserBuffers film = scene.nearlyConverged(21);
   const double raw = rmse(film.beauty, scene.truth.beauty, anyPixel);
   const double split = rmse(denoise(film.inputWithSplit()).rgb, scene.truth.beauty, anyPixel);
   const double whole = rmse(denoise(film.input()).rgb, scene.truth.beauty, anyPixel);
@@ -427,7 +427,7 @@ TEST(Denoiser, LightPathSplitKeepsANearlyConvergedImageWithMixedPixels) {
 
 TEST(Denoiser, NeverOutputsNonFiniteValues) {
   const RegionScene scene;
-  Film film = scene.noisy(3);
+  DenoiserBuffers film = scene.noisy(3);
   // Single pixels deep inside the regions, each corrupt in its own way. A corrupt sample is
   // filled from its neighbours; a corrupt guide (normal, albedo, depth) leaves the pixel's class
   // or features unknown, so only finiteness is expected there.
@@ -468,7 +468,7 @@ TEST(Denoiser, NeverOutputsNonFiniteValues) {
 // Taps beyond every edge, on images smaller than the filter's reach: a flat image stays flat.
 TEST(Denoiser, KeepsAFlatImageOfAnySizeFlat) {
   for (const auto& [width, height] : {std::pair{1, 1}, {7, 3}, {3, 40}, {130, 2}}) {
-    Film film(width, height);
+    DenoiserBuffers film(width, height);
     for (size_t p = 0; p < film.depth.size(); ++p) {
       for (int c = 0; c < 3; ++c) {
         film.beauty[3 * p + c] = 0.3f + 0.2f * c;
@@ -488,7 +488,7 @@ TEST(Denoiser, KeepsAFlatImageOfAnySizeFlat) {
 // The non-finite values of the split's own buffers are missing samples too.
 TEST(Denoiser, NeverOutputsNonFiniteValuesFromTheLightPathSplit) {
   const MixedPixelScene scene;
-  Film film = scene.noisy(0.05, 31);
+  DenoiserBuffers film = scene.noisy(0.05, 31);
   film.emission[3 * film.index(10, 10)] = kNaN;
   film.emission[3 * film.index(48, 20) + 1] = kInf;
   film.surfaceAlbedo[3 * film.index(30, 30) + 2] = kNaN;
@@ -504,7 +504,7 @@ TEST(Denoiser, NeverOutputsNonFiniteValuesFromTheLightPathSplit) {
 // estimates it from the neighbourhood, so the first pass of the viewport is denoised too.
 TEST(Denoiser, EstimatesTheVarianceOfSingleSamplePixels) {
   const RegionScene scene;
-  Film film = scene.noisy(12);
+  DenoiserBuffers film = scene.noisy(12);
   for (size_t p = 0; p < film.depth.size(); ++p) film.variance[p] = 0.0f, film.sampleCount[p] = 1;
   const double ratio =
       rmse(film.beauty, scene.truth.beauty, anyPixel) / rmse(denoise(film.input()).rgb, scene.truth.beauty, anyPixel);
@@ -513,11 +513,11 @@ TEST(Denoiser, EstimatesTheVarianceOfSingleSamplePixels) {
 }
 
 // One film without and one with the light-path split.
-std::vector<Film> threadTestFilms() { return {RegionScene().noisy(5), MixedPixelScene().noisy(0.05, 6)}; }
-DenoiserInput inputOf(const Film& film) { return film.emission.empty() ? film.input() : film.inputWithSplit(); }
+std::vector<DenoiserBuffers> threadTestFilms() { return {RegionScene().noisy(5), MixedPixelScene().noisy(0.05, 6)}; }
+DenoiserInput inputOf(const DenoiserBuffers& film) { return film.emission.empty() ? film.input() : film.inputWithSplit(); }
 
 TEST(Denoiser, IsBitIdenticalOnAnyThreadCount) {
-  for (const Film& film : threadTestFilms()) {
+  for (const DenoiserBuffers& film : threadTestFilms()) {
     auto denoiseOn = [&](int threads) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
       return denoise(inputOf(film)).rgb;
@@ -529,12 +529,12 @@ TEST(Denoiser, IsBitIdenticalOnAnyThreadCount) {
 }
 
 TEST(Denoiser, ReusedDenoiserMatchesOneShotCalls) {
-  const Film large = RegionScene().noisy(1);
-  const Film small = addNoise(
+  const DenoiserBuffers large = RegionScene().noisy(1);
+  const DenoiserBuffers small = addNoise(
       StrandScene().truth, [](size_t) { return 0.05; }, 2);
-  const Film split = MixedPixelScene().noisy(0.05, 3);
+  const DenoiserBuffers split = MixedPixelScene().noisy(0.05, 3);
   Denoiser denoiser;
-  for (const Film* film : {&large, &split, &small, &large, &split}) {
+  for (const DenoiserBuffers* film : {&large, &split, &small, &large, &split}) {
     const std::vector<float> expected = denoise(inputOf(*film)).rgb;
     const DenoisedImage& reused = denoiser.denoise(inputOf(*film));
     ASSERT_EQ(reused.rgb.size(), expected.size());
@@ -543,10 +543,10 @@ TEST(Denoiser, ReusedDenoiserMatchesOneShotCalls) {
 }
 
 TEST(Denoiser, RejectsMismatchedBuffersAndSettings) {
-  Film film(8, 4);
+  DenoiserBuffers film(8, 4);
   film.depth.pop_back();
   EXPECT_THROW(denoise(film.input()), GlowError);
-  const Film valid(8, 4);
+  const DenoiserBuffers valid(8, 4);
   EXPECT_THROW(denoise(valid.input(), {.iterations = 11}), GlowError);
   EXPECT_THROW(denoise(valid.input(), {.sigmaColor = 0.0f}), GlowError);
   EXPECT_THROW(denoise(valid.input(), {.sigmaNormal = kInf}), GlowError);
@@ -554,7 +554,7 @@ TEST(Denoiser, RejectsMismatchedBuffersAndSettings) {
   EXPECT_THROW(denoise(valid.input(), {.sigmaDepth = -1.0f}), GlowError);
   EXPECT_NO_THROW(denoise(valid.input(), {.sigmaColor = kInf, .sigmaNormal = 0.0f}));
   // The light-path split: all of it at the right sizes, or none of it.
-  Film split = MixedPixelScene().noisy(0.05, 4);
+  DenoiserBuffers split = MixedPixelScene().noisy(0.05, 4);
   EXPECT_NO_THROW(denoise(split.inputWithSplit()));
   split.surfaceDepth.pop_back();
   EXPECT_THROW(denoise(split.inputWithSplit()), GlowError);
