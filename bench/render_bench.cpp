@@ -5,7 +5,7 @@
 //  * the same pass's rays alone: every query one pass made, recorded and traced again through
 //    Embree with no shading around it, the most throughput shading work could ever leave;
 //  * time to reach a given RMSE on a glowing tube over a diffuse plane, NEE+MIS against
-//    BSDF-only sampling.
+//    BSDF-only sampling, and on the same tube's own pixels seen across (its line integrals).
 // Run: build/bench/render_bench     (medians of 5 repetitions, 3 for BSDF-only; about 15 minutes)
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
@@ -282,28 +282,44 @@ Scene glowingTube() {
   return s;
 }
 
+// The same tube seen across from the front, close enough that it spans a third of the frame and
+// nothing else is in view: every pixel's noise is the line integral's through the channel (the
+// sampler of glow_line_sampler.h), not the floor's light sampling.
+Scene glowingTubeSeenAcross() {
+  Scene s = glowingTube();
+  s.camera.position = Vec3(0, 0.35, 1.2);
+  s.camera.target = Vec3(0, 0.35, 0);
+  s.camera.fov_deg = 6.0;
+  return s;
+}
+
 struct TubeScene {
   std::shared_ptr<const RenderScene> scene;
   FilmBuffers reference;
   double referenceMean = 0.0;
 };
 
+// The scene and its converged reference (4096 spp, its own seed).
+TubeScene makeTubeScene(const Scene& s) {
+  const SceneGeometry geometry = loadSceneGeometry(s);
+  TubeScene t;
+  t.scene = buildRenderScene(s, geometry, std::make_shared<const GlowField>(makeGlowField(s, geometry)));
+  RendererOptions options = rendererOptions(s.render);
+  options.seed = 999;  // independent of the measured renders
+  const Renderer renderer(t.scene, options);
+  Film film(kTubeWidth, kTubeHeight);
+  renderer.renderPass(film, 4096);
+  t.reference = film.resolve();
+  for (float v : t.reference.beauty) t.referenceMean += v;
+  t.referenceMean /= t.reference.beauty.size();
+  return t;
+}
 const TubeScene& tubeScene() {
-  static const TubeScene tube = [] {
-    const Scene s = glowingTube();
-    const SceneGeometry geometry = loadSceneGeometry(s);
-    TubeScene t;
-    t.scene = buildRenderScene(s, geometry, std::make_shared<const GlowField>(makeGlowField(s, geometry)));
-    RendererOptions options = rendererOptions(s.render);
-    options.seed = 999;  // independent of the measured renders
-    const Renderer renderer(t.scene, options);
-    Film film(kTubeWidth, kTubeHeight);
-    renderer.renderPass(film, 4096);
-    t.reference = film.resolve();
-    for (float v : t.reference.beauty) t.referenceMean += v;
-    t.referenceMean /= t.reference.beauty.size();
-    return t;
-  }();
+  static const TubeScene tube = makeTubeScene(glowingTube());
+  return tube;
+}
+const TubeScene& tubeSeenAcrossScene() {
+  static const TubeScene tube = makeTubeScene(glowingTubeSeenAcross());
   return tube;
 }
 
@@ -314,8 +330,7 @@ double relativeRmse(const Film& film, const TubeScene& tube) {
   return std::sqrt(sum / f.beauty.size()) / tube.referenceMean;
 }
 
-void timeToRmse(benchmark::State& state, LightStrategy strategy) {
-  const TubeScene& tube = tubeScene();
+void timeToRmse(benchmark::State& state, LightStrategy strategy, const TubeScene& tube = tubeScene()) {
   RendererOptions options = rendererOptions(glowingTube().render);
   options.integrator.lightStrategy = strategy;
   const Renderer renderer(tube.scene, options);
@@ -337,6 +352,9 @@ void timeToRmse(benchmark::State& state, LightStrategy strategy) {
 }
 void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
 void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
+void BM_GlowTubeSeenAcross_TimeToRmse(benchmark::State& state) {
+  timeToRmse(state, LightStrategy::Mis, tubeSeenAcrossScene());
+}
 
 // Medians of repetitions (the machine is shared; means would follow its load).
 BENCHMARK(BM_DefaultScene_PrimaryRays)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
@@ -359,6 +377,8 @@ BENCHMARK(BM_Glow_ClosestPoint)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Glow_ClosestPointExhaustive)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Glow_SampleEmission)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_GlowTube_TimeToRmse_NeeMis)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GlowTubeSeenAcross_TimeToRmse)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 // BSDF-only takes minutes per run: three are enough for its median.
 BENCHMARK(BM_GlowTube_TimeToRmse_BsdfOnly)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)

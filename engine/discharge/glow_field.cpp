@@ -25,10 +25,31 @@ void buildGeometry(GlowStrand& g, const CubicBezier& curve) {
     g.segmentArcLength[i] = g.curve.arcLength(static_cast<double>(i) / GlowStrand::kBoundSegments);
 }
 
+// A ray's emission across segment i is the line sampler's Gaussian itself (MODEL.md section 2:
+// alpha Gamma exp(-r^2 / w^2) / (pi w^2) along a straight line is a Gaussian in the ray's t) when
+// the segment is straight against the channel's width and its width and power per unit length
+// barely change along it; elsewhere the sampler keeps its defensive mixture (truncated_normal.h).
+constexpr double kStraightAgainstWidth = 0.01;  // the sub-curve's distance from its chord / w
+constexpr double kProfileChange = 0.02;         // largest relative change of w and of alpha Gamma
+bool crossingProfileIsGaussian(const GlowStrand& g, int i) {
+  const double sa = g.segmentArcLength[i], sb = g.segmentArcLength[i + 1];
+  const StrandCoefficients& c = g.solver.coefficients();
+  double wLo = kInfinity, wHi = 0.0, dLo = kInfinity, dHi = 0.0;
+  for (double s : {sa, 0.5 * (sa + sb), sb}) {
+    const StrandState y = g.table.at(s);
+    const double w = std::sqrt(y.widthSq), density = c.ionization(s) * y.gamma;
+    wLo = std::min(wLo, w), wHi = std::max(wHi, w);
+    dLo = std::min(dLo, density), dHi = std::max(dHi, density);
+  }
+  return g.curve.segment(i).deviation <= kStraightAgainstWidth * wLo && wHi <= (1.0 + kProfileChange) * wLo &&
+         dHi <= (1.0 + kProfileChange) * dLo && dLo > 0.0;
+}
+
 void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLibrary& gases) {
   const Gas& gas = gases.find(settings.gas);
   g.colour = emissionColour(settings, gas.colour);
   g.bounds = Bounds3{};
+  g.segmentProfileKnown = {};
   const double length = g.curve.length();
   if (!(length > kMinLength)) {
     g.table = StrandTable();
@@ -52,6 +73,7 @@ void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLib
   for (int i = 0; i < GlowStrand::kBoundSegments; ++i) {
     g.segmentRadius[i] = factor * std::sqrt(g.table.widthSqBound(g.segmentArcLength[i + 1]));
     g.bounds.extend(g.segmentBounds(i));
+    g.segmentProfileKnown[i] = crossingProfileIsGaussian(g, i);
   }
 }
 

@@ -52,6 +52,9 @@ struct GlowStrand {
   // the largest active-region radius over it, and their union.
   std::array<double, kBoundSegments + 1> segmentArcLength{};
   std::array<double, kBoundSegments> segmentRadius{};
+  // Whether a ray's emission across segment i is a Gaussian in t (straight, of nearly constant
+  // width and power per unit length), so the line sampler drops its defensive mixture there.
+  std::array<bool, kBoundSegments> segmentProfileKnown{};
   Bounds3 bounds;
 
   bool degenerate() const { return table.nodes().empty(); }

@@ -68,11 +68,19 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   return out;
 }
 
-TruncatedNormal segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray) {
+CrossingDensity segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing,
+                                   std::span<const SegmentCrossing> strandCrossings, const Ray& ray) {
+  CrossingDensity density({crossing.t0, crossing.t1});
+  for (const SegmentCrossing& other : strandCrossings)
+    if (other.segment < crossing.segment) density.subtract(other.t0, other.t1);
+  if (density.empty()) return density;
   const SegmentApproach a = approachSegment(field, crossing, ray);
   // sigma = w / (sqrt 2 |sin theta|); a ray along the strand sees a nearly flat profile.
   const double sigma = std::sqrt(0.5 * a.widthSq) / std::max(a.sinTheta, 1e-6);
-  return TruncatedNormal(crossing.t0, crossing.t1, a.t, sigma);
+  const bool known = field.strand(crossing.strand).segmentProfileKnown[crossing.segment];
+  density.setDistribution(a.t, sigma,
+                          known ? TruncatedNormal::kKnownProfileDefensiveFraction : TruncatedNormal::kDefensiveFraction);
+  return density;
 }
 
 bool ownsPoint(const SegmentCrossing& crossing, std::span<const SegmentCrossing> strandCrossings, double t) {
@@ -86,7 +94,7 @@ double lineSamplingPdf(const GlowField& field, const GlowAccel& accel, uint32_t 
   thread_local std::vector<SegmentCrossing> crossings;
   accel.strandCrossings(strand, ray, crossings);
   for (const SegmentCrossing& c : crossings)
-    if (ownsPoint(c, crossings, t)) return segmentLineDensity(field, c, ray).pdf(t);
+    if (ownsPoint(c, crossings, t)) return segmentLineDensity(field, c, crossings, ray).pdf(t);
   return 0.0;
 }
 

@@ -7,17 +7,19 @@
 // covers, so the crossings partition the ray and the strand's line integral is the sum of one
 // integral per crossing:
 //     integral e_i(x(t)) dt = sum_k integral_{t0_k}^{t1_k} [k owns t] e_i(x(t)) dt.
-// Each is estimated with one sample from a truncated normal centred on the ray's closest approach
-// to the segment, sigma = w / (sqrt 2 |sin theta|) (truncated_normal.h). The density is a pure
-// function of (strand, segment, ray), so next-event estimation can ask what density the line
-// sampler would have given its point (the MIS weights of glow_light.h).
+// Each is estimated with one sample from a normal centred on the ray's closest approach to the
+// segment, sigma = w / (sqrt 2 |sin theta|), truncated to the points the crossing owns
+// (crossing_density.h): where capsules overlap, as at every joint of a straight strand, no sample
+// lands where it would count zero. The density is a pure function of (strand, segment, ray), so
+// next-event estimation can ask what density the line sampler would have given its point (the
+// MIS weights of glow_light.h).
 #include <cstdint>
 #include <span>
 
 #include "discharge/glow_field.h"
 #include "render/glow_accel.h"
 #include "render/ray.h"
-#include "render/truncated_normal.h"
+#include "render/crossing_density.h"
 
 namespace glow {
 
@@ -31,8 +33,10 @@ struct SegmentApproach {
 };
 SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray);
 
-// The line sampler of one crossing on [t0, t1].
-TruncatedNormal segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray);
+// The line sampler of one crossing on the part of [t0, t1] it owns; `strandCrossings` are all
+// crossings of the same strand on this ray.
+CrossingDensity segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing,
+                                   std::span<const SegmentCrossing> strandCrossings, const Ray& ray);
 
 // True when t belongs to `crossing` under the ownership rule above; `strandCrossings` are all
 // crossings of the same strand on this ray.

@@ -51,10 +51,18 @@ inline double inverseNormalCdf(double p) {
 
 class TruncatedNormal {
  public:
-  // Fraction of the density that is uniform on [a, b].
+  // Fraction of the density that is uniform on [a, b] where the Gaussian is only a guess (a bent
+  // strand, a width that changes across the crossing): it bounds e/p by e (b - a) / 0.1 there.
   static constexpr double kDefensiveFraction = 0.1;
+  // Where the Gaussian is the emission's own profile (a straight segment of nearly constant
+  // width): only enough uniform density that p never underflows where e does not. On a pixel
+  // that sees the channel across, the mixture alone leaves a relative noise per sample of about
+  // sqrt(fraction) (17% at 0.1, 1% here; docs/renderer.md).
+  static constexpr double kKnownProfileDefensiveFraction = 1e-3;
 
-  TruncatedNormal(double a, double b, double mu, double sigma) : a_(a), b_(b), mu_(mu), sigma_(sigma) {
+  TruncatedNormal() = default;
+  TruncatedNormal(double a, double b, double mu, double sigma, double defensiveFraction = kDefensiveFraction)
+      : a_(a), b_(b), mu_(mu), sigma_(sigma), defensive_(defensiveFraction) {
     // Work on the side where the interval lies in the left tail, where normalCdf keeps its
     // relative precision: reflect t -> -t when the interval's centre is right of mu.
     flip_ = 0.5 * (a + b) > mu;
@@ -68,14 +76,16 @@ class TruncatedNormal {
 
   double lower() const { return a_; }
   double upper() const { return b_; }
+  // The probability N(mu, sigma^2) gives [a, b], 0 when it is too far in the tail to be used.
+  double normalMass() const { return normalUsable_ ? mass_ : 0.0; }
 
   double sample(double u) const {
     const double width = b_ - a_;
-    if (!normalUsable_ || u < kDefensiveFraction) {
-      const double v = normalUsable_ ? u / kDefensiveFraction : u;
+    if (!normalUsable_ || u < defensive_) {
+      const double v = normalUsable_ ? u / defensive_ : u;
       return std::clamp(a_ + v * width, a_, b_);
     }
-    const double v = (u - kDefensiveFraction) / (1.0 - kDefensiveFraction);
+    const double v = (u - defensive_) / (1.0 - defensive_);
     const double z = inverseNormalCdf(std::clamp(cdfLo_ + v * mass_, 1e-300, 1.0));
     const double m = flip_ ? -mu_ : mu_;
     const double t = m + sigma_ * z;
@@ -88,11 +98,12 @@ class TruncatedNormal {
     if (!normalUsable_) return 1.0 / width;
     const double z = (t - mu_) / sigma_;
     const double normal = std::exp(-0.5 * z * z) / (std::sqrt(2.0 * kPi) * sigma_ * mass_);
-    return kDefensiveFraction / width + (1.0 - kDefensiveFraction) * normal;
+    return defensive_ / width + (1.0 - defensive_) * normal;
   }
 
  private:
-  double a_, b_, mu_, sigma_;
+  double a_ = 0.0, b_ = 0.0, mu_ = 0.0, sigma_ = 1.0;
+  double defensive_ = kDefensiveFraction;
   bool flip_ = false;
   double alpha_ = 0.0, cdfLo_ = 0.0, mass_ = 0.0;
   bool normalUsable_ = false;

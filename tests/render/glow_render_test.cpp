@@ -11,6 +11,7 @@
 #include "support/chi_square.h"
 #include "core/rng.h"
 #include "glow_scenes.h"
+#include "render/glow_light.h"
 #include "render/glow_line_sampler.h"
 #include "render/truncated_normal.h"
 
@@ -300,7 +301,8 @@ TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   std::vector<double> observed(bins, 0.0), expected(bins, 0.0);
   Pcg32 rng(8);
   for (const auto& c : crossings) {
-    const TruncatedNormal density = segmentLineDensity(*g.field, c, ray);
+    const CrossingDensity density = segmentLineDensity(*g.field, c, crossings, ray);
+    if (density.empty()) continue;
     for (int i = 0; i < n; ++i) {
       const double t = density.sample(rng.nextDouble());
       if (!ownsPoint(c, crossings, t)) continue;
@@ -318,6 +320,39 @@ TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   }
   const auto r = testing::chiSquareTest(observed, expected);
   EXPECT_GT(r.pValue, 0.001) << r.describe();
+}
+
+TEST(GlowLineSampler, AStraightChannelSeenAcrossIsNearlyNoiseFreePerSample) {
+  // Across a straight strand of constant width the emission along a ray is the sampler's own
+  // Gaussian (crossing_density.h), so one sample's estimate of the line integral is nearly the
+  // integral itself: sqrt(pi) w exp(-y^2 / w^2) erf(sqrt(R^2 - y^2) / w) axial (as in the
+  // orthographic test above), with a relative spread per sample of about the square root of the
+  // small defensive fraction (truncated_normal.h). Rays at a joint of two segments (x = 0, where
+  // their capsules overlap) and inside one; at heights up to 0.9 R.
+  Scene scene = orthographicStrandScene(4);
+  const DischargeSettings& d = scene.discharge;
+  const auto g = buildGlowScene(scene);
+  const GlowLight& light = *g.render->glow;
+  const double w = d.rootWidth, R = w * std::sqrt(std::log(1.0 / d.cutoff));
+  const double colour = g.field->colour(0)[0];
+  for (double x : {0.0, 0.01, 0.125})
+    for (double yOverR : {0.0, 0.3, 0.6, 0.9}) {
+      const double y = yOverR * R;
+      const Ray ray{Vec3(x, y, 5), Vec3(0, 0, -1), kInfinity};
+      const double exact = axialEmission(d) * colour * std::sqrt(kPi) * w * std::exp(-y * y / (w * w)) *
+                           std::erf(std::sqrt(R * R - y * y) / w);
+      constexpr int n = 4096;
+      double sum = 0.0, sumSq = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double v = light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
+        sum += v;
+        sumSq += v * v;
+      }
+      const double mean = sum / n, spread = std::sqrt(std::max(0.0, sumSq / n - mean * mean)) / mean;
+      SCOPED_TRACE("x " + std::to_string(x) + ", y / R " + std::to_string(yOverR));
+      EXPECT_NEAR(mean, exact, 2e-3 * exact);
+      EXPECT_LT(spread, 0.05);  // 17% with the defensive mixture of a bent strand's 0.1
+    }
 }
 
 TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
