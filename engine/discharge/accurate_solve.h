@@ -10,7 +10,8 @@
 //  - One control, the table's resolution. The march takes one exponential step per table
 //    interval, landing on the ion profile's knots and the saturation crossing as the default
 //    policy does (the table keeps them as knots, strand_table.h), with no sub-steps of its own:
-//    its error estimate (the embedded rule pair's, summed over the steps) and that of the dense
+//    its error estimate (summed over the steps: the embedded rule pair's for ln Gamma and w^2,
+//    and for the power the sharper exponentialPowerError of integrators.h) and that of the dense
 //    output between the nodes (dense_output_error.h, no evaluation) together must meet the
 //    target. Both fall as h^4; a first table of 4 intervals is refined by that law (by the order
 //    observed once there are two tables) to 80% of the target until they do. (The per-step

@@ -69,6 +69,38 @@ StepResult ruleStep(const StepRule& rule, const StepCoefficients& c, const doubl
   return r;
 }
 
+// The coefficients of the half [offset, offset + 1/2] of the unit step, read off `rule`'s
+// interpolants of k (into `kHalf`), alpha and the width rate.
+StepCoefficients halfStep(const StepRule& rule, const StepCoefficients& c, const double* k, double offset,
+                          double* kHalf) {
+  double kRule[kStepNodes], alphaRule[kStepNodes], widthRule[kStepNodes];
+  for (int i = 0; i < rule.size; ++i) {
+    kRule[i] = k[rule.node[i]];
+    alphaRule[i] = c.alpha[rule.node[i]];
+    widthRule[i] = c.widthRate[rule.node[i]];
+  }
+  StepCoefficients half = c;
+  half.s = c.s + offset * c.h;
+  half.h = 0.5 * c.h;
+  for (int j = 0; j < kStepNodes; ++j) {
+    const double theta = offset + 0.5 * kStepNodeTheta[j];
+    kHalf[j] = half.k[j] = rule.interpolate(kRule, theta);
+    half.alpha[j] = rule.interpolate(alphaRule, theta);
+    half.widthRate[j] = rule.interpolate(widthRule, theta);
+  }
+  return half;
+}
+
+// The power over the step per unit starting current, in units of e^{scale}: the fine rule on
+// each half of the step, with `rule`'s interpolants.
+double powerByHalves(const StepRule& rule, const StepCoefficients& c, const double* k, double scale) {
+  double kLeft[kStepNodes], kRight[kStepNodes], deviation[kStepNodes];
+  const StepResult left = ruleStep(StepRule::fine(), halfStep(rule, c, k, 0.0, kLeft), kLeft, deviation);
+  const StepResult right = ruleStep(StepRule::fine(), halfStep(rule, c, k, 0.5, kRight), kRight, deviation);
+  return left.power * std::exp(left.powerScale - scale) +
+         right.power * std::exp(left.logGrowth + right.powerScale - scale);
+}
+
 }  // namespace
 
 const IntegratorTraits& traitsOf(Integrator integrator) {
@@ -153,6 +185,16 @@ ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, doubl
     break;
   }
   return out;
+}
+
+double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine) {
+  if (!(fine.power > 0.0)) return fine.power == 0.0 ? 0.0 : kInfinity;
+  double k[kStepNodes];
+  for (int i = 0; i < kStepNodes; ++i) k[i] = saturated ? std::min(c.k[i], 0.0) : c.k[i];
+  const double halves = powerByHalves(StepRule::fine(), c, k, fine.powerScale);
+  const double coarseHalves = powerByHalves(StepRule::coarse(), c, k, fine.powerScale);
+  const double error = (2.0 * std::abs(fine.power - halves) + std::abs(coarseHalves - halves)) / fine.power;
+  return error <= kInfinity ? error : kInfinity;  // NaN: unknown
 }
 
 EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState& y, double h, bool sat) {

@@ -77,6 +77,15 @@ struct ExponentialStep {
   double saturationTheta = 2.0;
 };
 ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, double headroom);
+// A sharper estimate of the relative error of `fine`'s power (the exponential step's result on
+// `c`) than |fine - coarse|, which is the coarse rule's error (10^2 to 10^4 times the fine rule's
+// on a strand with a linear k): the error of the fine rule's quadrature of alpha e^K, as twice the
+// difference to the same interpolants integrated by the fine rule on each half of the step (an
+// error falling at least as fast as h gains at least half of itself on halving; this one falls
+// as h^6), plus the error of the interpolants, as the difference of the halves' integrals of the
+// coarse rule's interpolants of k and alpha against the fine rule's (zero when k and alpha are
+// cubics). No coefficient is evaluated. The accurate solve certifies a target with it.
+double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine);
 // The fine rule's result alone (no estimate, no saturation landing): the reference that an
 // explicit method's step is measured against.
 StepResult exponentialReference(const StepCoefficients& c, bool saturated);

@@ -105,6 +105,16 @@ double StepRule::integrateWithDeviations(const double* f, double* out) const {
   return integral;
 }
 
+double StepRule::interpolate(const double* f, double theta) const {
+  double sum = 0.0;
+  for (int i = 0; i < size; ++i) {
+    double basis = 0.0, power = 1.0;
+    for (int m = 0; m < size; ++m, power *= theta) basis += lagrange[i][m] * power;
+    sum += basis * f[i];
+  }
+  return sum;
+}
+
 double StepRule::integrateTo(const double* f, double theta) const {
   double sum = 0.0;
   for (int i = 0; i < size; ++i) {

@@ -56,6 +56,8 @@ struct StepRule {
   double integrateWithDeviations(const double* f, double* out) const;
   // The interpolant's integral from 0 to any theta in [0, 1], per unit h.
   double integrateTo(const double* f, double theta) const;
+  // The interpolant itself at any theta in [0, 1].
+  double interpolate(const double* f, double theta) const;
   // w[i] = e^{-max(z, 0)} integral_0^1 e^{z theta} l_i(theta) dtheta, l_i this rule's basis.
   void exponentialWeights(double z, double* w) const;
 };

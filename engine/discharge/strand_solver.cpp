@@ -260,9 +260,14 @@ struct StrandSolver::March {
   }
 
   // A fixed-step method's step on `sc` with its error estimate (against the exponential
-  // integrator's fine rule for the explicit methods, the embedded coarse rule for itself).
+  // integrator's fine rule for the explicit methods, the embedded coarse rule for itself; with an
+  // accuracy target, the sharper estimate of its power's error that certifies it).
   ExponentialStep methodStep(const StepCoefficients& sc) const {
-    if (!isExplicit()) return exponentialStep(sc, saturated(), lnGammaSat - y.lnGamma);
+    if (!isExplicit()) {
+      ExponentialStep out = exponentialStep(sc, saturated(), lnGammaSat - y.lnGamma);
+      if (settings.accuracy > 0.0) out.error.power = exponentialPowerError(sc, saturated(), out.result);
+      return out;
+    }
     const StepResult reference = exponentialReference(sc, saturated());
     ExponentialStep out;
     out.result = explicitStep(settings.integrator, sc, saturated());

@@ -4,8 +4,7 @@
 // whose k is not constant (a tip field with kappa > 0, attachment, recombination with a profile,
 // diffusion) and a stiff one. What it costs is compared with the cheapest fixed choice (integrator
 // x table steps x policy, as a user would set them) that also meets it, counting coefficient
-// evaluations of every march it made, its retries included (within 2x but for one strand and
-// target, disabled below).
+// evaluations of every march it made, its retries included (within 2x).
 // Both are judged where the renderer looks: Q(L), and the table's dense output at points between
 // the nodes of any table, against the reference integrated point-wise to them.
 #include <gtest/gtest.h>
@@ -221,32 +220,11 @@ Cost costOf(const NamedStrand& strand, double target) {
   return out;
 }
 
-// The one strand and target the chosen solve does not yet meet within 2x (below).
-bool knownShortfall(const NamedStrand& strand, double target) {
-  return std::string(strand.name) == "profiled recombination" && target == 1e-5;
-}
-
 TEST(AccuracyTarget, CostsAtMostTwiceTheCheapestFixedChoiceThatMeetsIt) {
   for (const NamedStrand& strand : cases())
     for (double target : {1e-3, 1e-5}) {
-      if (knownShortfall(strand, target)) continue;  // DISABLED_ below
       const Cost cost = costOf(strand, target);
       ASSERT_GT(cost.cheapest, 0) << strand.name << ": no fixed choice meets " << target;
-      EXPECT_LE(cost.chosen, 2 * cost.cheapest) << strand.name << " at " << target << ": cheapest " << cost.cheapestName;
-    }
-}
-
-// Not met (docs/solver.md "Accuracy as a setting"; run with --gtest_also_run_disabled_tests): on
-// the profiled strand at 1e-5 the chosen solve costs 6 times the cheapest fixed choice (2
-// intervals under the default policy, 20 evaluations, whose own estimate is far above 1e-5). The
-// march's own estimate is what refines it: the embedded rule pair's estimate of the emitted power
-// is that of the coarse rule, 280 to 4000 times the fine rule's true error on this strand's
-// linear k (the [ target ] lines), so certifying 1e-5 takes 12 intervals where 4 are accurate.
-TEST(AccuracyTarget, DISABLED_CostsAtMostTwiceTheCheapestFixedChoiceOnTheProfiledStrandAtOneInAHundredThousand) {
-  for (const NamedStrand& strand : cases())
-    for (double target : {1e-3, 1e-5}) {
-      if (!knownShortfall(strand, target)) continue;
-      const Cost cost = costOf(strand, target);
       EXPECT_LE(cost.chosen, 2 * cost.cheapest) << strand.name << " at " << target << ": cheapest " << cost.cheapestName;
     }
 }
