@@ -12,6 +12,7 @@
 #include "editor/export_job.h"
 #include "pipeline/live_session.h"
 #include "render/renderer.h"
+#include "support/eventually.h"
 #include "support/test_paths.h"
 #include "support/small_box_scene.h"
 
@@ -20,16 +21,14 @@ namespace {
 
 using namespace std::chrono_literals;
 
-Scene smallScene(int width = 32) { return test::smallBoxScene(width, 18, 12, 0.2); }
+// A small box scene `width` pixels wide (named for this file: the TSan build compiles it in one
+// unity batch with stage_cache_test.cpp, which has its own small scene).
+Scene threadedScene(int width = 32) { return test::smallBoxScene(width, 18, 12, 0.2); }
 
+// Under ThreadSanitizer the work runs several times slower: five minutes.
 template <class F>
-bool eventually(F done, std::chrono::seconds limit = 300s) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(5ms);
-  }
-  return false;
+bool eventuallyUnderTsan(F done) {
+  return test::eventually(done, 300.0);
 }
 
 TEST(Threads, LiveSessionUnderRapidEditsWithReadersOnOtherThreads) {
@@ -52,12 +51,12 @@ TEST(Threads, LiveSessionUnderRapidEditsWithReadersOnOtherThreads) {
   std::thread a(reader), b(reader);
   uint64_t last = 0;
   for (int i = 0; i < 25; ++i) {
-    Scene s = smallScene(16 + 2 * (i % 5));
+    Scene s = threadedScene(16 + 2 * (i % 5));
     s.discharge.alpha0 = 20.0 + i;
     last = session.submit(s);
     std::this_thread::sleep_for(std::chrono::milliseconds(i % 3 * 4));
   }
-  EXPECT_TRUE(eventually([&] {
+  EXPECT_TRUE(eventuallyUnderTsan([&] {
     const auto f = session.latestFrame();
     return f && f->generation == last && !f->preview && session.status().converged;
   }));
@@ -73,13 +72,13 @@ TEST(Threads, LiveSessionReportsAFailingStageAndRendersTheNextEdit) {
   std::filesystem::create_symlink("b.obj", dir.file("a.obj"));
   std::filesystem::create_symlink("a.obj", dir.file("b.obj"));
   LiveSession session(LiveSettings{.previewDivisor = 1, .samplesPerPass = 1, .maxSamples = 2, .denoise = false});
-  Scene bad = smallScene();
+  Scene bad = threadedScene();
   bad.meshes[0].source = MeshFile{dir.file("a.obj")};
   const uint64_t g = session.submit(bad);
-  ASSERT_TRUE(eventually([&] { return session.status().errorGeneration == g; }));
+  ASSERT_TRUE(eventuallyUnderTsan([&] { return session.status().errorGeneration == g; }));
   EXPECT_NE(session.status().error.find("Too many levels of symbolic links"), std::string::npos) << session.status().error;
-  const uint64_t good = session.submit(smallScene());
-  EXPECT_TRUE(eventually([&] {
+  const uint64_t good = session.submit(threadedScene());
+  EXPECT_TRUE(eventuallyUnderTsan([&] {
     const auto f = session.latestFrame();
     return f && f->generation == good && f->samplesPerPixel >= 2;
   }));
@@ -87,7 +86,7 @@ TEST(Threads, LiveSessionReportsAFailingStageAndRendersTheNextEdit) {
 
 TEST(Threads, ARenderPassStopsWithinATileOnADeadlineOrASignalFlag) {
   StageCache cache;
-  const auto stages = cache.update(smallScene(256));
+  const auto stages = cache.update(threadedScene(256));
   const Renderer renderer(stages->render, rendererOptions(stages->scene.render));
   Film film(stages->render->width, stages->render->height);
   CancelToken late;
@@ -111,7 +110,7 @@ TEST(Threads, ARenderPassStopsWithinATileOnADeadlineOrASignalFlag) {
 TEST(Threads, TheEditorsExportRendersCancelsAndRefusesAnUnwritableOutput) {
   test::TempDir dir;
   StageCache cache;
-  const auto stages = cache.update(smallScene());
+  const auto stages = cache.update(threadedScene());
   ui::ExportJob job;
   ui::ExportRequest request;
   request.path = dir.file("out.exr");
@@ -132,7 +131,7 @@ TEST(Threads, TheEditorsExportRendersCancelsAndRefusesAnUnwritableOutput) {
   ASSERT_TRUE(job.start(stages, request));
   std::this_thread::sleep_for(30ms);
   job.cancel();
-  EXPECT_TRUE(eventually([&] { return !job.running(); }));
+  EXPECT_TRUE(eventuallyUnderTsan([&] { return !job.running(); }));
   const auto cancelled = job.takeResult();
   ASSERT_TRUE(cancelled);
   EXPECT_EQ(cancelled->kind, ui::ExportOutcome::Kind::Cancelled);
