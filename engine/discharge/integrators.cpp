@@ -187,14 +187,30 @@ ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, doubl
   return out;
 }
 
-double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine) {
-  if (!(fine.power > 0.0)) return fine.power == 0.0 ? 0.0 : kInfinity;
+double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine, double ceiling) {
+  if (!(fine.power > 0.0)) return std::min(ceiling, fine.power == 0.0 ? 0.0 : kInfinity);
   double k[kStepNodes];
   for (int i = 0; i < kStepNodes; ++i) k[i] = saturated ? std::min(c.k[i], 0.0) : c.k[i];
+  // The coarse rule's cubics at the midpoint, the node they skip, against the samples there: the
+  // interpolants' part of the estimate is of this order, so where it reaches the ceiling the
+  // halves cannot do better (alpha far from a cubic: a tip field), and are not integrated; nor
+  // the coarse halves where the quadrature's part alone reaches it (the solve's time, not its
+  // evaluations).
+  const StepRule& coarse = StepRule::coarse();
+  double kCoarse[kStepNodes], alphaCoarse[kStepNodes];
+  for (int i = 0; i < coarse.size; ++i) {
+    kCoarse[i] = k[coarse.node[i]];
+    alphaCoarse[i] = c.alpha[coarse.node[i]];
+  }
+  const double mismatch = c.h * std::abs(coarse.interpolate(kCoarse, 0.5) - k[2]) +
+                          std::abs(coarse.interpolate(alphaCoarse, 0.5) - c.alpha[2]) / std::abs(c.alpha[2]);
+  if (!(mismatch < ceiling)) return ceiling;
   const double halves = powerByHalves(StepRule::fine(), c, k, fine.powerScale);
-  const double coarseHalves = powerByHalves(StepRule::coarse(), c, k, fine.powerScale);
-  const double error = (2.0 * std::abs(fine.power - halves) + std::abs(coarseHalves - halves)) / fine.power;
-  return error <= kInfinity ? error : kInfinity;  // NaN: unknown
+  const double quadrature = 2.0 * std::abs(fine.power - halves) / fine.power;
+  if (!(quadrature < ceiling)) return ceiling;
+  const double coarseHalves = powerByHalves(coarse, c, k, fine.powerScale);
+  const double error = quadrature + std::abs(coarseHalves - halves) / fine.power;
+  return error < ceiling ? error : ceiling;  // NaN: unknown, the ceiling
 }
 
 EmbeddedStep dormandPrinceStep(const StrandOde& ode, double s, const StrandState& y, double h, bool sat) {

@@ -79,13 +79,15 @@ struct ExponentialStep {
 ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, double headroom);
 // A sharper estimate of the relative error of `fine`'s power (the exponential step's result on
 // `c`) than |fine - coarse|, which is the coarse rule's error (10^2 to 10^4 times the fine rule's
-// on a strand with a linear k): the error of the fine rule's quadrature of alpha e^K, as twice the
-// difference to the same interpolants integrated by the fine rule on each half of the step (an
-// error falling at least as fast as h gains at least half of itself on halving; this one falls
-// as h^6), plus the error of the interpolants, as the difference of the halves' integrals of the
-// coarse rule's interpolants of k and alpha against the fine rule's (zero when k and alpha are
-// cubics). No coefficient is evaluated. The accurate solve certifies a target with it.
-double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine);
+// on a strand with a linear k). Two parts, no coefficient evaluated: the error of the fine rule's
+// quadrature of alpha e^K, as twice the difference to the same interpolants integrated by the
+// fine rule on each half of the step (an error falling at least as fast as h gains at least half
+// of itself on halving; this one falls as h^6); and the interpolants' error, as the difference of
+// the halves' integrals of the coarse rule's cubics of k and alpha against the fine rule's
+// quartics (zero when k and alpha are cubics). Returns the smaller of it and `ceiling` (the
+// embedded pair's |fine - coarse|, which the accurate solve passes: each is the sharper on some
+// strands), skipping the halves where a cheaper look shows they cannot beat the ceiling.
+double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine, double ceiling);
 // The fine rule's result alone (no estimate, no saturation landing): the reference that an
 // explicit method's step is measured against.
 StepResult exponentialReference(const StepCoefficients& c, bool saturated);

@@ -265,7 +265,8 @@ struct StrandSolver::March {
   ExponentialStep methodStep(const StepCoefficients& sc) const {
     if (!isExplicit()) {
       ExponentialStep out = exponentialStep(sc, saturated(), lnGammaSat - y.lnGamma);
-      if (settings.accuracy > 0.0) out.error.power = exponentialPowerError(sc, saturated(), out.result);
+      if (settings.accuracy > 0.0)
+        out.error.power = exponentialPowerError(sc, saturated(), out.result, out.error.power);
       return out;
     }
     const StepResult reference = exponentialReference(sc, saturated());
