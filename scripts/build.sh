@@ -17,8 +17,8 @@ esac
 # the compile and link take much less time and disk than full debug information.
 # They are CI's builds, made from scratch, so they compile in unity batches of eight files: each
 # header (gtest's, CLI11's, the engine's) is parsed and instantiated once per batch, not per file
-# (the asan build's compile: 1679 CPU-s -> about 1150, docs/testing.md "What CI runs"). The
-# release build, the one developers rebuild file by file, does not.
+# (the asan build: 814 s -> 364 s on two cores, docs/testing.md "What CI runs"). The release
+# build, the one developers rebuild file by file, does not, and so catches a missing include.
 case "$config" in
   asan|fuzz|tsan) flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
                           -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8) ;;

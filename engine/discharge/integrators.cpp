@@ -188,12 +188,12 @@ ExponentialStep exponentialStep(const StepCoefficients& c, bool saturated, doubl
 }
 
 double exponentialPowerError(const StepCoefficients& c, bool saturated, const StepResult& fine, double ceiling) {
-  if (!(fine.power > 0.0)) return std::min(ceiling, fine.power == 0.0 ? 0.0 : kInfinity);
+  if (!(fine.power > 0.0)) return ceiling;  // nothing to compare a relative error with
   double k[kStepNodes];
   for (int i = 0; i < kStepNodes; ++i) k[i] = saturated ? std::min(c.k[i], 0.0) : c.k[i];
   // The coarse rule's cubics at the midpoint, the node they skip, against the samples there: the
   // interpolants' part of the estimate is of this order, so where it reaches the ceiling the
-  // halves cannot do better (alpha far from a cubic: a tip field), and are not integrated; nor
+  // halves seldom do better (alpha far from a cubic: a tip field), and are not integrated; nor
   // the coarse halves where the quadrature's part alone reaches it (the solve's time, not its
   // evaluations).
   const StepRule& coarse = StepRule::coarse();

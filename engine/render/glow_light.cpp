@@ -29,7 +29,9 @@ Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const
   // Camera and specular rays clip to the end so no sample is wasted behind the surface.
   if (!bsdfPdf) c.t1 = std::min(c.t1, tEnd);
   if (!(c.t1 > c.t0)) return Rgb(0.0);
-  const CrossingDensity density = segmentLineDensity(*field_, c, sameStrand, ray);
+  // Only rays that are not MIS-weighted sample just their own pieces (glow_line_sampler.h).
+  const CrossingDensity density =
+      segmentLineDensity(*field_, c, bsdfPdf ? std::span<const SegmentCrossing>() : sameStrand, ray);
   if (density.empty()) return Rgb(0.0);
   const double t = density.sample(u);
   if (t > tEnd || !ownsPoint(c, sameStrand, t)) return Rgb(0.0);

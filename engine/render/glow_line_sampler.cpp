@@ -94,7 +94,7 @@ double lineSamplingPdf(const GlowField& field, const GlowAccel& accel, uint32_t 
   thread_local std::vector<SegmentCrossing> crossings;
   accel.strandCrossings(strand, ray, crossings);
   for (const SegmentCrossing& c : crossings)
-    if (ownsPoint(c, crossings, t)) return segmentLineDensity(field, c, crossings, ray).pdf(t);
+    if (ownsPoint(c, crossings, t)) return segmentLineDensity(field, c, {}, ray).pdf(t);  // as MIS rays sample
   return 0.0;
 }
 

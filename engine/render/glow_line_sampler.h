@@ -9,8 +9,8 @@
 //     integral e_i(x(t)) dt = sum_k integral_{t0_k}^{t1_k} [k owns t] e_i(x(t)) dt.
 // Each is estimated with one sample from a normal centred on the ray's closest approach to the
 // segment, sigma = w / (sqrt 2 |sin theta|), truncated to the points the crossing owns
-// (crossing_density.h): where capsules overlap, as at every joint of a straight strand, no sample
-// lands where it would count zero. The density is a pure function of (strand, segment, ray), so
+// (crossing_density.h) for camera and specular rays: where capsules overlap, as at every joint of
+// a straight strand, their samples do not land where they would count zero. The density is a pure function of (strand, segment, ray), so
 // next-event estimation can ask what density the line sampler would have given its point (the
 // MIS weights of glow_light.h).
 #include <cstdint>
@@ -33,8 +33,10 @@ struct SegmentApproach {
 };
 SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray);
 
-// The line sampler of one crossing on the part of [t0, t1] it owns; `strandCrossings` are all
-// crossings of the same strand on this ray.
+// The line sampler of one crossing on the part of [t0, t1] it owns among `strandCrossings` (the
+// same strand's crossings on this ray). A ray that will be MIS-weighted passes none and samples
+// the whole interval: light sampling must reproduce its density (lineSamplingPdf) without knowing
+// where the ray ends, and so which crossings its query returned.
 CrossingDensity segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing,
                                    std::span<const SegmentCrossing> strandCrossings, const Ray& ray);
 

@@ -56,8 +56,8 @@ class TruncatedNormal {
   static constexpr double kDefensiveFraction = 0.1;
   // Where the Gaussian is the emission's own profile (a straight segment of nearly constant
   // width): only enough uniform density that p never underflows where e does not. On a pixel
-  // that sees the channel across, the mixture alone leaves a relative noise per sample of about
-  // sqrt(fraction) (17% at 0.1, 1% here; docs/renderer.md).
+  // that sees the channel across, the mixture alone leaves a relative noise per sample of 17% at
+  // 0.1 and under 5% here (GlowLineSampler.AStraightChannelSeenAcrossIsNearlyNoiseFreePerSample).
   static constexpr double kKnownProfileDefensiveFraction = 1e-3;
 
   TruncatedNormal() = default;

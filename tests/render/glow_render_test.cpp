@@ -301,7 +301,7 @@ TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   std::vector<double> observed(bins, 0.0), expected(bins, 0.0);
   Pcg32 rng(8);
   for (const auto& c : crossings) {
-    const CrossingDensity density = segmentLineDensity(*g.field, c, crossings, ray);
+    const CrossingDensity density = segmentLineDensity(*g.field, c, {}, ray);  // as an MIS-weighted ray
     if (density.empty()) continue;
     for (int i = 0; i < n; ++i) {
       const double t = density.sample(rng.nextDouble());
