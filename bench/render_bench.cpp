@@ -293,6 +293,18 @@ Scene glowingTubeSeenAcross() {
   return s;
 }
 
+// A vertical column over the floor, seen from the side: the column's pixels (a tenth of the frame)
+// are the noisy ones, the floor is lit by it, the sky is black. What adaptive sampling is for.
+Scene glowingColumnOverFloor() {
+  Scene s = glowingTube();
+  s.camera.position = Vec3(0, 0.5, 2.4);
+  s.camera.target = Vec3(0, 0.35, 0);
+  s.camera.fov_deg = 35.0;
+  const Vec3 a(0, 0.05, 0), b(0, 0.75, 0);
+  s.strands = {ExplicitStrand{CubicBezier{{a, a + (b - a) / 3.0, a + 2.0 * (b - a) / 3.0, b}}}};
+  return s;
+}
+
 struct TubeScene {
   std::shared_ptr<const RenderScene> scene;
   FilmBuffers reference;
@@ -323,6 +335,11 @@ const TubeScene& tubeSeenAcrossScene() {
   return tube;
 }
 
+const TubeScene& columnOverFloorScene() {
+  static const TubeScene column = makeTubeScene(glowingColumnOverFloor());
+  return column;
+}
+
 double relativeRmse(const Film& film, const TubeScene& tube) {
   const FilmBuffers f = film.resolve();
   double sum = 0.0;
@@ -350,6 +367,27 @@ void timeToRmse(benchmark::State& state, LightStrategy strategy, const TubeScene
   }
   state.counters["spp"] = spp;
 }
+// Uniform passes against adaptive rounds (render/adaptive_sampling.h), to the same relative RMSE of
+// the whole image, checked every 4 samples per pixel on average in both.
+void columnTimeToRmse(benchmark::State& state, bool adaptive) {
+  const TubeScene& column = columnOverFloorScene();
+  const Renderer renderer(column.scene, rendererOptions(glowingColumnOverFloor().render));
+  int spp = 0;
+  for (auto _ : state) {
+    Film film(kTubeWidth, kTubeHeight);
+    const auto start = std::chrono::steady_clock::now();
+    for (spp = 0; spp < (1 << 16); spp += 4) {
+      if (adaptive) renderer.renderRound(film, planSampleRound(film, 4));
+      else renderer.renderPass(film, 4);
+      if (relativeRmse(film, column) < kTargetRmse) break;
+    }
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["spp"] = spp;
+}
+void BM_ColumnOverFloor_TimeToRmse_Uniform(benchmark::State& state) { columnTimeToRmse(state, false); }
+void BM_ColumnOverFloor_TimeToRmse_Adaptive(benchmark::State& state) { columnTimeToRmse(state, true); }
+
 void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
 void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
 void BM_GlowTubeSeenAcross_TimeToRmse(benchmark::State& state) {
@@ -379,6 +417,10 @@ BENCHMARK(BM_Glow_SampleEmission)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_GlowTube_TimeToRmse_NeeMis)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_GlowTubeSeenAcross_TimeToRmse)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ColumnOverFloor_TimeToRmse_Uniform)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ColumnOverFloor_TimeToRmse_Adaptive)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 // BSDF-only takes minutes per run: three are enough for its median.
 BENCHMARK(BM_GlowTube_TimeToRmse_BsdfOnly)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)

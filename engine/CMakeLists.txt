@@ -17,6 +17,14 @@ target_link_libraries(glow_engine PUBLIC
   glm::glm TBB::tbb embree OpenEXR::OpenEXR PNG::PNG Freetype::Freetype nlohmann_json::nlohmann_json
   PkgConfig::OCIO Threads::Threads)
 
+# The denoiser's hot loops are vectorised, and where a buffer's address falls decides which pixels
+# the vector body takes and which the scalar loop around it: with fused multiply-adds contracted
+# in one and not the other, the same film denoised differently in two processes (one pixel in
+# 10^-4 at 48x27, FinalRender.TheCliAndTheEditorsExportSampleAdaptivelyTheSame). Without
+# contraction every path rounds each operation alike, so the image does not depend on the heap.
+file(GLOB GLOW_DENOISER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render/denoiser/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/denoiser.cpp)
+set_source_files_properties(${GLOW_DENOISER_SOURCES} PROPERTIES COMPILE_OPTIONS -ffp-contract=off SKIP_UNITY_BUILD_INCLUSION ON)
+
 # The OpenVDB grids of `glow export-vdb` (io/vdb_grids.h): a module that io/vdb_export.cpp loads on
 # the first export, from lib/glow/ beside the executable (build/<config>/lib/glow/) or above it
 # (<prefix>/lib/glow/), so that no other command loads OpenVDB's libraries (60 ms of every start,

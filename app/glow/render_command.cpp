@@ -79,6 +79,8 @@ void run(const RenderOptions& o, Report& report) {
   // whole frame instead.
   const bool denoise = (o.denoise || scene.render.denoise) && !region;
   if (o.denoise && region) report.note("a tile is not denoised; glow merge denoises the whole frame");
+  if (scene.render.adaptive && region)
+    report.note("a tile samples uniformly, spp in every pixel (render.adaptive compares a pixel with the whole frame)");
   if (denoise) requireDenoiser(scene.render.denoiser);  // before hours of rendering
   // The OCIO display and view of a PNG, before the render (a typo costs nothing).
   if (!o.png.empty() || lowerExtension(o.out) == ".png")
@@ -123,13 +125,11 @@ void run(const RenderOptions& o, Report& report) {
   if (render.partialPass) {
     const FilmBuffers& film = render.film;
     const uint64_t pixels = static_cast<uint64_t>(film.width) * static_cast<uint64_t>(film.height);
-    const uint64_t ahead = render.samples - static_cast<uint64_t>(render.spp) * pixels;
     char note[256];
     std::snprintf(note, sizeof note,
-                  "--time ran out during pass %lld: %.1f%% of the pixels have %lld samples, the rest %lld (the "
-                  "Sample Count pass says which)",
-                  static_cast<long long>(render.spp + 1), 100.0 * static_cast<double>(ahead) / static_cast<double>(pixels),
-                  static_cast<long long>(render.spp + 1), static_cast<long long>(render.spp));
+                  "--time ran out during the last pass: %.1f%% of the pixels got its samples, the rest stopped at the "
+                  "one before (the Sample Count pass says how many each has)",
+                  100.0 * static_cast<double>(render.partialPixels) / static_cast<double>(pixels));
     report.note(note);
   }
   const auto writeStart = Clock::now();

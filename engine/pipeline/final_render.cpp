@@ -12,6 +12,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const char* denoiserName(DenoiserKind kind) { return kind == DenoiserKind::OpenImageDenoise ? "oidn" : "builtin"; }
+
+uint64_t pixelsWithRounds(const Film& film, uint32_t rounds) {
+  uint64_t n = 0;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) n += film.rounds(x, y) >= rounds;
+  return n;
+}
 }  // namespace
 
 FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& request) {
@@ -27,8 +34,15 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
     const auto limit = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*request.seconds));
     pass.deadline = request.cancel.deadline ? std::min(*request.cancel.deadline, limit) : limit;
   }
+  // Adaptive rounds need the whole frame (their shares compare its pixels); a tile samples
+  // uniformly, so the tiles of a frame merge to the same image whatever renders them.
+  const bool adaptive = renderer.options().adaptive && !out.isTile();
   while (out.spp < request.spp && !(request.seconds && elapsed() >= *request.seconds)) {
-    const PassResult r = renderer.renderPass(film, out.region, 1, pass);
+    // A pass is one sample per pixel, or one adaptive round of up to kFinalRoundSamples.
+    const int64_t passSpp = adaptive ? std::min<int64_t>(kFinalRoundSamples, request.spp - out.spp) : 1;
+    std::optional<SampleRound> round;
+    if (adaptive) round = planSampleRound(film, static_cast<uint32_t>(passSpp));
+    const PassResult r = round ? renderer.renderRound(film, *round, pass) : renderer.renderPass(film, out.region, 1, pass);
     out.samples += r.samples;
     if (request.cancel.cancelled()) {
       out.cancelled = true;
@@ -36,9 +50,10 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
     }
     if (!r.completed) {  // the time ran out within the pass: keep its finished tiles
       out.partialPass = true;
+      out.partialPixels = round ? pixelsWithRounds(film, round->round + 1) : r.samples;
       break;
     }
-    ++out.spp;
+    out.spp += passSpp;
     if (request.progress) {
       const double t = elapsed();
       // Whichever limit is nearer decides how far along the render is.

@@ -19,15 +19,18 @@
 
 namespace glow {
 
+// An adaptive final render's rounds (RendererOptions::adaptive) average this many samples per pixel.
+inline constexpr int64_t kFinalRoundSamples = 4;
+
 struct FinalRenderProgress {
-  int64_t spp = 0;        // complete passes (samples per pixel)
+  int64_t spp = 0;        // samples per pixel of the complete passes (adaptive: their average)
   double fraction = 0.0;  // of the nearer limit (samples or time), 0..1
   double seconds = 0.0;
   uint64_t samples = 0;   // camera samples traced
 };
 
 struct FinalRenderRequest {
-  int64_t spp = 64;                   // target samples per pixel
+  int64_t spp = 64;                   // target samples per pixel (adaptive: the average)
   std::optional<double> seconds;      // also stop once this many seconds have passed
   std::optional<PixelBounds> region;  // default: the whole frame
   bool denoise = false;               // a region is never denoised (the filter reaches across it)
@@ -41,13 +44,14 @@ struct FinalRender {
   FilmBuffers film;     // the region's buffers
   PixelBounds region;   // where they sit in the frame
   int frameWidth = 0, frameHeight = 0;
-  int64_t spp = 0;      // complete passes (samples per pixel)
+  int64_t spp = 0;      // samples per pixel of the complete passes (adaptive: their average)
   double seconds = 0.0;
   uint64_t samples = 0;   // camera samples traced
   uint64_t rejected = 0;  // NaN or infinite samples counted as black
   // The time limit ran out inside the last pass: its finished tiles are kept, so some pixels have
-  // spp + 1 samples (the samplecount channel says which).
+  // its samples and the rest do not (the samplecount channel says which).
   bool partialPass = false;
+  uint64_t partialPixels = 0;  // how many have them
   bool cancelled = false;  // request.cancel stopped it: the film is incomplete, write nothing
   std::vector<float> denoised;  // RGB; empty when not asked for, or when the denoiser failed
   std::optional<DenoiserKind> denoisedWith;

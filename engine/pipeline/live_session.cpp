@@ -125,6 +125,9 @@ void LiveSession::runLoop() {
   Denoiser denoiser;
   std::shared_ptr<const SceneStages> stages;
   std::unique_ptr<Film> film;
+  // The adaptive round in progress (RendererOptions::adaptive): kept until it completes, so an
+  // interrupted round is finished with the counts it was planned with.
+  std::optional<SampleRound> round;
   std::unique_ptr<Renderer> renderer;
   std::shared_ptr<const LiveFrame> last;  // the newest frame of this accumulation
   uint64_t generation = 0;
@@ -242,6 +245,7 @@ void LiveSession::runLoop() {
       }
       renderer = std::make_unique<Renderer>(stages->render, options);
       film = std::move(nextFilm);
+      round.reset();
       continue;  // re-check for a newer edit before the first full pass
     }
 
@@ -260,7 +264,14 @@ void LiveSession::runLoop() {
     // To a target count, so a pass an edit interrupted is finished, not repeated, when the edit
     // turns out not to change the render.
     const int target = spp + settings.samplesPerPass;
-    const PassResult r = renderer->renderPassTo(*film, static_cast<uint32_t>(target), cancel);
+    PassResult r;
+    if (renderer->options().adaptive) {
+      if (!round) round = planSampleRound(*film, static_cast<uint32_t>(settings.samplesPerPass));
+      r = renderer->renderRound(*film, *round, cancel);
+      if (r.completed) round.reset();
+    } else {
+      r = renderer->renderPassTo(*film, static_cast<uint32_t>(target), cancel);
+    }
     renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
     samples += r.samples;
     if (!r.completed) continue;  // an edit or a pause arrived

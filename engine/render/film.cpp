@@ -44,7 +44,7 @@ Film::Film(int width, int height) : width_(width), height_(height) {
   pixels_.resize(static_cast<size_t>(width) * height);
 }
 
-void Film::addSample(int x, int y, const PixelSample& s) {
+void Film::addSample(int x, int y, const PixelSample& s, RoundSums* round) {
   Pixel& p = pixel(x, y);
   Rgb radiance = s.radiance, emission = s.emission;
   if (!isValidRadiance(radiance) || !isValidRadiance(emission)) {
@@ -73,35 +73,69 @@ void Film::addSample(int x, int y, const PixelSample& s) {
     ++p.surfaceDepthCount;
   }
   ++p.count;
+  if (round) {
+    round->radiance += radiance;
+    round->emission += emission;
+    ++round->count;
+  }
 }
 
-Rgb Film::mean(int x, int y) const {
-  const Pixel& p = pixel(x, y);
-  return p.count ? p.radianceSum / static_cast<double>(p.count) : Rgb(0.0);
+void Film::closeRound(int x, int y, const RoundSums& round) {
+  if (round.count == 0) throw GlowError("film: a round of no samples at pixel " + std::to_string(x) + "," + std::to_string(y));
+  Pixel& p = pixel(x, y);
+  const double n = round.count;
+  p.roundMeanSum += round.radiance / n;
+  p.emissionRoundMeanSum += round.emission / n;
+  p.inverseCountSum += 1.0 / n;
+  ++p.rounds;
 }
 
 namespace {
-// The unbiased sample variance of n values from their sum and sum of squares, divided by n.
-double varianceOfMeanFromSums(double sum, double sqSum, uint32_t count) {
+// A pixel's estimate: the mean of its samples, or of its rounds' means once it has rounds.
+Vec3 estimate(const Vec3& sum, const Vec3& roundMeanSum, uint32_t count, uint32_t rounds) {
+  if (rounds) return roundMeanSum / static_cast<double>(rounds);
+  return count ? sum / static_cast<double>(count) : Vec3(0.0);
+}
+
+// The unbiased sample variance of n values from their sum and sum of squares.
+double sampleVarianceFromSums(double sum, double sqSum, uint32_t count) {
   if (count < 2) return 0.0;
   const double n = count;
-  return std::max(0.0, (sqSum - sum * sum / n) / (n - 1.0)) / n;
+  return std::max(0.0, (sqSum - sum * sum / n) / (n - 1.0));
 }
 }  // namespace
 
+Rgb Film::mean(int x, int y) const {
+  const Pixel& p = pixel(x, y);
+  return estimate(p.radianceSum, p.roundMeanSum, p.count, p.rounds);
+}
+
+// Var(mean of N) = s^2 / N; Var(sum_r m_r / R) = sum_r (s^2 / n_r) / R^2 (the rounds are
+// independent given their counts, and share the pixel's per-sample variance s^2).
+double Film::varianceOfEstimate(double sampleVariance, const Pixel& p) {
+  // One round is the plain mean (and, so, the same bits).
+  if (p.rounds > 1) return sampleVariance * p.inverseCountSum / (static_cast<double>(p.rounds) * p.rounds);
+  return p.count ? sampleVariance / p.count : 0.0;
+}
+
+double Film::sampleVariance(int x, int y) const {
+  const Pixel& p = pixel(x, y);
+  return sampleVarianceFromSums(p.luminanceSum, p.luminanceSqSum, p.count);
+}
+
 double Film::varianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return varianceOfMeanFromSums(p.luminanceSum, p.luminanceSqSum, p.count);
+  return varianceOfEstimate(sampleVarianceFromSums(p.luminanceSum, p.luminanceSqSum, p.count), p);
 }
 
 double Film::emissionVarianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return varianceOfMeanFromSums(p.emissionLuminanceSum, p.emissionLuminanceSqSum, p.count);
+  return varianceOfEstimate(sampleVarianceFromSums(p.emissionLuminanceSum, p.emissionLuminanceSqSum, p.count), p);
 }
 
 double Film::scatteredVarianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return varianceOfMeanFromSums(p.luminanceSum - p.emissionLuminanceSum, p.scatteredLuminanceSqSum, p.count);
+  return varianceOfEstimate(sampleVarianceFromSums(p.luminanceSum - p.emissionLuminanceSum, p.scatteredLuminanceSqSum, p.count), p);
 }
 
 uint64_t Film::rejectedSamples() const {
@@ -138,11 +172,14 @@ FilmBuffers Film::resolve() const {
       const size_t i = static_cast<size_t>(y) * width_ + x;
       const Pixel& p = pixels_[i];
       const double inv = p.count ? 1.0 / p.count : 0.0;
+      // The features are plain means: only the radiance's estimate must be unbiased.
+      const Rgb radiance = estimate(p.radianceSum, p.roundMeanSum, p.count, p.rounds);
+      const Rgb emission = estimate(p.emissionSum, p.emissionRoundMeanSum, p.count, p.rounds);
       for (int c = 0; c < 3; ++c) {
-        b.beauty[3 * i + c] = toFloat(p.radianceSum[c] * inv);
+        b.beauty[3 * i + c] = toFloat(radiance[c]);
         b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);
         b.normal[3 * i + c] = toFloat(p.normalSum[c] * inv);
-        b.emission[3 * i + c] = toFloat(p.emissionSum[c] * inv);
+        b.emission[3 * i + c] = toFloat(emission[c]);
         b.surfaceAlbedo[3 * i + c] = toFloat(p.surfaceAlbedoSum[c] * inv);
         b.surfaceNormal[3 * i + c] = toFloat(p.surfaceNormalSum[c] * inv);
       }

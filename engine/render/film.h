@@ -4,6 +4,13 @@
 // mean and the variance of the mean come from sum and sum of squares without drift even after
 // very many samples.
 //
+// Two estimators of a pixel (docs/renderer.md "Adaptive sampling"): the mean of its samples, when
+// every pixel takes the same number; and, when the renderer allocates samples in rounds from what
+// earlier rounds measured, the mean of its rounds' means. The second stays unbiased although a
+// round's sample count depends on the earlier samples: each round's mean is an unbiased estimate
+// given the counts (its samples are freshly randomised, independent of the earlier ones), and the
+// rounds are weighted equally, not by a count that depends on the estimates.
+//
 // Thread safety: a pixel is only ever written by one task at a time (the renderer gives each
 // tile to one task), and its samples arrive in sample-index order, so the film is the same
 // bit for bit whatever the thread count.
@@ -51,6 +58,13 @@ struct FilmBuffers {
   std::vector<uint32_t> sampleCount;
 };
 
+// The sums of one pixel's samples in one round (Film::closeRound), as the film recorded them.
+struct RoundSums {
+  Rgb radiance{0.0};
+  Rgb emission{0.0};
+  uint32_t count = 0;
+};
+
 class Film {
  public:
   // Refuses, before allocating, a film that does not fit the memory budget (core/memory_budget.h).
@@ -67,12 +81,20 @@ class Film {
 
   // A sample whose radiance is NaN, infinite or negative is recorded as black and counted as
   // rejected: it would otherwise bias the pixel for ever (an Inf never averages out).
-  void addSample(int x, int y, const PixelSample& sample);
+  // With `round`, the sample also counts in that round's sums.
+  void addSample(int x, int y, const PixelSample& sample, RoundSums* round = nullptr);
+  // Ends one of the pixel's rounds: from now on the pixel's estimate is the mean of its rounds'
+  // means (a round of no samples is refused). A pixel takes either rounds or plain samples.
+  void closeRound(int x, int y, const RoundSums& round);
+  uint32_t rounds(int x, int y) const { return pixel(x, y).rounds; }
+  // The per-sample variance of the luminance (unbiased, 0 below two samples): what the allocation
+  // of the next round reads.
+  double sampleVariance(int x, int y) const;
 
   uint32_t sampleCount(int x, int y) const { return pixel(x, y).count; }
   Rgb mean(int x, int y) const;
-  // Variance of the mean of the luminance: the unbiased sample variance divided by N
-  // (0 with fewer than two samples).
+  // Variance of the pixel's estimate of the luminance: the unbiased sample variance s^2 divided by
+  // N (0 with fewer than two samples); of a mean of R round means, s^2 sum_r (1 / n_r) / R^2.
   double varianceOfMean(int x, int y) const;
   double emissionVarianceOfMean(int x, int y) const;
   double scatteredVarianceOfMean(int x, int y) const;
@@ -100,7 +122,14 @@ class Film {
     uint32_t surfaceDepthCount = 0;
     uint32_t count = 0;
     uint32_t rejected = 0;
+    // The round estimator: sums of the rounds' means, and of 1 / n_r for its variance.
+    Vec3 roundMeanSum{0.0};
+    Vec3 emissionRoundMeanSum{0.0};
+    double inverseCountSum = 0.0;
+    uint32_t rounds = 0;
   };
+  // s^2 / N for plain samples; s^2 sum 1/n_r / R^2 for rounds.
+  static double varianceOfEstimate(double sampleVariance, const Pixel& p);
   const Pixel& pixel(int x, int y) const { return pixels_[static_cast<size_t>(y) * width_ + x]; }
   Pixel& pixel(int x, int y) { return pixels_[static_cast<size_t>(y) * width_ + x]; }
 

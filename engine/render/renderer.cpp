@@ -16,6 +16,7 @@ RendererOptions rendererOptions(const RenderSettings& settings) {
   RendererOptions o;
   o.integrator.maxDepth = static_cast<int>(settings.max_depth);
   o.seed = settings.seed;
+  o.adaptive = settings.adaptive;
   return o;
 }
 
@@ -25,36 +26,67 @@ Renderer::Renderer(std::shared_ptr<const RenderScene> scene, RendererOptions opt
   options_.tileSize = std::max(1, options_.tileSize);
 }
 
+// One camera sample of image pixel (x, y).
+PixelSample Renderer::cameraSample(int x, int y, Sampler& sampler) const {
+  const RenderScene& scene = *scene_;
+  // Box pixel filter: a uniform position inside the pixel (pbrt-v4 section 8.8).
+  const Vec2 jitter = sampler.get2D();
+  const Vec2 lens = sampler.get2D();
+  const Vec2 filmPoint((x + jitter.x) / scene.width, (y + jitter.y) / scene.height);
+  const Ray ray = generateRay(scene.camera, filmPoint, lens);
+  return tracePath(scene, ray, sampler, options_.integrator);
+}
+
+uint64_t Renderer::pixelKey(int x, int y) const {
+  // A pixel's samples depend on its place in the frame alone, so tiles equal the frame.
+  return hashKey(options_.seed, static_cast<uint64_t>(y) * scene_->width + x);
+}
+
 // Image pixels [x0, x1) x [y0, y1) into `film`, whose pixel (0, 0) is image pixel `origin`;
 // samplesFor(count) is how many samples a pixel holding `count` gets. Returns the samples traced.
 template <class SamplesFor>
 uint64_t Renderer::renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1,
                               SamplesFor samplesFor) const {
-  const RenderScene& scene = *scene_;
   uint64_t traced = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       const int fx = x - origin.x0, fy = y - origin.y0;
-      // A pixel's samples depend on its place in the frame alone, so tiles equal the frame.
-      const uint64_t pixelKey = hashKey(options_.seed, static_cast<uint64_t>(y) * scene.width + x);
+      const uint64_t key = pixelKey(x, y);
       const uint32_t first = film.sampleCount(fx, fy);
       const uint32_t count = samplesFor(first);
       for (uint32_t s = 0; s < count; ++s) {
-        Sampler sampler(options_.sampler, pixelKey, first + s);
-        // Box pixel filter: a uniform position inside the pixel (pbrt-v4 section 8.8).
-        const Vec2 jitter = sampler.get2D();
-        const Vec2 lens = sampler.get2D();
-        const Vec2 filmPoint((x + jitter.x) / scene.width, (y + jitter.y) / scene.height);
-        const Ray ray = generateRay(scene.camera, filmPoint, lens);
-        film.addSample(fx, fy, tracePath(scene, ray, sampler, options_.integrator));
+        Sampler sampler(options_.sampler, key, first + s);
+        film.addSample(fx, fy, cameraSample(x, y, sampler));
       }
       traced += count;
     }
   return traced;
 }
 
-template <class SamplesFor>
-PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, SamplesFor samplesFor) const {
+// The round's samples of pixels [x0, x1) x [y0, y1), skipping pixels that already have the round.
+uint64_t Renderer::renderRoundTile(Film& film, const SampleRound& round, int x0, int y0, int x1, int y1) const {
+  uint64_t traced = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      if (film.rounds(x, y) > round.round) continue;
+      // A fresh scramble per round: the round's samples are independent of the earlier rounds',
+      // whose values chose their count (what keeps the round's mean unbiased, render/film.h). The
+      // first round, uniform, is the uniform sequence's start: up to 4 spp, adaptive = uniform.
+      const uint64_t key = round.round == 0 ? pixelKey(x, y) : hashKey(pixelKey(x, y), uint64_t{round.round});
+      const uint32_t count = round.samplesAt(x, y, film.width());
+      RoundSums sums;
+      for (uint32_t s = 0; s < count; ++s) {
+        Sampler sampler(options_.sampler, key, s);
+        film.addSample(x, y, cameraSample(x, y, sampler), &sums);
+      }
+      film.closeRound(x, y, sums);
+      traced += count;
+    }
+  return traced;
+}
+
+template <class RenderTile>
+PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, RenderTile renderTilePixels) const {
   const RenderScene& scene = *scene_;
   if (bounds.x0 < 0 || bounds.y0 < 0 || bounds.x1 > scene.width || bounds.y1 > scene.height || bounds.width() < 1 ||
       bounds.height() < 1)
@@ -81,7 +113,7 @@ PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToke
       // The thread's own counter: valid because a tile runs to its end on one thread (tracePath
       // starts no TBB work, so nothing is stolen in between); nested parallelism would break it.
       const uint64_t raysBefore = EmbreeScene::raysTracedByThisThread();
-      const uint64_t tileSamples = renderTile(film, bounds, x0, y0, x1, y1, samplesFor);
+      const uint64_t tileSamples = renderTilePixels(x0, y0, x1, y1);
       rays.fetch_add(EmbreeScene::raysTracedByThisThread() - raysBefore, std::memory_order_relaxed);
       samples.fetch_add(tileSamples, std::memory_order_relaxed);
       tilesDone.fetch_add(1, std::memory_order_relaxed);
@@ -101,12 +133,24 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
 PassResult Renderer::renderPass(Film& film, const PixelBounds& bounds, int samplesPerPixel,
                                 const CancelToken& cancel) const {
   const uint32_t n = static_cast<uint32_t>(std::max(samplesPerPixel, 0));
-  return run(film, bounds, cancel, [n](uint32_t) { return n; });
+  return run(film, bounds, cancel, [&](int x0, int y0, int x1, int y1) {
+    return renderTile(film, bounds, x0, y0, x1, y1, [n](uint32_t) { return n; });
+  });
 }
 
 PassResult Renderer::renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel) const {
+  const PixelBounds bounds = frame();
+  return run(film, bounds, cancel, [&](int x0, int y0, int x1, int y1) {
+    return renderTile(film, bounds, x0, y0, x1, y1,
+                      [samplesPerPixel](uint32_t count) { return count < samplesPerPixel ? samplesPerPixel - count : 0u; });
+  });
+}
+
+PassResult Renderer::renderRound(Film& film, const SampleRound& round, const CancelToken& cancel) const {
+  if (round.samples.size() != static_cast<size_t>(film.width()) * film.height())
+    throw GlowError("renderer: a sample round planned for another film");
   return run(film, frame(), cancel,
-             [samplesPerPixel](uint32_t count) { return count < samplesPerPixel ? samplesPerPixel - count : 0u; });
+             [&](int x0, int y0, int x1, int y1) { return renderRoundTile(film, round, x0, y0, x1, y1); });
 }
 
 }  // namespace glow

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "render/adaptive_sampling.h"
 #include "render/film.h"
 #include "render/path_tracer.h"
 #include "render/render_scene.h"
@@ -22,11 +23,14 @@ struct RendererOptions {
   IntegratorSettings integrator;
   SamplerKind sampler = SamplerKind::Sobol;
   uint64_t seed = 0;
+  // Whole-frame final renders and the viewport sample adaptively (render/adaptive_sampling.h);
+  // renderPass and renderPassTo always sample uniformly.
+  bool adaptive = false;
   int tileSize = 16;
   bool operator==(const RendererOptions&) const = default;
 };
 
-// The options the preset's render settings ask for (max_depth, seed).
+// The options the preset's render settings ask for (max_depth, seed, adaptive).
 RendererOptions rendererOptions(const RenderSettings& settings);
 
 // Checked before every tile. Cancelled once *generation differs from expected (the editor's
@@ -75,6 +79,11 @@ class Renderer {
   // after a cancelled pass, the same call finishes it, and the film is bit for bit the one an
   // uninterrupted pass makes (a pixel's samples are keyed by their index, added in order).
   PassResult renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel = {}) const;
+  // Adaptive sampling (render/adaptive_sampling.h): one round of the whole frame, each pixel the
+  // count `round` gives it, in a sequence of its own per round. Pixels that already have the round
+  // are skipped, so after a cancel the same call with the same plan finishes it, and the film is
+  // bit for bit the uninterrupted one's.
+  PassResult renderRound(Film& film, const SampleRound& round, const CancelToken& cancel = {}) const;
   PixelBounds frame() const { return {0, 0, scene_->width, scene_->height}; }
 
   const RenderScene& scene() const { return *scene_; }
@@ -82,11 +91,15 @@ class Renderer {
   const RendererOptions& options() const { return options_; }
 
  private:
+  // renderTilePixels(x0, y0, x1, y1) renders one tile and returns the samples it traced.
+  template <class RenderTile>
+  PassResult run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, RenderTile renderTilePixels) const;
   // samplesFor(count) is how many samples a pixel holding `count` gets.
   template <class SamplesFor>
-  PassResult run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, SamplesFor samplesFor) const;
-  template <class SamplesFor>
   uint64_t renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, SamplesFor samplesFor) const;
+  uint64_t renderRoundTile(Film& film, const SampleRound& round, int x0, int y0, int x1, int y1) const;
+  PixelSample cameraSample(int x, int y, Sampler& sampler) const;
+  uint64_t pixelKey(int x, int y) const;
 
   std::shared_ptr<const RenderScene> scene_;
   RendererOptions options_;

@@ -43,6 +43,7 @@ struct RenderSettings {
   int64_t spp = 64;        // samples per pixel for a final render
   int64_t max_depth = 8;   // path vertices after the camera
   uint64_t seed = 0;
+  bool adaptive = true;    // spend the samples where the noise is (docs/renderer.md "Adaptive sampling")
   bool denoise = false;
   DenoiserKind denoiser = DenoiserKind::Builtin;
   bool half_float = false;  // EXR colour passes as 16-bit half floats
@@ -52,6 +53,10 @@ struct RenderSettings {
     v("spp", spp, Range{1, 1 << 20}, "samples per pixel of a final render");
     v("max_depth", max_depth, Range{0, 1024}, "path vertices after the camera");
     v("seed", seed, "sampler seed");
+    v("adaptive", adaptive,
+      "adaptive sampling: spp is the average, spent in rounds of 4 where the relative noise is (each pixel "
+      "1/4 to 4 times the average, unbiased); false: every pixel takes spp. Tiles and regions always sample "
+      "uniformly");
     v("denoise", denoise, "also write the denoised image");
     v("denoiser", denoiser,
       Choices<DenoiserKind>{{{"builtin", DenoiserKind::Builtin}, {"oidn", DenoiserKind::OpenImageDenoise}}},

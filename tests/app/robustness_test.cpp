@@ -179,7 +179,7 @@ TEST(Robustness, TimeIsHonouredWithinAPass) {
   const auto r = test::runCommand(test::cli() + " render " + kDefaultPreset + " --resolution 2560x1440 --time 1 -o " + dir.file("t.png"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("--time ran out during pass 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--time ran out during the last pass"), std::string::npos) << r.output;
   const double rendered = std::stod(r.output.substr(r.output.find(" spp in ") + 8));
   std::cout << "[ time     ] --time 1 at 2560x1440: rendering took " << rendered << " s, the command " << seconds << " s\n";
   EXPECT_LT(rendered, 1.5) << "the render ran past its time by more than a few tiles";

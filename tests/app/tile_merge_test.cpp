@@ -14,7 +14,8 @@ namespace glow {
 namespace {
 
 std::string render(const std::string& preset, const std::string& extra, int spp = 3) {
-  return test::cli() + " render " + preset + " --spp " + std::to_string(spp) + " --set /camera/exposure_ev=0.7 " + extra;
+  return test::cli() + " render " + preset + " --spp " + std::to_string(spp) +
+         " --set /camera/exposure_ev=0.7 --set /render/adaptive=false " + extra;  // tiles never adapt
 }
 
 TEST(TileMerge, RegionsMergeIntoTheWholeFrameBitForBitOnEveryChannel) {

@@ -19,6 +19,7 @@
 #include "pipeline/stage_cache.h"
 #include "render/oidn_denoiser.h"
 #include "support/eventually.h"
+#include "support/exr_compare.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -52,12 +53,15 @@ std::vector<std::string> keys(const ExrContents& c) {
 }
 
 // A small version of the default scene, saved as a preset the CLI can read.
-Scene smallDefaultScene(const test::TempDir& dir) {
+// Uniform sampling unless asked: the viewport's adaptive rounds are its pass size, a final
+// render's 4 samples (render/adaptive_sampling.h), so only uniform films are the same in all three.
+Scene smallDefaultScene(const test::TempDir& dir, bool adaptive = false, int64_t spp = 3) {
   Scene scene = readPresetFile(std::string(GLOW_RESOURCE_DIR) + "/default.json");
   scene.render.width = 48;
   scene.render.height = 27;
-  scene.render.spp = 3;
+  scene.render.spp = spp;
   scene.render.denoise = true;
+  scene.render.adaptive = adaptive;
   return savePreset(scene, dir.file("small.json"));
 }
 
@@ -104,6 +108,23 @@ TEST(FinalRender, TheCliTheEditorsExportAndTheViewportFilmWriteTheSameEXR) {
   // the viewport, whose passes add samples in the same order.
   EXPECT_EQ(a.pixels, b.pixels);
   EXPECT_EQ(a.pixels, c.pixels);
+}
+
+TEST(FinalRender, TheCliAndTheEditorsExportSampleAdaptivelyTheSame) {
+  test::TempDir dir;
+  Scene scene = smallDefaultScene(dir, /*adaptive=*/true, /*spp=*/10);
+  scene.render.denoise = false;
+  savePreset(scene, dir.file("small.json"));
+  const auto cli = test::runCommand(test::cli() + " render " + dir.file("small.json") + " -o " + dir.file("cli.exr"));
+  ASSERT_EQ(cli.exit_code, 0) << cli.output;
+  StageCache cache;
+  ui::ExportJob job;
+  ASSERT_TRUE(job.start(cache.update(scene), ui::ExportRequest{dir.file("export.exr"), 48, 27, 10, false}));
+  std::optional<ui::ExportOutcome> outcome;
+  ASSERT_TRUE(eventually([&] { return (outcome = job.takeResult()).has_value(); }));
+  ASSERT_EQ(outcome->kind, ui::ExportOutcome::Kind::Written) << outcome->message;
+  EXPECT_EQ(readBack(dir.file("cli.exr")).glowAttributes.at("glow:spp"), "10");
+  EXPECT_EQ(test::channelDifference(dir.file("cli.exr"), dir.file("export.exr")), "");
 }
 
 TEST(FinalRender, ADenoiserThatFailsLeavesTheRenderWritten) {

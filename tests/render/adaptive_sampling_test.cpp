@@ -1,0 +1,242 @@
+// Adaptive sampling (render/adaptive_sampling.h): the round estimator is unbiased although each
+// round's counts depend on the earlier samples, its variance is what the film reports, the shares
+// follow the noise, and an adaptive render is the same bit for bit on any thread count and after a
+// cancelled round is finished.
+#include "render/adaptive_sampling.h"
+
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "core/rng.h"
+#include "glow_scenes.h"
+#include "pipeline/final_render.h"
+
+namespace glow {
+namespace {
+
+// Runs `rounds` adaptive rounds on a synthetic film: pixel i's samples are drawn by draw(i, rng),
+// freshly seeded per (trial, pixel, round) as the renderer's per-round scramble is. Returns, per
+// pixel, the film's estimate and the plain mean of the same samples (what weighting by count gives).
+template <class Draw>
+void runSyntheticRounds(Film& film, int rounds, uint32_t average, uint64_t trial, Draw draw,
+                        std::vector<double>& estimate, std::vector<double>& plainMean) {
+  const int w = film.width(), h = film.height();
+  film.clear();
+  std::vector<double> sum(static_cast<size_t>(w) * h, 0.0);
+  std::vector<uint32_t> count(sum.size(), 0);
+  for (int r = 0; r < rounds; ++r) {
+    const SampleRound plan = planSampleRound(film, average);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const size_t i = static_cast<size_t>(y) * w + x;
+        Pcg32 rng(hashKey(trial, i, r));
+        RoundSums sums;
+        for (uint32_t s = 0; s < plan.samplesAt(x, y, w); ++s) {
+          PixelSample sample;
+          sample.radiance = Rgb(draw(i, rng));
+          film.addSample(x, y, sample, &sums);
+          sum[i] += sample.radiance.x;
+          ++count[i];
+        }
+        film.closeRound(x, y, sums);
+      }
+  }
+  estimate.resize(sum.size());
+  plainMean.resize(sum.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      estimate[i] = luminance(film.mean(x, y));
+      plainMean[i] = sum[i] / count[i];
+    }
+}
+
+// Rare bright paths, the case where a noise-driven allocation goes wrong (Cycles' far rows): pixel
+// i finds a value v_i with probability p_i, so its true mean is p_i v_i. A pixel that has seen
+// nothing looks noiseless and gets the fewest samples; one that has found a path gets the most.
+TEST(AdaptiveSampling, TheRoundEstimatorIsUnbiasedWhereTheAllocationFollowsRarePaths) {
+  constexpr int kW = 6, kH = 6, kRounds = 6;
+  constexpr int kTrials = 6000;
+  auto probability = [](size_t i) { return 0.01 + 0.004 * static_cast<double>(i % 7); };
+  auto value = [](size_t i) { return 20.0 + 5.0 * static_cast<double>(i % 5); };
+  auto draw = [&](size_t i, Pcg32& rng) { return rng.nextDouble() < probability(i) ? value(i) : 0.0; };
+
+  Film film(kW, kH);
+  std::vector<double> estimate, plain;
+  std::vector<double> sum(kW * kH, 0.0), sumSq(kW * kH, 0.0), plainSum(kW * kH, 0.0);
+  for (int t = 0; t < kTrials; ++t) {
+    runSyntheticRounds(film, kRounds, 4, static_cast<uint64_t>(t), draw, estimate, plain);
+    for (size_t i = 0; i < sum.size(); ++i) {
+      sum[i] += estimate[i];
+      sumSq[i] += estimate[i] * estimate[i];
+      plainSum[i] += plain[i];
+    }
+  }
+  // The image's mean over the trials against the truth, and each pixel's within 4.5 sigma
+  // (36 pixels: a false alarm about once in 4000 runs; the seeds are fixed, so never here).
+  double truthSum = 0.0, estimateSum = 0.0, plainTotal = 0.0, varianceSum = 0.0;
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const double truth = probability(i) * value(i);
+    const double mean = sum[i] / kTrials;
+    const double variance = std::max(0.0, sumSq[i] / kTrials - mean * mean) / kTrials;
+    EXPECT_NEAR(mean, truth, 4.5 * std::sqrt(variance)) << "pixel " << i;
+    truthSum += truth;
+    estimateSum += mean;
+    plainTotal += plainSum[i] / kTrials;
+    varianceSum += variance;
+  }
+  const double sigma = std::sqrt(varianceSum);
+  std::printf("[ adaptive ] image mean: truth %.5f, rounds' means %.5f (%.2f sigma), plain mean %.5f (%.2f sigma)\n",
+              truthSum / sum.size(), estimateSum / sum.size(), (estimateSum - truthSum) / sigma,
+              plainTotal / sum.size(), (plainTotal - truthSum) / sigma);
+  EXPECT_NEAR(estimateSum, truthSum, 4.0 * sigma);
+}
+
+// Var(sum_r m_r / R) = s^2 sum_r (1 / n_r) / R^2: the film's variance of its estimate against the
+// spread of the estimate over independent trials, with shares that differ from pixel to pixel.
+TEST(AdaptiveSampling, TheReportedVarianceIsTheEstimatesVariance) {
+  constexpr int kW = 8, kH = 4, kRounds = 5, kTrials = 3000;
+  // The left half exponential (relative noise 1), the right half uniform (1 / sqrt 3), each pixel
+  // its own scale: the halves take different shares.
+  auto draw = [](size_t i, Pcg32& rng) {
+    const double u = rng.nextDouble();
+    return (i % kW < kW / 2) ? -std::log(1.0 - u) * (1.0 + 0.2 * i) : 2.0 * u * (1.0 + 0.1 * i);
+  };
+  Film film(kW, kH);
+  std::vector<double> estimate, plain;
+  std::vector<double> sum(kW * kH, 0.0), sumSq(kW * kH, 0.0), reported(kW * kH, 0.0);
+  for (int t = 0; t < kTrials; ++t) {
+    runSyntheticRounds(film, kRounds, 4, 1000000u + t, draw, estimate, plain);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const size_t i = static_cast<size_t>(y) * kW + x;
+        sum[i] += estimate[i];
+        sumSq[i] += estimate[i] * estimate[i];
+        reported[i] += film.varianceOfMean(x, y);
+      }
+  }
+  bool sharesDiffer = false;
+  const SampleRound last = planSampleRound(film, 4);
+  for (uint16_t n : last.samples) sharesDiffer |= n != last.samples[0];
+  EXPECT_TRUE(sharesDiffer) << "the test needs pixels of different shares";
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const double mean = sum[i] / kTrials;
+    const double empirical = sumSq[i] / kTrials - mean * mean;
+    // The sample variance of 3000 trials is within about 10% (heavier tails: a little more).
+    EXPECT_NEAR(reported[i] / kTrials / empirical, 1.0, 0.15) << "pixel " << i;
+  }
+}
+
+// A glowing strand over the materials scene: the strand's and the glass's pixels are the noisy ones.
+testing::GlowTestScene strandScene() {
+  Scene scene = testing::materialsScene(32, 24);
+  scene.discharge = testing::constantStrandSettings(0.03);
+  scene.strands.push_back(ExplicitStrand{testing::straightCurve(Vec3(-1, 1.2, 0.2), Vec3(1, 0.9, -0.2))});
+  return testing::buildGlowScene(scene);
+}
+
+TEST(AdaptiveSampling, NoisierPixelsTakeMoreSamplesAndTheAverageIsTheBudget) {
+  const auto g = strandScene();
+  RendererOptions options = rendererOptions(g.scene.render);
+  const Renderer renderer(g.render, options);
+  Film film(32, 24);
+  for (int r = 0; r < 4; ++r) renderer.renderRound(film, planSampleRound(film, 8));
+  const SampleRound next = planSampleRound(film, 8);
+  // Shares ranked by the pixels' relative noise sigma / mu: the noisiest tenth against the quietest.
+  std::vector<std::pair<double, uint16_t>> byNoise;
+  double total = 0.0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const double mu = luminance(film.mean(x, y));
+      byNoise.emplace_back(std::sqrt(film.sampleVariance(x, y)) / (mu + 1e-3), next.samplesAt(x, y, 32));
+      total += next.samplesAt(x, y, 32);
+    }
+  std::sort(byNoise.begin(), byNoise.end());
+  const size_t tenth = byNoise.size() / 10;
+  double quiet = 0.0, noisy = 0.0;
+  for (size_t i = 0; i < tenth; ++i) {
+    quiet += byNoise[i].second;
+    noisy += byNoise[byNoise.size() - 1 - i].second;
+  }
+  std::printf("[ adaptive ] shares: quietest tenth %.2f, noisiest tenth %.2f, average %.2f samples\n", quiet / tenth,
+              noisy / tenth, total / byNoise.size());
+  EXPECT_GT(noisy, 3.0 * quiet);
+  EXPECT_LE(*std::max_element(next.samples.begin(), next.samples.end()), 32);
+  EXPECT_GE(*std::min_element(next.samples.begin(), next.samples.end()), 2);
+  // The clamps move the average off the budget, but not far.
+  EXPECT_NEAR(total / byNoise.size(), 8.0, 3.0);
+}
+
+bool sameEstimates(const Film& a, const Film& b) {
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if (a.mean(x, y) != b.mean(x, y) || a.sampleCount(x, y) != b.sampleCount(x, y) ||
+          a.varianceOfMean(x, y) != b.varianceOfMean(x, y))
+        return false;
+  return true;
+}
+
+TEST(AdaptiveSampling, TheSameImageBitForBitOnOneAndTwoThreads) {
+  const auto g = strandScene();
+  RendererOptions options = rendererOptions(g.scene.render);
+  options.tileSize = 8;
+  auto renderOn = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const Renderer renderer(g.render, options);
+    Film film(32, 24);
+    for (int r = 0; r < 3; ++r) renderer.renderRound(film, planSampleRound(film, 4));
+    return film;
+  };
+  EXPECT_TRUE(sameEstimates(renderOn(1), renderOn(2)));
+}
+
+TEST(AdaptiveSampling, ACancelledRoundIsFinishedBitForBitWithItsPlan) {
+  const Scene scene = testing::materialsScene(64, 64);
+  RendererOptions options = rendererOptions(scene.render);
+  options.tileSize = 8;
+  const Renderer renderer(testing::build(scene), options);
+  Film reference(64, 64), film(64, 64);
+  for (Film* f : {&reference, &film}) renderer.renderRound(*f, planSampleRound(*f, 2));
+  renderer.renderRound(reference, planSampleRound(reference, 2));
+
+  const SampleRound plan = planSampleRound(film, 2);
+  std::atomic<uint64_t> generation{1};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    generation = 2;
+  });
+  renderer.renderRound(film, plan, CancelToken{&generation, 1});
+  stopper.join();
+  // The film has rounds 1 and 2 mixed now; planning again would read the part-done round, so the
+  // plan is what finishes it.
+  const PassResult rest = renderer.renderRound(film, plan);
+  EXPECT_TRUE(rest.completed);
+  EXPECT_TRUE(sameEstimates(film, reference));
+}
+
+TEST(AdaptiveSampling, AFinalRenderAdaptsAndItsTilesSampleUniformly) {
+  const auto g = strandScene();
+  RendererOptions options = rendererOptions(g.scene.render);
+  ASSERT_TRUE(options.adaptive) << "render.adaptive defaults to true";
+  const Renderer renderer(g.render, options);
+  FinalRenderRequest request;
+  request.spp = 10;  // rounds of 4, 4 and 2
+  const FinalRender whole = renderFinal(renderer, request);
+  EXPECT_EQ(whole.spp, 10);
+  const auto [lo, hi] = std::minmax_element(whole.film.sampleCount.begin(), whole.film.sampleCount.end());
+  EXPECT_LT(*lo, 10u);
+  EXPECT_GT(*hi, 10u);
+  request.region = PixelBounds{0, 0, 32, 12};
+  const FinalRender tile = renderFinal(renderer, request);
+  for (uint32_t n : tile.film.sampleCount) ASSERT_EQ(n, 10u);
+}
+
+}  // namespace
+}  // namespace glow
