@@ -737,6 +737,23 @@ def startup_section(cfg, glow, scratch):
     return md
 
 
+# Sections of the page that other commands measure and write (bench/cycles_race/race.py: it needs
+# Blender and a quarter of an hour), kept as they are when this script rewrites the page.
+KEPT_SECTIONS = ["## Glow against Cycles"]
+
+
+def kept_sections(page):
+    if not page.exists():
+        return ""
+    text, kept = page.read_text(), ""
+    for title in KEPT_SECTIONS:
+        start = text.find("\n" + title + "\n")
+        if start >= 0:
+            end = text.find("\n## ", start + 1)
+            kept += "\n\n" + text[start + 1:end + 1 if end >= 0 else len(text)].rstrip("\n") + "\n"
+    return kept
+
+
 def machine():
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     return cpu, os.cpu_count()
@@ -799,7 +816,12 @@ def main():
             "[scaling](#scaling-with-strands-and-mesh-faces), [the extreme sweep](#the-extreme-sweep), "
             "[start-up](#start-up).", "",
             "In short (each from its section below):", ""] + [f"- {h}" for h in HEADLINES] + [""]
-    (out / "performance.md").write_text("\n".join(head + body))
+    page = out / "performance.md"
+    kept = kept_sections(page)
+    if kept:
+        i = next(i for i, line in enumerate(head) if line.startswith("Sections: "))
+        head[i] = head[i][:-1] + ", [Glow against Cycles](#glow-against-cycles) (its own command, bench/cycles_race/race.py)."
+    page.write_text("\n".join(head + body) + kept)
     print(f"report: wrote {out / 'performance.md'} in {minutes:.1f} min", file=sys.stderr)
 
 
