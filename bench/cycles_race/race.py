@@ -4,7 +4,8 @@
     /usr/bin/python3 bench/cycles_race/race.py [--glow build/release/glow] [--blender blender]
         [--out /tmp/cycles-race] [--doc docs/performance.md]
 
-A benchmark, not a test. The scene is bench/cycles_race/column.json (a Gaussian neon column of
+A benchmark, not a test (CI does not run it). It needs Debian's `blender`, `python3-numpy` and
+`python3-openimageio` (`apt-get install blender python3-numpy python3-openimageio`). The scene is bench/cycles_race/column.json (a Gaussian neon column of
 constant emission over a Lambertian floor, black environment); cycles_twin.py builds the same
 scene in Cycles from that file. The run:
 
