@@ -65,11 +65,13 @@ SECTION = "## Glow against Cycles"
 
 
 # --- running the renderers -----------------------------------------------------------------------
-def glow_render(args, spp, seed, out, denoise=False):
+def glow_render(args, spp, seed, out, denoise=False, uniform=False):
     cmd = [args.glow, "render", str(PRESET), "--spp", str(spp), "--seed", str(seed),
            "--threads", str(args.threads), "-o", str(out), "--json"]
     if denoise:
         cmd.append("--denoise")
+    if uniform:  # every pixel spp samples, instead of the default adaptive rounds (docs/renderer.md)
+        cmd += ["--set", "/render/adaptive=false"]
     start = time.perf_counter()
     res = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.perf_counter() - start
@@ -194,12 +196,13 @@ def step_bias(args, classes):
     return float(a / b - 1.0)
 
 
-def glow_errors(args, spp, glow_ref, classes, denoise=False):
+def glow_errors(args, spp, glow_ref, classes, denoise=False, uniform=False):
     """RMSE per class of Glow at spp (cached per spp): raw, or denoised for the whole image."""
-    cache = args.glow_errors_cache.setdefault("denoised" if denoise else "raw", {})
+    kind = ("denoised" if denoise else "raw") + ("-uniform" if uniform else "")
+    cache = args.glow_errors_cache.setdefault(kind, {})
     if spp not in cache:
-        out = args.out / f"glow-{'denoised' if denoise else 'raw'}-{spp}spp.exr"
-        glow_render(args, spp, TEST_SEED, out, denoise=denoise)
+        out = args.out / f"glow-{kind}-{spp}spp.exr"
+        glow_render(args, spp, TEST_SEED, out, denoise=denoise, uniform=uniform)
         ref = glow_beauty(glow_ref)
         if denoise:
             raw, den = glow_beauty(out, raw=True), glow_beauty(out)
@@ -210,9 +213,9 @@ def glow_errors(args, spp, glow_ref, classes, denoise=False):
     return cache[spp]
 
 
-def spp_to_reach(args, target, cls, glow_ref, classes, denoise=False):
+def spp_to_reach(args, target, cls, glow_ref, classes, denoise=False, uniform=False):
     """The least spp whose RMSE meets target: doubling to a bracket, then bisection."""
-    err = lambda n: glow_errors(args, n, glow_ref, classes, denoise)[cls]
+    err = lambda n: glow_errors(args, n, glow_ref, classes, denoise, uniform)[cls]
     if err(1) <= target:
         return 1
     lo, hi = 1, 2
@@ -238,12 +241,14 @@ def timed_runs(args, rows):
         c["own"] = cycles_own_render_time(args.out / "cycles-timed.exr")
         cycles.append(c)
         for r in rows:
-            g = glow_render(args, r["spp"], TEST_SEED, args.out / "glow-timed.exr", denoise=r["denoise"])
+            g = glow_render(args, r["spp"], TEST_SEED, args.out / "glow-timed.exr", denoise=r["denoise"],
+                            uniform=r["uniform"])
             g["trace"] = g["render_seconds"] + g["denoise_seconds"]
             if not r["denoise"]:
                 # An EXR makes Glow trace the glow's level set for its feature buffers (docs/cli.md),
                 # which Cycles without denoising passes does not do; a PNG alone skips it.
-                g["png_trace"] = glow_render(args, r["spp"], TEST_SEED, args.out / "glow-timed.png")["render_seconds"]
+                g["png_trace"] = glow_render(args, r["spp"], TEST_SEED, args.out / "glow-timed.png",
+                                             uniform=r["uniform"])["render_seconds"]
             glow[r["label"]].append(g)
         print(f"rep {rep + 1}/{args.reps}: cycles {c['trace']:.3f} s;"
               + "".join(f" {k} {v[-1]['trace']:.3f} s;" for k, v in glow.items()), flush=True)
@@ -325,7 +330,7 @@ def markdown(res):
               "in brackets relative to the class's mean). Glow time: its path-tracing time (`render_seconds`); "
               f"Cycles time: its {res['cycles_spp']}-spp render call minus a 1-spp one in the same process; process "
               "start-up excluded from both (wall times below):", "",
-              f"| pixel class | Cycles {res['cycles_spp']}-spp RMSE | Glow spp to reach it | Glow RMSE there | "
+              f"| pixel class | Cycles {res['cycles_spp']}-spp RMSE | Glow spp to reach it (adaptive: the average) | Glow RMSE there | "
               "Glow time | Cycles time | Glow/Cycles |",
               "|---|---|---|---|---|---|---|"]
     for r in res["rows"]:
@@ -362,7 +367,19 @@ def what_it_shows(res):
             "cross it (Cycles does not light-sample volume emission). On the column's own pixels both estimate "
             f"the same line integral through each pixel's footprint: Glow needs {col['spp']} spp against "
             f"Cycles' {res['cycles_spp']}, at {glow_rate:.2f} M samples/s against Cycles' {cycles_rate:.2f} "
-            "M samples/s (the whole frame's samples over the time, this run).")
+            "M samples/s (the whole frame's samples over the time, this run)." + adaptive_sentence(row))
+
+
+def adaptive_sentence(row):
+    """What adaptive sampling (the default) changed, when the run has the uniform rows."""
+    pairs = [(name, row[name], row.get(name + ", Glow uniform")) for name in ("whole image", "lit floor", "column")]
+    pairs = [p for p in pairs if p[2]]
+    if not pairs:
+        return ""
+    return (" Adaptive sampling (Glow's default, docs/renderer.md) against uniform, the same spp on average: "
+            + "; ".join(f"{n} {a['spp']} against {u['spp']} spp, {fmt_time(a['glow_time'])} against "
+                        f"{fmt_time(u['glow_time'])}" for n, a, u in pairs)
+            + " (it spends samples by relative noise, so it favours the noisy floor over the column).")
 
 
 def write_doc(path, text):
@@ -392,6 +409,7 @@ def parse_args():
     p.add_argument("--step-check-spp", type=int, default=1024)
     p.add_argument("--fresh", action="store_true", help="render the references again")
     p.add_argument("--no-denoise", action="store_true", help="leave out the denoised row")
+    p.add_argument("--no-uniform", action="store_true", help="leave out the rows of Glow sampling uniformly")
     p.add_argument("--report-only", action="store_true", help="only write the report again from --out/race.json")
     p.add_argument("--doc", type=Path, help="write the section into this page (docs/performance.md)")
     return p.parse_args()
@@ -452,14 +470,17 @@ def main():
     rows = []
     for name, mask in classes.items():
         target = rmse(c, cref, mask, args.cycles_spp, args.cycles_ref_spp)
-        rows.append({"label": name, "class": name, "denoise": False, "target": target,
+        rows.append({"label": name, "class": name, "denoise": False, "uniform": False, "target": target,
                      "target_rel": target / float(cref[mask].mean())})
     if not args.no_denoise:
         whole = rows[0]
         rows.append(dict(whole, label="whole image, Glow denoised", denoise=True))
+    if not args.no_uniform:
+        # The same classes with Glow's adaptive sampling off (render.adaptive false): what it buys.
+        rows += [dict(r, label=r["label"] + ", Glow uniform", uniform=True) for r in rows if not r["denoise"]]
     for r in rows:
-        r["spp"] = spp_to_reach(args, r["target"], r["class"], glow_ref, classes, r["denoise"])
-        r["glow_rmse"] = glow_errors(args, r["spp"], glow_ref, classes, r["denoise"])[r["class"]]
+        r["spp"] = spp_to_reach(args, r["target"], r["class"], glow_ref, classes, r["denoise"], r["uniform"])
+        r["glow_rmse"] = glow_errors(args, r["spp"], glow_ref, classes, r["denoise"], r["uniform"])[r["class"]]
         print(f"{r['label']}: Cycles {args.cycles_spp} spp RMSE {r['target']:.4g}; Glow reaches it at "
               f"{r['spp']} spp ({r['glow_rmse']:.4g})", flush=True)
         if r["spp"] == 1:
