@@ -9,6 +9,7 @@
 #include "render/denoiser/guide.h"
 #include "render/denoiser/illumination.h"
 #include "render/denoiser/light_layer.h"
+#include "render/denoiser/numerics.h"
 #include "render/oidn_denoiser.h"
 
 namespace glow {
@@ -105,6 +106,9 @@ struct Workspace {
   DenoisedImage image;
 
   void denoise(const DenoiserInput& input, const DenoiserSettings& settings) {
+    // The calling thread's part (the scattered radiance, what runs between the passes); the
+    // passes' tasks set it again for themselves (render/denoiser/numerics.h).
+    const denoiser::ScopedFloatEnvironment environment;
     validate(input);
     validate(settings);
     image.width = input.width;

@@ -8,7 +8,8 @@
 // Given the film's light-path split, the emission the camera sees directly and the light the
 // surfaces scatter are filtered apart, each with its own guide (render/denoiser/light_layer.h).
 //
-// The result is a pure function of the input: the same on any thread count, always finite.
+// The result is a pure function of the input: the same on any thread count and on any thread,
+// whatever floating-point environment the caller runs in (render/denoiser/numerics.h), always finite.
 #include <cstdint>
 #include <memory>
 #include <span>

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +13,12 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <thread>
 #include <utility>
 #include <vector>
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 #include "core/error.h"
 #include "core/math.h"
@@ -525,6 +530,61 @@ TEST(Denoiser, IsBitIdenticalOnAnyThreadCount) {
     const std::vector<float> serial = denoiseOn(1), parallel = denoiseOn(2);
     ASSERT_EQ(serial.size(), parallel.size());
     EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0);
+  }
+}
+
+// The film with its variances scaled down to at most FLT_MIN, most of them subnormal: what the
+// a-trous levels make of the small variances of an emission layer, where the squared weights of
+// far taps meet variances of 1e-23 (the default scene at 48x27 holds such pixels), here in every
+// pixel. A subnormal variance counted as zero makes a pixel noise-free, and it is not filtered.
+DenoiserBuffers withSubnormalVariances(DenoiserBuffers film) {
+  for (std::vector<float>* v : {&film.variance, &film.emissionVariance, &film.scatteredVariance}) {
+    const float largest = v->empty() ? 0.0f : *std::max_element(v->begin(), v->end());
+    for (float& x : *v) x = largest > 0.0f ? float(double(x) / largest * std::numeric_limits<float>::min()) : x;
+  }
+  return film;
+}
+
+#if defined(__x86_64__)
+constexpr unsigned kFlushToZeroAndDenormalsAreZero = 0x8040;  // MXCSR bits 15 and 6
+#endif
+
+// The result is a function of the input alone, not of the thread that asks for it nor of the
+// floating-point environment that thread or its TBB tasks run in. Embree's rtcCommitScene sets
+// flush-to-zero and denormals-are-zero while it builds, and a thread whose first TBB algorithm it
+// runs keeps them in its TBB arena for every task after: the main thread of a program that loads
+// a scene first, but not a std::thread started later, so the same film was denoised differently
+// on the two (render/denoiser/numerics.h, ScopedFloatEnvironment).
+TEST(Denoiser, IsBitIdenticalOnAnyThreadWhateverItsFloatEnvironment) {
+  for (const DenoiserBuffers& film : threadTestFilms()) {
+    const DenoiserBuffers tiny = withSubnormalVariances(film);
+    const DenoiserInput input = inputOf(tiny);
+    const std::vector<float> onMain = denoise(input).rgb;
+    auto expectSame = [&](const std::vector<float>& other, const char* where) {
+      ASSERT_EQ(other.size(), onMain.size()) << where;
+      size_t differing = 0;
+      for (size_t i = 0; i < other.size(); ++i) differing += std::memcmp(&other[i], &onMain[i], sizeof(float)) != 0;
+      EXPECT_EQ(differing, 0u) << "values differing from the main thread's, " << where;
+    };
+    std::vector<float> onThread;
+    std::thread([&] { onThread = denoise(input).rgb; }).join();
+    expectSame(onThread, "on a std::thread");
+#if defined(__x86_64__)
+    std::vector<float> arenaMadeUnderFtz;
+    std::thread([&] {
+      const unsigned mxcsr = _mm_getcsr();
+      _mm_setcsr(mxcsr | kFlushToZeroAndDenormalsAreZero);  // as inside rtcCommitScene
+      tbb::parallel_for(0, 1, [](int) {});  // the thread's first TBB algorithm: its arena is made
+      _mm_setcsr(mxcsr);
+      arenaMadeUnderFtz = denoise(input).rgb;
+    }).join();
+    expectSame(arenaMadeUnderFtz, "on a std::thread whose TBB arena was made under flush-to-zero");
+    const unsigned mxcsr = _mm_getcsr();
+    _mm_setcsr(mxcsr | kFlushToZeroAndDenormalsAreZero);
+    const std::vector<float> callerFlushes = denoise(input).rgb;
+    _mm_setcsr(mxcsr);
+    expectSame(callerFlushes, "on the main thread with flush-to-zero set");
+#endif
   }
 }
 
