@@ -5,11 +5,11 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/float_environment.h"
 #include "render/denoiser/atrous.h"
 #include "render/denoiser/guide.h"
 #include "render/denoiser/illumination.h"
 #include "render/denoiser/light_layer.h"
-#include "render/denoiser/numerics.h"
 #include "render/oidn_denoiser.h"
 
 namespace glow {
@@ -107,8 +107,8 @@ struct Workspace {
 
   void denoise(const DenoiserInput& input, const DenoiserSettings& settings) {
     // The calling thread's part (the scattered radiance, what runs between the passes); the
-    // passes' tasks set it again for themselves (render/denoiser/numerics.h).
-    const denoiser::ScopedFloatEnvironment environment;
+    // passes' tasks set it again for themselves (core/float_environment.h).
+    const ScopedFloatEnvironment environment;
     validate(input);
     validate(settings);
     image.width = input.width;

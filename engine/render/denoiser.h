@@ -9,7 +9,7 @@
 // surfaces scatter are filtered apart, each with its own guide (render/denoiser/light_layer.h).
 //
 // The result is a pure function of the input: the same on any thread count and on any thread,
-// whatever floating-point environment the caller runs in (render/denoiser/numerics.h), always finite.
+// whatever floating-point environment the caller runs in (core/float_environment.h), always finite.
 #include <cstdint>
 #include <memory>
 #include <span>

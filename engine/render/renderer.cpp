@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/float_environment.h"
 #include "core/rng.h"
 
 namespace glow {
@@ -86,7 +87,8 @@ uint64_t Renderer::renderRoundTile(Film& film, const SampleRound& round, int x0,
 }
 
 template <class RenderTile>
-PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, RenderTile renderTilePixels) const {
+PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, int ts,
+                         RenderTile renderTilePixels) const {
   const RenderScene& scene = *scene_;
   if (bounds.x0 < 0 || bounds.y0 < 0 || bounds.x1 > scene.width || bounds.y1 > scene.height || bounds.width() < 1 ||
       bounds.height() < 1)
@@ -97,12 +99,16 @@ PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToke
     throw GlowError("renderer: film is " + std::to_string(film.width()) + "x" + std::to_string(film.height()) +
                     " but the pixels to render are " + std::to_string(bounds.width()) + "x" +
                     std::to_string(bounds.height()));
-  const int ts = options_.tileSize;
   const int tilesX = (bounds.width() + ts - 1) / ts, tilesY = (bounds.height() + ts - 1) / ts;
   std::atomic<uint64_t> tilesDone{0};
   std::atomic<bool> stopped{false};
   std::atomic<uint64_t> samples{0}, rays{0};
-  tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
+  // One task per tile (a tile is hundreds of samples, far above a task's cost): a thread that
+  // finishes early takes the next tile, however unequal the tiles' work.
+  tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& r) {
+    // IEEE arithmetic whichever thread started the pass (core/float_environment.h): otherwise
+    // `glow render` traced with subnormals flushed and the editor's render thread without.
+    const ScopedFloatEnvironment environment;
     for (int tile = r.begin(); tile != r.end(); ++tile) {
       if (stopped.load(std::memory_order_relaxed) || cancel.cancelled()) {
         stopped.store(true, std::memory_order_relaxed);
@@ -118,7 +124,7 @@ PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToke
       samples.fetch_add(tileSamples, std::memory_order_relaxed);
       tilesDone.fetch_add(1, std::memory_order_relaxed);
     }
-  });
+  }, tbb::simple_partitioner());
   PassResult result;
   result.completed = tilesDone.load() == static_cast<uint64_t>(tilesX) * tilesY;
   result.samples = samples.load();
@@ -133,14 +139,14 @@ PassResult Renderer::renderPass(Film& film, int samplesPerPixel, const CancelTok
 PassResult Renderer::renderPass(Film& film, const PixelBounds& bounds, int samplesPerPixel,
                                 const CancelToken& cancel) const {
   const uint32_t n = static_cast<uint32_t>(std::max(samplesPerPixel, 0));
-  return run(film, bounds, cancel, [&](int x0, int y0, int x1, int y1) {
+  return run(film, bounds, cancel, options_.tileSize, [&](int x0, int y0, int x1, int y1) {
     return renderTile(film, bounds, x0, y0, x1, y1, [n](uint32_t) { return n; });
   });
 }
 
 PassResult Renderer::renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel) const {
   const PixelBounds bounds = frame();
-  return run(film, bounds, cancel, [&](int x0, int y0, int x1, int y1) {
+  return run(film, bounds, cancel, options_.tileSize, [&](int x0, int y0, int x1, int y1) {
     return renderTile(film, bounds, x0, y0, x1, y1,
                       [samplesPerPixel](uint32_t count) { return count < samplesPerPixel ? samplesPerPixel - count : 0u; });
   });
@@ -149,7 +155,10 @@ PassResult Renderer::renderPassTo(Film& film, uint32_t samplesPerPixel, const Ca
 PassResult Renderer::renderRound(Film& film, const SampleRound& round, const CancelToken& cancel) const {
   if (round.samples.size() != static_cast<size_t>(film.width()) * film.height())
     throw GlowError("renderer: a sample round planned for another film");
-  return run(film, frame(), cancel,
+  // A round puts up to 16 times the average into the noisiest pixels, which cluster (the glow's
+  // own pixels): tiles of a quarter the area keep both threads busy to the round's end.
+  const int ts = std::max(1, options_.tileSize / 2);
+  return run(film, frame(), cancel, ts,
              [&](int x0, int y0, int x1, int y1) { return renderRoundTile(film, round, x0, y0, x1, y1); });
 }
 

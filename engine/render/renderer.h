@@ -91,9 +91,11 @@ class Renderer {
   const RendererOptions& options() const { return options_; }
 
  private:
-  // renderTilePixels(x0, y0, x1, y1) renders one tile and returns the samples it traced.
+  // renderTilePixels(x0, y0, x1, y1) renders one tile of tileSize x tileSize pixels and returns
+  // the samples it traced.
   template <class RenderTile>
-  PassResult run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, RenderTile renderTilePixels) const;
+  PassResult run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, int tileSize,
+                 RenderTile renderTilePixels) const;
   // samplesFor(count) is how many samples a pixel holding `count` gets.
   template <class SamplesFor>
   uint64_t renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, SamplesFor samplesFor) const;

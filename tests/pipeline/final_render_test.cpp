@@ -110,16 +110,16 @@ TEST(FinalRender, TheCliTheEditorsExportAndTheViewportFilmWriteTheSameEXR) {
   EXPECT_EQ(a.pixels, c.pixels);
 }
 
+// Denoised too: the CLI denoises on its main thread, whose TBB arena Embree's scene build left
+// with subnormals flushed, the export on a thread of its own (core/float_environment.h).
 TEST(FinalRender, TheCliAndTheEditorsExportSampleAdaptivelyTheSame) {
   test::TempDir dir;
-  Scene scene = smallDefaultScene(dir, /*adaptive=*/true, /*spp=*/10);
-  scene.render.denoise = false;
-  savePreset(scene, dir.file("small.json"));
+  const Scene scene = smallDefaultScene(dir, /*adaptive=*/true, /*spp=*/10);
   const auto cli = test::runCommand(test::cli() + " render " + dir.file("small.json") + " -o " + dir.file("cli.exr"));
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
   StageCache cache;
   ui::ExportJob job;
-  ASSERT_TRUE(job.start(cache.update(scene), ui::ExportRequest{dir.file("export.exr"), 48, 27, 10, false}));
+  ASSERT_TRUE(job.start(cache.update(scene), ui::ExportRequest{dir.file("export.exr"), 48, 27, 10, true}));
   std::optional<ui::ExportOutcome> outcome;
   ASSERT_TRUE(eventually([&] { return (outcome = job.takeResult()).has_value(); }));
   ASSERT_EQ(outcome->kind, ui::ExportOutcome::Kind::Written) << outcome->message;

@@ -6,11 +6,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#if defined(__x86_64__) || defined(_M_X64)
-#include <xmmintrin.h>
-#else
-#include <cfenv>
-#endif
 
 // Marks a function whose loops are compiled for AVX-512, AVX2 and baseline x86-64, the widest
 // the CPU has being picked at load time (GCC/Clang function multi-versioning). Every variant
@@ -35,39 +30,6 @@
 
 namespace glow::denoiser {
 
-// The floating-point environment the denoiser computes in, whatever the calling thread's: IEEE 754
-// as a new thread starts with it (round to nearest, subnormals kept, every exception masked). The
-// environment a caller's tasks run in is not part of the input: Embree's rtcCommitScene sets
-// flush-to-zero and denormals-are-zero (MXCSR | 0x8040) while it builds, and a thread whose first
-// TBB algorithm runs inside that keeps them in its TBB arena, whose tasks TBB then runs with the
-// FP settings the arena captured (task_group_context::fp_settings), long after Embree has restored
-// the thread's own MXCSR. Called from there, the denoiser flushed the subnormal variances of its
-// later levels to zero, took those pixels for noise-free, left them unfiltered, and the image
-// differed from the same input denoised on any other thread. Set for the scope: on the calling
-// thread (Workspace::denoise) and in every chunk of rows a task runs (forEachRow); the caller's
-// environment, with any exception flags raised meanwhile, comes back on scope exit.
-class ScopedFloatEnvironment {
- public:
-#if defined(__x86_64__) || defined(_M_X64)
-  ScopedFloatEnvironment() : saved_(_mm_getcsr()) { _mm_setcsr(kIeeeMxcsr | (saved_ & kExceptionFlags)); }
-  ~ScopedFloatEnvironment() { _mm_setcsr(saved_ | (_mm_getcsr() & kExceptionFlags)); }
-#else
-  ScopedFloatEnvironment() { std::fegetenv(&saved_); std::fesetenv(FE_DFL_ENV); }
-  ~ScopedFloatEnvironment() { std::fesetenv(&saved_); }
-#endif
-  ScopedFloatEnvironment(const ScopedFloatEnvironment&) = delete;
-  ScopedFloatEnvironment& operator=(const ScopedFloatEnvironment&) = delete;
-
- private:
-#if defined(__x86_64__) || defined(_M_X64)
-  // MXCSR: every exception masked (0x1f80), round to nearest, no flush-to-zero (bit 15) or
-  // denormals-are-zero (bit 6); the sticky exception flags (bits 0-5) are left as they are.
-  static constexpr unsigned kIeeeMxcsr = 0x1f80u, kExceptionFlags = 0x3fu;
-  unsigned saved_;
-#else
-  std::fenv_t saved_;
-#endif
-};
 
 // Values beyond this magnitude are treated like non-finite ones: squared (variance) and summed
 // over 25 taps they could overflow float. One comparison also rejects NaN and +-inf.

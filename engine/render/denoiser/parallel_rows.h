@@ -3,14 +3,14 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "render/denoiser/numerics.h"
+#include "core/float_environment.h"
 
 namespace glow::denoiser {
 
 // Runs rowBody(y) for y in [0, height) on the worker pool. Every pass of the denoiser computes a
 // row from inputs it only reads, without sums across rows, so the result does not depend on how
 // TBB splits the rows or on the thread count. Each chunk of rows runs in the denoiser's own
-// floating-point environment, not in the one TBB gives the task (numerics.h).
+// floating-point environment, not in the one TBB gives the task (core/float_environment.h).
 template <typename RowBody>
 void forEachRow(int height, RowBody&& rowBody) {
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
