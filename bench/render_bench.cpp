@@ -18,6 +18,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/rng.h"
@@ -369,24 +370,32 @@ void timeToRmse(benchmark::State& state, LightStrategy strategy, const TubeScene
 }
 // Uniform passes against adaptive rounds (render/adaptive_sampling.h), to the same relative RMSE of
 // the whole image, checked every 4 samples per pixel on average in both.
-void columnTimeToRmse(benchmark::State& state, bool adaptive) {
+void columnTimeToRmse(benchmark::State& state, std::optional<NoiseMeasure> adaptive) {
   const TubeScene& column = columnOverFloorScene();
   const Renderer renderer(column.scene, rendererOptions(glowingColumnOverFloor().render));
-  int spp = 0;
   for (auto _ : state) {
     Film film(kTubeWidth, kTubeHeight);
     const auto start = std::chrono::steady_clock::now();
-    for (spp = 0; spp < (1 << 16); spp += 4) {
-      if (adaptive) renderer.renderRound(film, planSampleRound(film, 4));
+    for (int spp = 0; spp < (1 << 16); spp += 4) {
+      if (adaptive) renderer.renderRound(film, planSampleRound(film, 4, *adaptive));
       else renderer.renderPass(film, 4);
       if (relativeRmse(film, column) < kTargetRmse) break;
     }
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    // The samples taken, on average per pixel.
+    state.counters["spp"] = static_cast<double>(film.totalSamples()) / (kTubeWidth * kTubeHeight);
   }
-  state.counters["spp"] = spp;
 }
-void BM_ColumnOverFloor_TimeToRmse_Uniform(benchmark::State& state) { columnTimeToRmse(state, false); }
-void BM_ColumnOverFloor_TimeToRmse_Adaptive(benchmark::State& state) { columnTimeToRmse(state, true); }
+// The relative RMSE is of the linear image, so Linear is the shares' best case here, and Display
+// (Glow's: the error a viewer sees) a compromise; Relative starves the bright column.
+void BM_ColumnOverFloor_TimeToRmse_Uniform(benchmark::State& state) { columnTimeToRmse(state, std::nullopt); }
+void BM_ColumnOverFloor_TimeToRmse_Adaptive(benchmark::State& state) { columnTimeToRmse(state, NoiseMeasure::Display); }
+void BM_ColumnOverFloor_TimeToRmse_AdaptiveLinear(benchmark::State& state) {
+  columnTimeToRmse(state, NoiseMeasure::Linear);
+}
+void BM_ColumnOverFloor_TimeToRmse_AdaptiveRelative(benchmark::State& state) {
+  columnTimeToRmse(state, NoiseMeasure::Relative);
+}
 
 void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
 void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
@@ -421,6 +430,10 @@ BENCHMARK(BM_GlowTubeSeenAcross_TimeToRmse)->Unit(benchmark::kMillisecond)->UseM
 BENCHMARK(BM_ColumnOverFloor_TimeToRmse_Uniform)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ColumnOverFloor_TimeToRmse_Adaptive)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ColumnOverFloor_TimeToRmse_AdaptiveLinear)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ColumnOverFloor_TimeToRmse_AdaptiveRelative)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 // BSDF-only takes minutes per run: three are enough for its median.
 BENCHMARK(BM_GlowTube_TimeToRmse_BsdfOnly)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)

@@ -124,7 +124,7 @@ TEST(AdaptiveSampling, TheReportedVarianceIsTheEstimatesVariance) {
   }
   bool sharesDiffer = false;
   const SampleRound last = planSampleRound(film, 4);
-  for (uint16_t n : last.samples) sharesDiffer |= n != last.samples[0];
+  for (uint32_t n : last.samples) sharesDiffer |= n != last.samples[0];
   EXPECT_TRUE(sharesDiffer) << "the test needs pixels of different shares";
   for (size_t i = 0; i < sum.size(); ++i) {
     const double mean = sum[i] / kTrials;
@@ -149,13 +149,14 @@ TEST(AdaptiveSampling, NoisierPixelsTakeMoreSamplesAndTheAverageIsTheBudget) {
   Film film(32, 24);
   for (int r = 0; r < 4; ++r) renderer.renderRound(film, planSampleRound(film, 8));
   const SampleRound next = planSampleRound(film, 8);
-  // Shares ranked by the pixels' relative noise sigma / mu: the noisiest tenth against the quietest.
-  std::vector<std::pair<double, uint16_t>> byNoise;
+  // Shares ranked by the pixels' own noise as the shares measure it, sigma / sqrt(mu + eps) (no
+  // neighbourhood): the noisiest tenth against the quietest.
+  std::vector<std::pair<double, uint32_t>> byNoise;
   double total = 0.0;
   for (int y = 0; y < 24; ++y)
     for (int x = 0; x < 32; ++x) {
       const double mu = luminance(film.mean(x, y));
-      byNoise.emplace_back(std::sqrt(film.sampleVariance(x, y)) / (mu + 1e-3), next.samplesAt(x, y, 32));
+      byNoise.emplace_back(std::sqrt(film.sampleVariance(x, y) / (mu + 1e-3)), next.samplesAt(x, y, 32));
       total += next.samplesAt(x, y, 32);
     }
   std::sort(byNoise.begin(), byNoise.end());
@@ -168,10 +169,10 @@ TEST(AdaptiveSampling, NoisierPixelsTakeMoreSamplesAndTheAverageIsTheBudget) {
   std::printf("[ adaptive ] shares: quietest tenth %.2f, noisiest tenth %.2f, average %.2f samples\n", quiet / tenth,
               noisy / tenth, total / byNoise.size());
   EXPECT_GT(noisy, 3.0 * quiet);
-  EXPECT_LE(*std::max_element(next.samples.begin(), next.samples.end()), 32);
-  EXPECT_GE(*std::min_element(next.samples.begin(), next.samples.end()), 2);
-  // The clamps move the average off the budget, but not far.
-  EXPECT_NEAR(total / byNoise.size(), 8.0, 3.0);
+  EXPECT_LE(*std::max_element(next.samples.begin(), next.samples.end()), 128u);
+  EXPECT_GE(*std::min_element(next.samples.begin(), next.samples.end()), 2u);
+  // The shares are brought to the budget, as near as whole samples allow.
+  EXPECT_NEAR(total / byNoise.size(), 8.0, 0.05);
 }
 
 bool sameEstimates(const Film& a, const Film& b) {
