@@ -356,7 +356,7 @@ PYBIND11_MODULE(glow, m) {
         if (!b.contains(name)) throw py::key_error("no buffer named " + name);
         return py::object(b[py::str(name)]);  // an owning reference: `b` dies here
       })
-      .def_property_readonly("spp", [](const Render& r) { return r.result.spp; }, "samples per pixel rendered")
+      .def_property_readonly("spp", [](const Render& r) { return r.result.spp; }, "samples per pixel rendered (adaptive: their average over the frame)")
       .def_property_readonly("seconds", [](const Render& r) { return r.result.seconds; })
       .def_property_readonly("samples", [](const Render& r) { return r.result.samples; })
       .def_property_readonly("width", [](const Render& r) { return r.result.film.width; })

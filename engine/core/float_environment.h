@@ -1,6 +1,6 @@
 #pragma once
 // The floating-point environment Glow computes in, whatever the calling thread's: IEEE 754 as a
-// new thread starts with it (round to nearest, subnormals kept, every exception masked).
+// new thread starts with it (round to nearest, every exception masked), subnormals kept or flushed.
 //
 // Why it is set rather than inherited: Embree's rtcCommitScene sets flush-to-zero and
 // denormals-are-zero (MXCSR | 0x8040) while it builds, and a thread whose first TBB algorithm runs
@@ -19,13 +19,21 @@
 
 namespace glow {
 
+// Kept: IEEE 754 (the denoiser, whose variances reach the subnormal range). Flushed: subnormal
+// results and inputs taken as zero (flush-to-zero and denormals-are-zero), as Embree asks of the
+// threads that trace rays, for speed; the renderer's tiles, where nothing is that small on purpose.
+enum class Subnormals { Kept, Flushed };
+
 class ScopedFloatEnvironment {
  public:
 #if defined(__x86_64__) || defined(_M_X64)
-  ScopedFloatEnvironment() : saved_(_mm_getcsr()) { _mm_setcsr(kIeeeMxcsr | (saved_ & kExceptionFlags)); }
+  explicit ScopedFloatEnvironment(Subnormals subnormals = Subnormals::Kept) : saved_(_mm_getcsr()) {
+    const unsigned mode = kIeeeMxcsr | (subnormals == Subnormals::Flushed ? kFlushSubnormals : 0u);
+    _mm_setcsr(mode | (saved_ & kExceptionFlags));
+  }
   ~ScopedFloatEnvironment() { _mm_setcsr(saved_ | (_mm_getcsr() & kExceptionFlags)); }
 #else
-  ScopedFloatEnvironment() { std::fegetenv(&saved_); std::fesetenv(FE_DFL_ENV); }
+  explicit ScopedFloatEnvironment(Subnormals = Subnormals::Kept) { std::fegetenv(&saved_); std::fesetenv(FE_DFL_ENV); }
   ~ScopedFloatEnvironment() { std::fesetenv(&saved_); }
 #endif
   ScopedFloatEnvironment(const ScopedFloatEnvironment&) = delete;
@@ -35,7 +43,7 @@ class ScopedFloatEnvironment {
 #if defined(__x86_64__) || defined(_M_X64)
   // MXCSR: every exception masked (0x1f80), round to nearest, no flush-to-zero (bit 15) or
   // denormals-are-zero (bit 6); the sticky exception flags (bits 0-5) are left as they are.
-  static constexpr unsigned kIeeeMxcsr = 0x1f80u, kExceptionFlags = 0x3fu;
+  static constexpr unsigned kIeeeMxcsr = 0x1f80u, kExceptionFlags = 0x3fu, kFlushSubnormals = 0x8040u;
   unsigned saved_;
 #else
   std::fenv_t saved_;

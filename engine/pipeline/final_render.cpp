@@ -13,6 +13,15 @@ using Clock = std::chrono::steady_clock;
 
 const char* denoiserName(DenoiserKind kind) { return kind == DenoiserKind::OpenImageDenoise ? "oidn" : "builtin"; }
 
+// A pass is one sample per pixel, or an adaptive round: ceil(spp / kFinalRoundSamples) rounds as
+// equal as whole samples allow (10 spp: 4, 3, 3), since the rounds weigh the same and a short
+// last one would add its variance at full weight.
+int64_t roundSamples(int64_t spp, int64_t done) {
+  const int64_t rounds = (spp + kFinalRoundSamples - 1) / kFinalRoundSamples;
+  const int64_t base = spp / rounds, longer = spp % rounds;  // the first `longer` rounds take base + 1
+  return done < longer * (base + 1) ? base + 1 : base;
+}
+
 uint64_t pixelsWithRounds(const Film& film, uint32_t rounds) {
   uint64_t n = 0;
   for (int y = 0; y < film.height(); ++y)
@@ -38,8 +47,7 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
   // uniformly, so the tiles of a frame merge to the same image whatever renders them.
   const bool adaptive = renderer.options().adaptive && !out.isTile();
   while (out.spp < request.spp && !(request.seconds && elapsed() >= *request.seconds)) {
-    // A pass is one sample per pixel, or one adaptive round of up to kFinalRoundSamples.
-    const int64_t passSpp = adaptive ? std::min<int64_t>(kFinalRoundSamples, request.spp - out.spp) : 1;
+    const int64_t passSpp = adaptive ? roundSamples(request.spp, out.spp) : 1;
     std::optional<SampleRound> round;
     if (adaptive) round = planSampleRound(film, static_cast<uint32_t>(passSpp));
     const PassResult r = round ? renderer.renderRound(film, *round, pass) : renderer.renderPass(film, out.region, 1, pass);

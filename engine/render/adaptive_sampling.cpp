@@ -52,6 +52,50 @@ std::vector<double> neighbourhoodMean(const std::vector<double>& v, int w, int h
   return out;
 }
 
+
+// Share i: round(k a need_i / meanNeed) clamped to [floor, hi].
+uint32_t share(double need, double meanNeed, double k, double a, double floor, double hi) {
+  return static_cast<uint32_t>(std::clamp(std::round(k * a * need / meanNeed), floor, hi));
+}
+
+uint64_t totalShares(const std::vector<double>& need, double meanNeed, double k, double a, double floor, double hi) {
+  uint64_t total = 0;
+  for (double n : need) total += share(n, meanNeed, k, a, floor, hi);
+  return total;
+}
+
+// The shares of a round of average a: proportional to the need (k = 1) and clamped to
+// [max(1, a/4), 16a]; the clamps move the total, so k is found by bisection (the total only grows
+// with k) that brings it to a x pixels. Where even every noisy pixel at 16a leaves it short (a
+// thin glow on a black sky), the floor rises instead; a round of average 1 (the viewport's)
+// cannot take less than one sample anywhere, keeps k = 1 and averages more.
+void assignShares(const std::vector<double>& need, double meanNeed, uint32_t averageSamples,
+                  std::vector<uint32_t>& shares) {
+  constexpr int kBisectionSteps = 40;  // k to 2^-40 of its bracket: far below one sample's change
+  const double a = averageSamples, hi = 16.0 * a;
+  double floor = std::max(1.0, a / 4.0);
+  const uint64_t budget = static_cast<uint64_t>(averageSamples) * need.size();
+  double k = 1.0;
+  if (totalShares(need, meanNeed, 0.0, a, floor, hi) < budget) {
+    // Every nonzero need reaches hi once k a need / meanNeed >= hi, that is k >= 16 meanNeed / need.
+    double minNeed = 0.0;
+    for (double n : need)
+      if (n > 0.0 && (minNeed == 0.0 || n < minNeed)) minNeed = n;
+    double below = 0.0, above = minNeed > 0.0 ? 32.0 * meanNeed / minNeed : 1.0;
+    if (totalShares(need, meanNeed, above, a, floor, hi) < budget) {
+      k = above;  // short even so: raise the floor, a whole sample at a time
+      while (floor < a && totalShares(need, meanNeed, k, a, floor, hi) < budget) floor += 1.0;
+    } else {
+      for (int step = 0; step < kBisectionSteps; ++step) {
+        const double mid = 0.5 * (below + above);
+        (totalShares(need, meanNeed, mid, a, floor, hi) < budget ? below : above) = mid;
+      }
+      k = above;
+    }
+  }
+  for (size_t i = 0; i < need.size(); ++i) shares[i] = share(need[i], meanNeed, k, a, floor, hi);
+}
+
 }  // namespace
 
 SampleRound planSampleRound(const Film& film, uint32_t averageSamples, NoiseMeasure measure) {
@@ -61,6 +105,13 @@ SampleRound planSampleRound(const Film& film, uint32_t averageSamples, NoiseMeas
   const int w = film.width(), h = film.height();
   SampleRound plan;
   plan.round = film.rounds(0, 0);
+  // A round is planned for the film as a whole: a part-done one is finished with its own plan.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (film.rounds(x, y) != plan.round)
+        throw GlowError("adaptive sampling: pixel " + std::to_string(x) + "," + std::to_string(y) + " has " +
+                        std::to_string(film.rounds(x, y)) + " rounds, pixel 0,0 " + std::to_string(plan.round) +
+                        ": finish the part-done round with the plan it started with");
   plan.averageSamples = averageSamples;
   plan.samples.assign(static_cast<size_t>(w) * h, averageSamples);
   if (plan.round == 0) return plan;  // nothing measured yet
@@ -71,33 +122,7 @@ SampleRound planSampleRound(const Film& film, uint32_t averageSamples, NoiseMeas
   meanNeed /= static_cast<double>(need.size());
   if (!(meanNeed > 0.0) || !std::isfinite(meanNeed)) return plan;  // a noiseless image: stay uniform
 
-  const double a = averageSamples;
-  const double lo = std::max(1.0, a / 4.0), hi = 16.0 * a;
-  // The shares are proportional to the need, then clamped; the clamps move their total, so the
-  // factor is found (bisection: the total only grows with it) that brings it to the budget.
-  auto shares = [&](double factor, bool store) {
-    uint64_t total = 0;
-    for (size_t i = 0; i < need.size(); ++i) {
-      const double n = std::clamp(std::round(factor * need[i] / meanNeed), lo, hi);
-      total += static_cast<uint64_t>(n);
-      if (store) plan.samples[i] = static_cast<uint32_t>(n);
-    }
-    return total;
-  };
-  const uint64_t budget = static_cast<uint64_t>(averageSamples) * need.size();
-  if (shares(0.0, false) >= budget) {
-    // No pixel may take less than one sample, so a round of average 1 (the viewport's passes)
-    // cannot meet its budget and adapt: it takes a q / mean(q), clamped, and averages more.
-    shares(a, true);
-    return plan;
-  }
-  double below = 0.0, above = hi * 2.0;  // factor 0: every share lo; above: every nonzero need hi
-  for (int k = 0; k < 40 && shares(above, false) < budget && above < 1e12; ++k) above *= 2.0;
-  for (int k = 0; k < 40; ++k) {
-    const double mid = 0.5 * (below + above);
-    (shares(mid, false) < budget ? below : above) = mid;
-  }
-  shares(above, true);
+  assignShares(need, meanNeed, averageSamples, plan.samples);
   return plan;
 }
 

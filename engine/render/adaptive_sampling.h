@@ -29,12 +29,6 @@ struct SampleRound {
 // The largest average a round may ask for.
 inline constexpr uint32_t kMaxRoundAverageSamples = 4096;
 
-// The next round of a film whose pixels all have the same number of rounds (an interrupted round
-// is finished by rendering the same plan again, Renderer::renderRound). The first round is uniform;
-// later ones share averageSamples x pixels by each pixel's noise as a viewer sees it,
-// sigma / sqrt(mu + eps) (sigma the per-sample standard deviation of the luminance, mu the pixel's
-// estimate, eps a tenth of the image's mean), averaged over its 3x3 neighbourhood (one pixel's few
-// samples may all miss a rare path), each share in [max(1, a/4), 16a], and the shares' total the budget.
 // What "noise" the shares follow. Display is Glow's; the other two are for the benchmark that
 // measures why (bench/render_bench.cpp, BM_ColumnOverFloor_TimeToRmse_*).
 enum class NoiseMeasure {
@@ -42,6 +36,14 @@ enum class NoiseMeasure {
   Linear,    // sigma: the linear image's error
   Relative,  // sigma / (mu + eps)
 };
+
+// The next round of a film whose pixels all have the same number of rounds (an interrupted round
+// is finished by rendering the same plan again, Renderer::renderRound). The first round is uniform;
+// later ones share averageSamples x pixels by each pixel's noise as a viewer sees it,
+// sigma / sqrt(mu + eps) (sigma the per-sample standard deviation of the luminance, mu the pixel's
+// estimate, eps a tenth of the image's mean), averaged over its 3x3 neighbourhood (one pixel's few
+// samples may all miss a rare path), each share in [max(1, a/4), 16a], the shares' total the budget
+// (assignShares in the .cpp says where it cannot be).
 SampleRound planSampleRound(const Film& film, uint32_t averageSamples, NoiseMeasure measure = NoiseMeasure::Display);
 
 }  // namespace glow

@@ -106,9 +106,10 @@ PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToke
   // One task per tile (a tile is hundreds of samples, far above a task's cost): a thread that
   // finishes early takes the next tile, however unequal the tiles' work.
   tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& r) {
-    // IEEE arithmetic whichever thread started the pass (core/float_environment.h): otherwise
-    // `glow render` traced with subnormals flushed and the editor's render thread without.
-    const ScopedFloatEnvironment environment;
+    // One environment whichever thread started the pass (core/float_environment.h): `glow render`
+    // traced with subnormals flushed (its TBB arena was made inside Embree's scene build) and the
+    // editor's threads without. Flushed, as Embree recommends for tracing.
+    const ScopedFloatEnvironment environment(Subnormals::Flushed);
     for (int tile = r.begin(); tile != r.end(); ++tile) {
       if (stopped.load(std::memory_order_relaxed) || cancel.cancelled()) {
         stopped.store(true, std::memory_order_relaxed);
@@ -156,7 +157,7 @@ PassResult Renderer::renderRound(Film& film, const SampleRound& round, const Can
   if (round.samples.size() != static_cast<size_t>(film.width()) * film.height())
     throw GlowError("renderer: a sample round planned for another film");
   // A round puts up to 16 times the average into the noisiest pixels, which cluster (the glow's
-  // own pixels): tiles of a quarter the area keep both threads busy to the round's end.
+  // own pixels): tiles of a quarter the area keep every thread busy to the round's end.
   const int ts = std::max(1, options_.tileSize / 2);
   return run(film, frame(), cancel, ts,
              [&](int x0, int y0, int x1, int y1) { return renderRoundTile(film, round, x0, y0, x1, y1); });

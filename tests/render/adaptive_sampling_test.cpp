@@ -213,8 +213,9 @@ TEST(AdaptiveSampling, ACancelledRoundIsFinishedBitForBitWithItsPlan) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     generation = 2;
   });
-  renderer.renderRound(film, plan, CancelToken{&generation, 1});
+  const PassResult partial = renderer.renderRound(film, plan, CancelToken{&generation, 1});
   stopper.join();
+  std::printf("[ cancel ] the round was %s\n", partial.completed ? "done before the stop" : "cut part-way");
   // The film has rounds 1 and 2 mixed now; planning again would read the part-done round, so the
   // plan is what finishes it.
   const PassResult rest = renderer.renderRound(film, plan);
