@@ -13,8 +13,6 @@ namespace glow {
 
 namespace {
 
-uint64_t pixelsOf(const Film& film) { return static_cast<uint64_t>(film.width()) * static_cast<uint64_t>(film.height()); }
-
 using Clock = std::chrono::steady_clock;
 
 // The exception in flight as a message for the status line.
@@ -277,9 +275,9 @@ void LiveSession::runLoop() {
     renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
     samples += r.samples;
     if (!r.completed) continue;  // an edit or a pause arrived
-    // An adaptive round of average 1 takes more where the noise is: count what the film holds.
-    spp = renderer->options().adaptive ? std::max<int>(target, static_cast<int>(film->totalSamples() / pixelsOf(*film)))
-                                       : target;
+    // Passes, not samples: an adaptive pass gives every pixel one sample and noisy ones up to 16
+    // (the Sample Count buffer says how many), and maxSamples counts passes alike.
+    spp = target;
 
     auto frame = std::make_shared<LiveFrame>();
     frame->generation = generation;

@@ -46,7 +46,7 @@ struct LiveFrame {
   uint64_t generation = 0;    // the newest scene this image is the render of
   uint64_t accumulation = 0;  // which restart of the accumulation it belongs to (LiveStatus::restarts)
   bool preview = false;       // the quick low-resolution pass
-  int samplesPerPixel = 0;
+  int samplesPerPixel = 0;  // passes x their size (adaptive: pixels hold more where noisy, Sample Count)
   double elapsedSeconds = 0.0;    // since the edit that started this accumulation
   double samplesPerSecond = 0.0;  // camera samples over rendering time of this accumulation
   uint64_t rejectedSamples = 0;   // NaN or infinite samples counted as black (Film::rejectedSamples)
