@@ -364,7 +364,8 @@ def what_it_shows(res):
     return (f"Reading it: on the floor Glow needs {floor['spp']} spp for what Cycles reaches at "
             f"{res['cycles_spp']}, because Glow samples the glow as a light (next-event estimation with MIS, "
             "docs/renderer.md) where Cycles finds an emissive volume only when a BSDF-sampled ray happens to "
-            "cross it (Cycles does not light-sample volume emission). On the column's own pixels both estimate "
+            "cross it (as we read Cycles 3.4, it does not light-sample volume emission; not checked in its "
+            "source, but the floor's 34% noise at 256 spp agrees). On the column's own pixels both estimate "
             f"the same line integral through each pixel's footprint: Glow needs {col['spp']} spp against "
             f"Cycles' {res['cycles_spp']}, at {glow_rate:.2f} M samples/s against Cycles' {cycles_rate:.2f} "
             "M samples/s (the whole frame's samples over the time, this run)." + adaptive_sentence(row))

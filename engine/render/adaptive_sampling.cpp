@@ -53,14 +53,14 @@ std::vector<double> neighbourhoodMean(const std::vector<double>& v, int w, int h
 }
 
 
-// Share i: round(k a need_i / meanNeed) clamped to [floor, hi].
-uint32_t share(double need, double meanNeed, double k, double a, double floor, double hi) {
-  return static_cast<uint32_t>(std::clamp(std::round(k * a * need / meanNeed), floor, hi));
+// Share i: round(k a r_i) clamped to [floor, hi], r_i the pixel's need over the image's mean need.
+uint32_t share(double relativeNeed, double k, double a, double floor, double hi) {
+  return static_cast<uint32_t>(std::clamp(std::round(k * a * relativeNeed), floor, hi));
 }
 
-uint64_t totalShares(const std::vector<double>& need, double meanNeed, double k, double a, double floor, double hi) {
+uint64_t totalShares(const std::vector<double>& relativeNeed, double k, double a, double floor, double hi) {
   uint64_t total = 0;
-  for (double n : need) total += share(n, meanNeed, k, a, floor, hi);
+  for (double r : relativeNeed) total += share(r, k, a, floor, hi);
   return total;
 }
 
@@ -69,31 +69,31 @@ uint64_t totalShares(const std::vector<double>& need, double meanNeed, double k,
 // with k) that brings it to a x pixels. Where even every noisy pixel at 16a leaves it short (a
 // thin glow on a black sky), the floor rises instead; a round of average 1 (the viewport's)
 // cannot take less than one sample anywhere, keeps k = 1 and averages more.
-void assignShares(const std::vector<double>& need, double meanNeed, uint32_t averageSamples,
+void assignShares(const std::vector<double>& relativeNeed, uint32_t averageSamples,
                   std::vector<uint32_t>& shares) {
   constexpr int kBisectionSteps = 40;  // k to 2^-40 of its bracket: far below one sample's change
   const double a = averageSamples, hi = 16.0 * a;
   double floor = std::max(1.0, a / 4.0);
-  const uint64_t budget = static_cast<uint64_t>(averageSamples) * need.size();
+  const uint64_t budget = static_cast<uint64_t>(averageSamples) * relativeNeed.size();
   double k = 1.0;
-  if (totalShares(need, meanNeed, 0.0, a, floor, hi) < budget) {
-    // Every nonzero need reaches hi once k a need / meanNeed >= hi, that is k >= 16 meanNeed / need.
+  if (totalShares(relativeNeed, 0.0, a, floor, hi) < budget) {
+    // Every nonzero need reaches hi once k a r >= hi, that is k >= 16 / r.
     double minNeed = 0.0;
-    for (double n : need)
-      if (n > 0.0 && (minNeed == 0.0 || n < minNeed)) minNeed = n;
-    double below = 0.0, above = minNeed > 0.0 ? 32.0 * meanNeed / minNeed : 1.0;
-    if (totalShares(need, meanNeed, above, a, floor, hi) < budget) {
+    for (double r : relativeNeed)
+      if (r > 0.0 && (minNeed == 0.0 || r < minNeed)) minNeed = r;
+    double below = 0.0, above = minNeed > 0.0 ? 32.0 / minNeed : 1.0;
+    if (totalShares(relativeNeed, above, a, floor, hi) < budget) {
       k = above;  // short even so: raise the floor, a whole sample at a time
-      while (floor < a && totalShares(need, meanNeed, k, a, floor, hi) < budget) floor += 1.0;
+      while (floor < a && totalShares(relativeNeed, k, a, floor, hi) < budget) floor += 1.0;
     } else {
       for (int step = 0; step < kBisectionSteps; ++step) {
         const double mid = 0.5 * (below + above);
-        (totalShares(need, meanNeed, mid, a, floor, hi) < budget ? below : above) = mid;
+        (totalShares(relativeNeed, mid, a, floor, hi) < budget ? below : above) = mid;
       }
       k = above;
     }
   }
-  for (size_t i = 0; i < need.size(); ++i) shares[i] = share(need[i], meanNeed, k, a, floor, hi);
+  for (size_t i = 0; i < relativeNeed.size(); ++i) shares[i] = share(relativeNeed[i], k, a, floor, hi);
 }
 
 }  // namespace
@@ -116,13 +116,14 @@ SampleRound planSampleRound(const Film& film, uint32_t averageSamples, NoiseMeas
   plan.samples.assign(static_cast<size_t>(w) * h, averageSamples);
   if (plan.round == 0) return plan;  // nothing measured yet
 
-  const std::vector<double> need = neighbourhoodMean(pixelNoise(film, measure), w, h);
+  std::vector<double> need = neighbourhoodMean(pixelNoise(film, measure), w, h);
   double meanNeed = 0.0;
   for (double n : need) meanNeed += n;
   meanNeed /= static_cast<double>(need.size());
   if (!(meanNeed > 0.0) || !std::isfinite(meanNeed)) return plan;  // a noiseless image: stay uniform
 
-  assignShares(need, meanNeed, averageSamples, plan.samples);
+  for (double& n : need) n /= meanNeed;  // once, not in every bisection step
+  assignShares(need, averageSamples, plan.samples);
   return plan;
 }
 
