@@ -86,10 +86,11 @@ double StrandSample::emissionAt(double r) const {
 
 uint64_t GlowField::memoryFor(uint64_t strands, uint64_t tableNodes) {
   // Per strand: its geometry and solver, its box in the BVH (two, while it is built) and CDF
-  // entry, and its input; per node: the node, ln Gamma and Q (strand_table.h).
+  // entry, and its input; per node: the node, the table's contiguous copies of its s and Q
+  // (strand_table.h) and a double of margin.
   constexpr uint64_t kPerStrand =
       sizeof(GlowStrand) + 3 * sizeof(Bounds3) + sizeof(double) + sizeof(GlowStrandInput) + 2 * sizeof(DischargeSettings);
-  constexpr uint64_t kPerNode = sizeof(StrandNode) + 2 * sizeof(double);
+  constexpr uint64_t kPerNode = sizeof(StrandNode) + 3 * sizeof(double);
   return addBytes(bytesFor(strands, kPerStrand), bytesFor(tableNodes, kPerNode));
 }
 
@@ -133,16 +134,23 @@ CurvePoint GlowField::closestPoint(size_t strand, const Vec3& x) const {
   return strands_[strand].curve.closestPoint(x);
 }
 
+namespace {
+
+// Point-wise (the paper's) integrates from the root per lookup, except where an accuracy target
+// is set and the table's own estimate meets it: there the cache answers.
+bool integratesPerLookup(const GlowStrand& g) {
+  const SolverSettings& solver = g.solver.settings();
+  const bool tableMeetsAccuracy = solver.accuracy > 0.0 && !g.diagnostics.inaccurate;
+  return solver.mode == EvaluationMode::PointWise && !tableMeetsAccuracy;
+}
+
+}  // namespace
+
 StrandSample GlowField::profile(size_t strand, double s) const {
   const GlowStrand& g = strands_[strand];
   if (g.degenerate()) return {};
   const StrandCoefficients& c = g.solver.coefficients();
-  // Point-wise (the paper's) integrates from the root per lookup, except where an accuracy
-  // target is set and the table's own estimate meets it: there the cache answers.
-  const SolverSettings& solver = g.solver.settings();
-  const bool tableMeetsAccuracy = solver.accuracy > 0.0 && !g.diagnostics.inaccurate;
-  const StrandState y = solver.mode == EvaluationMode::PointWise && !tableMeetsAccuracy ? g.solver.integrateTo(s)
-                                                                                        : g.table.at(s);
+  const StrandState y = integratesPerLookup(g) ? g.solver.integrateTo(s) : g.table.at(s);
   StrandSample out;
   out.gamma = y.gamma;
   out.widthSq = y.widthSq;
@@ -151,6 +159,13 @@ StrandSample GlowField::profile(size_t strand, double s) const {
   out.powerDensity = c.intensityScale * out.alpha * y.gamma;
   out.activeRadius = std::sqrt(y.widthSq) * c.activeRadiusFactor();
   return out;
+}
+
+double GlowField::activeRadius(size_t strand, double s) const {
+  const GlowStrand& g = strands_[strand];
+  if (g.degenerate()) return 0.0;
+  const double widthSq = integratesPerLookup(g) ? g.solver.integrateTo(s).widthSq : g.table.widthSqAt(s);
+  return std::sqrt(widthSq) * g.solver.coefficients().activeRadiusFactor();
 }
 
 std::optional<CurvePoint> GlowField::tubePoint(size_t strand, const Vec3& x) const {

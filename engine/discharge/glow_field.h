@@ -115,6 +115,8 @@ class GlowField {
   // --- Along a strand (a ray's line integral) ----------------------------------------------
   // Gamma, w, alpha, c_x alpha Gamma at arc length s, in the strand's evaluation mode.
   StrandSample profile(size_t strand, double s) const;
+  // profile(strand, s).activeRadius alone (no Gamma, alpha or Q): the level set's radius.
+  double activeRadius(size_t strand, double s) const;
   // Where the ray o + tau d (|d| = 1, 0 <= tau <= tauMax) passes closest to the strand's curve,
   // with the curve's (s, distance) there: the renderer concentrates its line-integral samples
   // around it, where the Gaussian cross-section puts the light (MODEL.md section 4).

@@ -49,7 +49,16 @@ double CurveSegment::distanceBound(const Vec3& x) const {
   return std::max(distanceToSegment(x, a, b) - deviation, hull.distance(x));
 }
 
-StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier) {
+StrandCurve::PowerBasis::PowerBasis(const CubicBezier& b) {
+  const auto& p = b.p;
+  c = {p[0], 3.0 * (p[1] - p[0]), 3.0 * (p[2] - 2.0 * p[1] + p[0]), p[3] - 3.0 * p[2] + 3.0 * p[1] - p[0]};
+  // B' = c1 + 2 c2 t + 3 c3 t^2, so |B'|^2 = |c1|^2 + 4 c1.c2 t + (4|c2|^2 + 6 c1.c3) t^2
+  //                                      + 12 c2.c3 t^3 + 9 |c3|^2 t^4.
+  speedSq = {glm::dot(c[1], c[1]), 4.0 * glm::dot(c[1], c[2]), 4.0 * glm::dot(c[2], c[2]) + 6.0 * glm::dot(c[1], c[3]),
+             12.0 * glm::dot(c[2], c[3]), 9.0 * glm::dot(c[3], c[3])};
+}
+
+StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier), power_(bezier) {
   for (int k = 0; k < kSegments; ++k) {
     const CubicBezier q = subCurve(bezier_, static_cast<double>(k) / kSegments, static_cast<double>(k + 1) / kSegments);
     CurveSegment& seg = segments_[k];
@@ -62,6 +71,7 @@ StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier) {
     for (const Vec3& p : q.p) seg.hull.extend(p);
     seg.hull = seg.hull.expanded(1e-12 * glm::length(q.p[3] - q.p[0]));  // the same hair
   }
+  for (int i = 0; i <= kClosestSamples; ++i) samples_[i] = position(static_cast<double>(i) / kClosestSamples);
   arcTable_[0] = 0.0;
   for (int j = 0; j < kArcIntervals; ++j) {
     const double a = static_cast<double>(j) / kArcIntervals, h = 1.0 / kArcIntervals;
@@ -102,14 +112,14 @@ double StrandCurve::parameterAt(double s) const {
 }
 
 Vec3 StrandCurve::unitTangent(double t) const {
-  const Vec3 d = bezier_.derivative(t);
+  const Vec3 d = power_.derivative(t);
   const double len = glm::length(d);
   return len > 0.0 ? d / len : Vec3(0.0, 0.0, 1.0);
 }
 
 Vec3 StrandCurve::curvatureVector(double t) const {
   // dT/ds = (B'' - (B'' . T) T) / |B'|^2.
-  const Vec3 d1 = bezier_.derivative(t), d2 = bezier_.secondDerivative(t);
+  const Vec3 d1 = power_.derivative(t), d2 = power_.secondDerivative(t);
   const double speedSq = glm::dot(d1, d1);
   if (!(speedSq > 0.0)) return Vec3(0.0);
   const Vec3 tangent = d1 / std::sqrt(speedSq);
@@ -139,32 +149,29 @@ double minimiseOnBracket(double a, double b, double t, FDF&& fdf) {
 double StrandCurve::refine(const Vec3& x, double a, double b, double t) const {
   // (B - x) . B' is the half-derivative of |B - x|^2; its derivative is |B'|^2 + (B - x) . B''.
   const double m = minimiseOnBracket(a, b, t, [&](double u) {
-    const Vec3 r = bezier_.position(u) - x, d1 = bezier_.derivative(u);
-    return std::pair{glm::dot(r, d1), glm::dot(d1, d1) + glm::dot(r, bezier_.secondDerivative(u))};
+    const Vec3 r = power_.position(u) - x, d1 = power_.derivative(u);
+    return std::pair{glm::dot(r, d1), glm::dot(d1, d1) + glm::dot(r, power_.secondDerivative(u))};
   });
   if (!std::isnan(m)) return m;
   return distanceSq(position(a), x) < distanceSq(position(b), x) ? a : b;
 }
 
-void StrandCurve::searchSegment(const Vec3& x, int k, double& bestT, double& bestD2) const {
+void StrandCurve::searchSegment(const Vec3& x, int k, Best& best) const {
   constexpr int kPerSegment = kClosestSamples / kSegments;
   static_assert(kPerSegment * kSegments == kClosestSamples);
   const int first = k * kPerSegment, last = first + kPerSegment;
   std::array<double, kPerSegment + 3> d2;  // samples first - 1 .. last + 1
   for (int i = first - 1; i <= last + 1; ++i)
-    d2[i - first + 1] = i < 0 || i > kClosestSamples ? kInfinity
-                                                     : distanceSq(position(static_cast<double>(i) / kClosestSamples), x);
+    d2[i - first + 1] = i < 0 || i > kClosestSamples ? kInfinity : distanceSq(samples_[i], x);
   for (int i = first; i <= last; ++i) {
     const double here = d2[i - first + 1];
     if (!(here <= d2[i - first] && here <= d2[i - first + 2])) continue;  // not a discrete local minimum
     const double a = static_cast<double>(std::max(0, i - 1)) / kClosestSamples;
     const double b = static_cast<double>(std::min(kClosestSamples, i + 1)) / kClosestSamples;
     const double t = refine(x, a, b, static_cast<double>(i) / kClosestSamples);
-    const double candidate = distanceSq(position(t), x);
-    if (candidate < bestD2) {
-      bestD2 = candidate;
-      bestT = t;
-    }
+    const Vec3 p = position(t);
+    const double candidate = distanceSq(p, x);
+    if (candidate < best.d2) best = {t, p, candidate};
   }
 }
 
@@ -181,41 +188,42 @@ CurvePoint StrandCurve::closestPoint(const Vec3& x) const {
     boxD2[k] = glm::dot(d, d);
     if (boxD2[k] < boxD2[nearest]) nearest = k;
   }
-  double bestT = 0.0, bestD2 = kInfinity;
-  searchSegment(x, nearest, bestT, bestD2);
+  Best best;
+  searchSegment(x, nearest, best);
   for (int k = 0; k < kSegments; ++k) {
-    if (k == nearest || boxD2[k] >= bestD2) continue;
+    if (k == nearest || boxD2[k] >= best.d2) continue;
     const double bound = distanceToSegment(x, segments_[k].a, segments_[k].b) - segments_[k].deviation;
-    if (bound > 0.0 && bound * bound >= bestD2) continue;
-    searchSegment(x, k, bestT, bestD2);
+    if (bound > 0.0 && bound * bound >= best.d2) continue;
+    searchSegment(x, k, best);
   }
-  return {bestT, arcLength(bestT), std::sqrt(bestD2), position(bestT)};
+  return {best.t, arcLength(best.t), std::sqrt(best.d2), best.position};
 }
 
 CurvePoint StrandCurve::closestPointExhaustive(const Vec3& x) const {
-  double bestT = 0.0, bestD2 = kInfinity;
-  for (int k = 0; k < kSegments; ++k) searchSegment(x, k, bestT, bestD2);
-  return {bestT, arcLength(bestT), std::sqrt(bestD2), position(bestT)};
+  Best best;
+  for (int k = 0; k < kSegments; ++k) searchSegment(x, k, best);
+  return {best.t, arcLength(best.t), std::sqrt(best.d2), best.position};
 }
 
 RayApproach StrandCurve::closestApproach(const Vec3& origin, const Vec3& direction, double tauMax) const {
   auto tauOf = [&](const Vec3& p) { return std::clamp(glm::dot(p - origin, direction), 0.0, tauMax); };
-  auto gap = [&](double t) {  // B(t) minus its projection onto the ray segment
-    const Vec3 p = position(t);
-    return p - (origin + tauOf(p) * direction);
-  };
+  auto gapOf = [&](const Vec3& p) { return p - (origin + tauOf(p) * direction); };
+  auto gap = [&](double t) { return gapOf(position(t)); };  // B(t) minus its projection onto the ray segment
   // phi(t) = |gap(t)|^2 with the ray parameter eliminated. Half its derivative is B' . gap (the
   // projection's own change is perpendicular to gap); where the projection is not clamped the
   // second derivative adds |B'|^2 - (B' . d)^2, else |B'|^2.
   auto fdf = [&](double t) {
-    const Vec3 d1 = bezier_.derivative(t), g = gap(t);
+    const Vec3 d1 = power_.derivative(t), g = gap(t);
     const double along = glm::dot(position(t) - origin, direction);
     const double inside = along > 0.0 && along < tauMax ? sqr(glm::dot(d1, direction)) : 0.0;
-    return std::pair{glm::dot(d1, g), glm::dot(d1, d1) - inside + glm::dot(bezier_.secondDerivative(t), g)};
+    return std::pair{glm::dot(d1, g), glm::dot(d1, d1) - inside + glm::dot(power_.secondDerivative(t), g)};
   };
   double bestT = 0.0, bestD2 = kInfinity;
   std::array<double, kClosestSamples + 1> d2{};
-  for (int i = 0; i <= kClosestSamples; ++i) d2[i] = glm::dot(gap(double(i) / kClosestSamples), gap(double(i) / kClosestSamples));
+  for (int i = 0; i <= kClosestSamples; ++i) {
+    const Vec3 g = gapOf(samples_[i]);
+    d2[i] = glm::dot(g, g);
+  }
   for (int i = 0; i <= kClosestSamples; ++i) {
     const bool localMin = (i == 0 || d2[i] <= d2[i - 1]) && (i == kClosestSamples || d2[i] <= d2[i + 1]);
     if (!localMin) continue;

@@ -1,7 +1,9 @@
 #pragma once
 // The geometry of one strand: its cubic Bezier (MODEL.md section 1) parametrised by arc length s,
 // the closest point to a query (the (s, r) of MODEL.md section 2's emission), and hull bounds.
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "discharge/bounds.h"
 #include "strands/bezier.h"
@@ -53,7 +55,8 @@ class StrandCurve {
 
   double arcLength(double t) const;     // s(t)
   double parameterAt(double s) const;   // t(s), Newton on s(t) safeguarded by bisection
-  Vec3 position(double t) const { return bezier_.position(t); }
+  Vec3 position(double t) const { return power_.position(t); }
+  Vec3 derivative(double t) const { return power_.derivative(t); }  // B'(t)
   Vec3 unitTangent(double t) const;
   // dT/ds, the curvature vector: its length is the curvature, it points to the centre.
   Vec3 curvatureVector(double t) const;
@@ -76,12 +79,34 @@ class StrandCurve {
   const CurveSegment& segment(int k) const { return segments_[k]; }
 
  private:
-  double speed(double t) const { return glm::length(bezier_.derivative(t)); }
+  // The Bezier in the power basis, B(t) = c0 + c1 t + c2 t^2 + c3 t^3 (Horner: about half the
+  // operations of the Bernstein form), and |B'(t)|^2 as a quartic, for the searches' inner loops.
+  struct PowerBasis {
+    std::array<Vec3, 4> c{};
+    std::array<double, 5> speedSq{};  // coefficients of t^0 .. t^4
+    explicit PowerBasis(const CubicBezier& b = {});
+    Vec3 position(double t) const { return c[0] + t * (c[1] + t * (c[2] + t * c[3])); }
+    Vec3 derivative(double t) const { return c[1] + t * (2.0 * c[2] + t * (3.0 * c[3])); }
+    Vec3 secondDerivative(double t) const { return 2.0 * c[2] + t * (6.0 * c[3]); }
+    double speed(double t) const {
+      const double q = speedSq[0] + t * (speedSq[1] + t * (speedSq[2] + t * (speedSq[3] + t * speedSq[4])));
+      return std::sqrt(std::max(q, 0.0));
+    }
+  };
+  double speed(double t) const { return power_.speed(t); }
   double refine(const Vec3& x, double a, double b, double t) const;
-  // Refines the discrete local minima of segment k's samples; keeps the closest in (bestT, bestD2).
-  void searchSegment(const Vec3& x, int k, double& bestT, double& bestD2) const;
+  // The closest point found so far: its parameter, B(t) and |B(t) - x|^2.
+  struct Best {
+    double t = 0.0;
+    Vec3 position{0.0};
+    double d2 = kInfinity;
+  };
+  // Refines the discrete local minima of segment k's samples; keeps the closest in `best`.
+  void searchSegment(const Vec3& x, int k, Best& best) const;
 
   CubicBezier bezier_;
+  PowerBasis power_;
+  std::array<Vec3, kClosestSamples + 1> samples_{};  // B(i / kClosestSamples): the searches' seeds
   std::array<double, kArcIntervals + 1> arcTable_{};
   std::array<CurveSegment, kSegments> segments_{};
 };

@@ -27,11 +27,13 @@ StrandTable::StrandTable(const NodeGrid& grid, double gammaSat, std::vector<Stra
     : grid_(grid), gammaSat_(gammaSat), nodes_(std::move(nodes)), knots_(std::move(knots)) {
   power_.reserve(nodes_.size());
   for (const StrandNode& n : nodes_) power_.push_back(n.power);
+  nodeS_.resize(nodes_.size());
+  for (size_t n = 0; n < nodes_.size(); ++n) nodeS_[n] = grid_.position(static_cast<int64_t>(n));
   if (knots_.empty()) return;
   firstKnot_.assign(static_cast<size_t>(grid_.intervals()) + 1, 0);
   size_t k = 0;
   for (int64_t n = 0; n <= grid_.intervals(); ++n) {
-    while (k < knots_.size() && knots_[k].s < grid_.position(n)) ++k;
+    while (k < knots_.size() && knots_[k].s < nodeS_[static_cast<size_t>(n)]) ++k;
     firstKnot_[static_cast<size_t>(n)] = static_cast<int32_t>(k);
   }
   firstKnot_.back() = static_cast<int32_t>(knots_.size());
@@ -44,10 +46,10 @@ StrandTable::Piece StrandTable::piece(double s) const {
   p.b = &nodes_[i + 1];
   p.rateA = p.a->rate;
   p.rateB = p.b->rate;
-  p.sA = grid_.position(i);
+  p.sA = nodeS_[static_cast<size_t>(i)];
   if (firstKnot_.empty() || firstKnot_[i] == firstKnot_[i + 1]) return p;
   // Between the knots of the interval: the last at or before s starts the piece, the next ends it.
-  double sB = grid_.position(i + 1);
+  double sB = nodeS_[static_cast<size_t>(i) + 1];
   for (int32_t k = firstKnot_[i]; k < firstKnot_[i + 1]; ++k) {
     const InteriorKnot& knot = knots_[static_cast<size_t>(k)];
     if (knot.s <= s) {
@@ -68,8 +70,8 @@ StrandTable::Piece StrandTable::piece(double s) const {
 
 int64_t StrandTable::interval(double s, double* t, double* h) const {
   const int64_t i = grid_.interval(s);
-  const double s0 = grid_.position(i);
-  *h = grid_.position(i + 1) - s0;
+  const double s0 = nodeS_[static_cast<size_t>(i)];
+  *h = nodeS_[static_cast<size_t>(i) + 1] - s0;
   *t = *h > 0.0 ? std::clamp((s - s0) / *h, 0.0, 1.0) : 0.0;
   return i;
 }
@@ -120,7 +122,7 @@ ArcLengthSample StrandTable::samplePower(double u) const {
   const double target = u * total;
   const auto it = std::upper_bound(power_.begin(), power_.end(), target);
   const int64_t i = std::clamp<int64_t>((it - power_.begin()) - 1, 0, intervals() - 1);
-  const double s0 = grid_.position(i), h = grid_.position(i + 1) - s0;
+  const double s0 = nodeS_[static_cast<size_t>(i)], h = nodeS_[static_cast<size_t>(i) + 1] - s0;
   const double dq = nodes_[i + 1].power - nodes_[i].power;
   const double t = dq > 0.0 ? std::clamp((target - nodes_[i].power) / dq, 0.0, 1.0) : 0.5;
   return {std::min(length(), s0 + h * t), dq / (h * total)};

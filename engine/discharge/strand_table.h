@@ -47,7 +47,7 @@ class StrandTable {
 
   double length() const { return grid_.length(); }
   int64_t intervals() const { return grid_.intervals(); }
-  double nodePosition(int64_t n) const { return grid_.position(n); }
+  double nodePosition(int64_t n) const { return nodeS_[static_cast<size_t>(n)]; }
   const NodeGrid& grid() const { return grid_; }
   const std::vector<StrandNode>& nodes() const { return nodes_; }
   const std::vector<InteriorKnot>& knots() const { return knots_; }
@@ -93,6 +93,7 @@ class StrandTable {
   std::vector<InteriorKnot> knots_;
   std::vector<int32_t> firstKnot_;  // knots of interval n: [firstKnot_[n], firstKnot_[n + 1]); empty without knots
   std::vector<double> power_;    // Q at the nodes, contiguous for samplePower's binary search
+  std::vector<double> nodeS_;    // s_n = grid_.position(n): a lookup is a load, not an exp
 };
 
 }  // namespace glow

@@ -30,7 +30,7 @@ double activeRadiusSlope(const GlowField& field, uint32_t strand, double s) {
   const double h = 1e-3 * length;
   const double s0 = std::max(0.0, s - h), s1 = std::min(length, s + h);
   if (!(s1 > s0)) return 0.0;
-  return (field.profile(strand, s1).activeRadius - field.profile(strand, s0).activeRadius) / (s1 - s0);
+  return (field.activeRadius(strand, s1) - field.activeRadius(strand, s0)) / (s1 - s0);
 }
 
 // f and the outward normal of strand i's active region at x: the gradient of r - R(s) is the
@@ -42,7 +42,7 @@ LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, co
   const CurvePoint p = field.closestPoint(strand, x);
   const Vec3 T = g.curve.unitTangent(p.t);
   LevelSetValue v;
-  v.radius = field.profile(strand, p.s).activeRadius;
+  v.radius = field.activeRadius(strand, p.s);
   v.f = p.distance - v.radius;
   v.normal = (p.distance > 0.0 ? (x - p.position) / p.distance : Vec3(0.0)) - slope * T;
   if (p.t <= 0.0 || p.t >= 1.0) {
@@ -60,19 +60,20 @@ LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, co
 
 }  // namespace
 
-std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const Ray& ray, double tEnd) {
-  thread_local std::vector<SegmentCrossing> crossings;
+std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossings& rayCrossings, double tEnd) {
   thread_local std::vector<Candidate> candidates;
-  glow.accel().crossings(ray, tEnd, crossings);
   candidates.clear();
+  const Ray& ray = rayCrossings.ray();
+  const std::span<const SegmentCrossing> crossings = rayCrossings.crossings();
   const GlowField& field = glow.field();
   double tLast = 0.0;
   // A segment can only be entered where the ray passes within about its largest active radius
   // of the curve: the closest approach on the tangent line (glow_line_sampler.h) with half a
   // radius to spare for the tangent's error rejects most capsules before any tracing, and gives
   // where the ray first comes within that distance, where tracing starts.
-  for (const SegmentCrossing& c : crossings) {
-    const SegmentApproach a = approachSegment(field, c, ray);
+  for (size_t k = 0; k < crossings.size(); ++k) {
+    const SegmentCrossing& c = crossings[k];
+    const SegmentApproach& a = rayCrossings.approach(field, k);
     const double reach = 1.5 * field.strand(c.strand).segmentRadius[c.segment];
     if (a.distance > reach) continue;
     const double halfChord = a.sinTheta > 0.05 ? std::sqrt(reach * reach - a.distance * a.distance) / a.sinTheta : kInfinity;

@@ -20,6 +20,7 @@ struct GlowSurfaceHit {
 // within 1.5 R of (by its closest approach to each segment) are traced, from where it first comes
 // that close: a feature buffer, so a rare entry missed on a strongly bent segment only shows the
 // surface behind for that sample.
-std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const Ray& ray, double tEnd);
+// `ray` holds the ray's crossings up to tEnd (RayCrossings::find), shared with its line integral.
+std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossings& ray, double tEnd);
 
 }  // namespace glow

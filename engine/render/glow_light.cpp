@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "render/glow_line_sampler.h"
 #include "render/sampling.h"
 
 namespace glow {
@@ -21,17 +20,18 @@ double rotated(double u, size_t k) {
 GlowLight::GlowLight(std::shared_ptr<const GlowField> field)
     : field_(std::move(field)), accel_(*field_), sampler_(*field_) {}
 
-Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const SegmentCrossing> sameStrand,
-                                const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
-  SegmentCrossing c = crossing;
+Rgb GlowLight::crossingEstimate(RayCrossings& rayCrossings, size_t k, std::span<const SegmentCrossing> sameStrand,
+                                double tEnd, double u, std::optional<double> bsdfPdf) const {
+  const Ray& ray = rayCrossings.ray();
+  const SegmentCrossing& c = rayCrossings.crossings()[k];
   // A ray that will be MIS-weighted samples the whole crossing, so its density does not depend
   // on where the ray ends (light sampling cannot know that); points past the end count zero.
   // Camera and specular rays clip to the end so no sample is wasted behind the surface.
-  if (!bsdfPdf) c.t1 = std::min(c.t1, tEnd);
-  if (!(c.t1 > c.t0)) return Rgb(0.0);
+  const double t1 = bsdfPdf ? c.t1 : std::min(c.t1, tEnd);
+  if (!(t1 > c.t0)) return Rgb(0.0);
   // Only rays that are not MIS-weighted sample just their own pieces (glow_line_sampler.h).
   const CrossingDensity density =
-      segmentLineDensity(*field_, c, bsdfPdf ? std::span<const SegmentCrossing>() : sameStrand, ray);
+      segmentLineDensity(*field_, rayCrossings, k, bsdfPdf ? std::span<const SegmentCrossing>() : sameStrand, t1);
   if (density.empty()) return Rgb(0.0);
   const double t = density.sample(u);
   if (t > tEnd || !ownsPoint(c, sameStrand, t)) return Rgb(0.0);
@@ -46,15 +46,19 @@ Rgb GlowLight::crossingEstimate(const SegmentCrossing& crossing, std::span<const
 }
 
 Rgb GlowLight::lineIntegral(const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
-  thread_local std::vector<SegmentCrossing> crossings;
-  accel_.crossings(ray, tEnd, crossings);
+  thread_local RayCrossings crossings;
+  crossings.find(accel_, ray, tEnd);
+  return lineIntegral(crossings, tEnd, u, bsdfPdf);
+}
+
+Rgb GlowLight::lineIntegral(RayCrossings& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
+  const std::span<const SegmentCrossing> crossings = ray.crossings();
   Rgb sum(0.0);
   // Crossings come sorted by strand: estimate each strand's group with its ownership rule.
   for (size_t begin = 0, end = 0; begin < crossings.size(); begin = end) {
     while (end < crossings.size() && crossings[end].strand == crossings[begin].strand) ++end;
-    const std::span<const SegmentCrossing> sameStrand(crossings.data() + begin, end - begin);
-    for (size_t k = begin; k < end; ++k)
-      sum += crossingEstimate(crossings[k], sameStrand, ray, tEnd, rotated(u, k), bsdfPdf);
+    const std::span<const SegmentCrossing> sameStrand = crossings.subspan(begin, end - begin);
+    for (size_t k = begin; k < end; ++k) sum += crossingEstimate(ray, k, sameStrand, tEnd, rotated(u, k), bsdfPdf);
   }
   return sum;
 }

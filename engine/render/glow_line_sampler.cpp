@@ -35,31 +35,32 @@ LineApproach approachLine(const Ray& ray, const Vec3& c, const Vec3& T) {
 
 SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray) {
   const GlowStrand& g = field.strand(crossing.strand);
-  const CubicBezier& bezier = g.curve.bezier();
+  const StrandCurve& curve = g.curve;
   const double ta = static_cast<double>(crossing.segment) / GlowStrand::kBoundSegments;
   const double tb = static_cast<double>(crossing.segment + 1) / GlowStrand::kBoundSegments;
   // Start from the chord of the segment, then move along the curve to where its tangent line
   // passes closest to the ray (two Newton-like steps: the segments are gently curved).
-  const Vec3 pa = bezier.position(ta), pb = bezier.position(tb);
+  const Vec3 pa = curve.segment(crossing.segment).a, pb = curve.segment(crossing.segment).b;
   const double chord = glm::length(pb - pa);
   double tc = 0.5 * (ta + tb);
   if (chord > 0.0) tc = ta + std::clamp(approachLine(ray, pa, (pb - pa) / chord).tau / chord, 0.0, 1.0) * (tb - ta);
   LineApproach a;
-  Vec3 c = bezier.position(tc);
+  Vec3 c = curve.position(tc), tangent(0.0);
   for (int iteration = 0; iteration < 3; ++iteration) {
-    const Vec3 d = bezier.derivative(tc);
+    const Vec3 d = curve.derivative(tc);
     const double speed = glm::length(d);
     if (!(speed > 0.0)) break;
-    a = approachLine(ray, c, d / speed);
+    tangent = d / speed;
+    a = approachLine(ray, c, tangent);
     if (iteration == 2) break;
     tc = std::clamp(tc + a.tau / speed, ta, tb);
-    c = bezier.position(tc);
+    c = curve.position(tc);
   }
   SegmentApproach out;
   out.t = a.t;
   out.sinTheta = a.sinTheta;
-  out.distance = glm::length(ray.at(a.t) - (c + a.tau * glm::normalize(bezier.derivative(tc))));
-  if (!std::isfinite(out.distance)) out.distance = glm::length(ray.at(a.t) - c);
+  // Without a tangent (a cusp) the distance is to the curve point itself.
+  out.distance = glm::length(ray.at(a.t) - (c + a.tau * tangent));
   // Arc length by linear interpolation inside the segment: sigma only needs a good guess, and
   // the guess is a deterministic function of the ray, which is all the pdf needs.
   const double f = (tc - ta) / (tb - ta);
@@ -68,13 +69,39 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   return out;
 }
 
-CrossingDensity segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing,
-                                   std::span<const SegmentCrossing> strandCrossings, const Ray& ray) {
-  CrossingDensity density({crossing.t0, crossing.t1});
+void RayCrossings::find(const GlowAccel& accel, const Ray& ray, double tEnd) {
+  ray_ = ray;
+  accel.crossings(ray, tEnd, crossings_);
+  forget();
+}
+
+void RayCrossings::findOnStrand(const GlowAccel& accel, uint32_t strand, const Ray& ray) {
+  ray_ = ray;
+  accel.strandCrossings(strand, ray, crossings_);
+  forget();
+}
+
+void RayCrossings::forget() {
+  approaches_.resize(crossings_.size());
+  known_.assign(crossings_.size(), false);
+}
+
+const SegmentApproach& RayCrossings::approach(const GlowField& field, size_t k) {
+  if (!known_[k]) {
+    approaches_[k] = approachSegment(field, crossings_[k], ray_);
+    known_[k] = true;
+  }
+  return approaches_[k];
+}
+
+CrossingDensity segmentLineDensity(const GlowField& field, RayCrossings& ray, size_t k,
+                                   std::span<const SegmentCrossing> strandCrossings, double t1Max) {
+  const SegmentCrossing& crossing = ray.crossings()[k];
+  CrossingDensity density({crossing.t0, std::min(crossing.t1, t1Max)});
   for (const SegmentCrossing& other : strandCrossings)
     if (other.segment < crossing.segment) density.subtract(other.t0, other.t1);
   if (density.empty()) return density;
-  const SegmentApproach a = approachSegment(field, crossing, ray);
+  const SegmentApproach& a = ray.approach(field, k);
   // sigma = w / (sqrt 2 |sin theta|); a ray along the strand sees a nearly flat profile.
   const double sigma = std::sqrt(0.5 * a.widthSq) / std::max(a.sinTheta, 1e-6);
   const bool known = field.strand(crossing.strand).segmentProfileKnown[crossing.segment];
@@ -91,10 +118,11 @@ bool ownsPoint(const SegmentCrossing& crossing, std::span<const SegmentCrossing>
 }
 
 double lineSamplingPdf(const GlowField& field, const GlowAccel& accel, uint32_t strand, const Ray& ray, double t) {
-  thread_local std::vector<SegmentCrossing> crossings;
-  accel.strandCrossings(strand, ray, crossings);
-  for (const SegmentCrossing& c : crossings)
-    if (ownsPoint(c, crossings, t)) return segmentLineDensity(field, c, {}, ray).pdf(t);  // as MIS rays sample
+  thread_local RayCrossings onStrand;
+  onStrand.findOnStrand(accel, strand, ray);
+  const std::span<const SegmentCrossing> crossings = onStrand.crossings();
+  for (size_t k = 0; k < crossings.size(); ++k)
+    if (ownsPoint(crossings[k], crossings, t)) return segmentLineDensity(field, onStrand, k, {}).pdf(t);  // as MIS rays sample
   return 0.0;
 }
 

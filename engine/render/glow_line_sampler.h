@@ -15,6 +15,7 @@
 // MIS weights of glow_light.h).
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "discharge/glow_field.h"
 #include "render/glow_accel.h"
@@ -33,12 +34,35 @@ struct SegmentApproach {
 };
 SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray);
 
-// The line sampler of one crossing on the part of [t0, t1] it owns among `strandCrossings` (the
-// same strand's crossings on this ray). A ray that will be MIS-weighted passes none and samples
-// the whole interval: light sampling must reproduce its density (lineSamplingPdf) without knowing
-// where the ray ends, and so which crossings its query returned.
-CrossingDensity segmentLineDensity(const GlowField& field, const SegmentCrossing& crossing,
-                                   std::span<const SegmentCrossing> strandCrossings, const Ray& ray);
+// The segments one ray crosses and, asked for, where it passes each: found once per ray, so a
+// camera ray's line integral and its level-set trace (glow_level_set.h) share one query and one
+// approach per segment.
+class RayCrossings {
+ public:
+  // Every strand's segments up to tEnd (GlowAccel::crossings, sorted by strand).
+  void find(const GlowAccel& accel, const Ray& ray, double tEnd);
+  // One strand's segments along the whole ray (GlowAccel::strandCrossings).
+  void findOnStrand(const GlowAccel& accel, uint32_t strand, const Ray& ray);
+  const Ray& ray() const { return ray_; }
+  std::span<const SegmentCrossing> crossings() const { return crossings_; }
+  // approachSegment of crossing k, computed on first use.
+  const SegmentApproach& approach(const GlowField& field, size_t k);
+
+ private:
+  void forget();
+  Ray ray_;
+  std::vector<SegmentCrossing> crossings_;
+  std::vector<SegmentApproach> approaches_;
+  std::vector<bool> known_;
+};
+
+// The line sampler of crossing k of `ray` on the part of its [t0, min(t1, t1Max)] it owns among
+// `strandCrossings` (the same strand's crossings on this ray). A ray that will be MIS-weighted
+// passes none and no t1Max and samples the whole interval: light sampling must reproduce its
+// density (lineSamplingPdf) without knowing where the ray ends, and so which crossings its query
+// returned.
+CrossingDensity segmentLineDensity(const GlowField& field, RayCrossings& ray, size_t k,
+                                   std::span<const SegmentCrossing> strandCrossings, double t1Max = kInfinity);
 
 // True when t belongs to `crossing` under the ownership rule above; `strandCrossings` are all
 // crossings of the same strand on this ray.

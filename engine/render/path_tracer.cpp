@@ -141,21 +141,25 @@ Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSampl
   return T * f * es->emission * (weight / (distance * distance * es->pdf));
 }
 
-// The glow's emission along `ray` up to tEnd, weighted as the ray was chosen.
-Rgb glowAlongRay(const RenderScene& scene, const Ray& ray, double tEnd, double u, const LastScatter& last,
+// Whether the glow's emission along the ray counts: not behind glass (the transmissive shadows
+// counted it), and not for a BSDF-sampled ray when only light sampling reaches the glow.
+bool seesGlowAlongRay(const LastScatter& last, LightStrategy strategy) {
+  return !last.behindGlass && (last.specular || strategy != LightStrategy::LightOnly);
+}
+
+// The glow's emission along the ray of `crossings` up to tEnd, weighted as the ray was chosen.
+Rgb glowAlongRay(const RenderScene& scene, RayCrossings& crossings, double tEnd, double u, const LastScatter& last,
                  LightStrategy strategy) {
-  if (last.behindGlass) return Rgb(0.0);
-  if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(ray, tEnd, u);
-  if (strategy == LightStrategy::LightOnly) return Rgb(0.0);
-  return scene.glow->lineIntegral(ray, tEnd, u, last.pdf);
+  if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(crossings, tEnd, u);
+  return scene.glow->lineIntegral(crossings, tEnd, u, last.pdf);
 }
 
 // The first hit's feature buffers (MODEL.md section 4): the glow's level set where the camera
-// ray enters an active region before any surface (when `glowSurface`), else the surface's albedo
-// and normal; and the first surface's, looking through the glow (PixelSample::surfaceAlbedo and
-// the rest).
-void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optional<SurfaceHit>& hit, bool glowSurface,
-                    PixelSample& out) {
+// ray enters an active region before any surface (when `glowSurface`; `crossings` then holds the
+// camera ray's glow crossings), else the surface's albedo and normal; and the first surface's,
+// looking through the glow (PixelSample::surfaceAlbedo and the rest).
+void recordFeatures(const RenderScene& scene, RayCrossings& crossings, const std::optional<SurfaceHit>& hit,
+                    bool glowSurface, PixelSample& out) {
   const double tEnd = hit ? hit->t : kInfinity;
   if (hit) {
     out.surfaceAlbedo = bsdfAlbedo(scene.bsdf(hit->mesh));
@@ -163,7 +167,7 @@ void recordFeatures(const RenderScene& scene, const Ray& ray, const std::optiona
     out.surfaceDepth = hit->t;
   }
   if (scene.glow && glowSurface) {
-    if (const auto g = traceActiveRegion(*scene.glow, ray, tEnd)) {
+    if (const auto g = traceActiveRegion(*scene.glow, crossings, tEnd)) {
       out.albedo = Rgb(0.0);
       out.normal = g->normal;
       out.depth = g->t;
@@ -191,12 +195,19 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
     if (seenDirectly) out.emission += c;
   };
   double lineU = scene.glow ? sampler.get1D() : 0.0;
+  thread_local RayCrossings crossings;
   const LightStrategy strategy = settings.lightStrategy;
 
   for (int depth = 0;; ++depth) {
     const std::optional<SurfaceHit> hit = scene.surfaces->intersect(ray);
-    if (scene.glow) add(beta * glowAlongRay(scene, ray, hit ? hit->t : kInfinity, lineU, last, strategy));
-    if (depth == 0) recordFeatures(scene, ray, hit, settings.glowSurfaceFeatures, out);
+    const double tEnd = hit ? hit->t : kInfinity;
+    if (scene.glow) {
+      // One glow query per ray, shared by its line integral and the camera ray's level set.
+      const bool alongRay = seesGlowAlongRay(last, strategy);
+      if (alongRay || (depth == 0 && settings.glowSurfaceFeatures)) crossings.find(scene.glow->accel(), ray, tEnd);
+      if (alongRay) add(beta * glowAlongRay(scene, crossings, tEnd, lineU, last, strategy));
+    }
+    if (depth == 0) recordFeatures(scene, crossings, hit, settings.glowSurfaceFeatures, out);
     if (!hit) {
       const Rgb Le = evalEnvironment(*scene.environment, ray.direction);
       if (!isBlack(Le)) add(beta * Le * bsdfRayWeight(strategy, last, pdfEnvironment(*scene.environment, ray.direction)));

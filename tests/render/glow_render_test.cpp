@@ -289,8 +289,9 @@ TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   const auto g = buildGlowScene(scene);
   const GlowAccel& accel = g.render->glow->accel();
   const Ray ray{Vec3(-0.8, 0.02, 0.5), glm::normalize(Vec3(1.4, 0.0, -1.0)), kInfinity};
-  std::vector<SegmentCrossing> crossings;
-  accel.crossings(ray, kInfinity, crossings);
+  RayCrossings rayCrossings;
+  rayCrossings.find(accel, ray, kInfinity);
+  const std::span<const SegmentCrossing> crossings = rayCrossings.crossings();
   ASSERT_GE(crossings.size(), 2u);
   double lo = kInfinity, hi = 0.0;
   for (const auto& c : crossings) {
@@ -300,8 +301,9 @@ TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   const int bins = 50, n = 200000;
   std::vector<double> observed(bins, 0.0), expected(bins, 0.0);
   Pcg32 rng(8);
-  for (const auto& c : crossings) {
-    const CrossingDensity density = segmentLineDensity(*g.field, c, {}, ray);  // as an MIS-weighted ray
+  for (size_t k = 0; k < crossings.size(); ++k) {
+    const SegmentCrossing& c = crossings[k];
+    const CrossingDensity density = segmentLineDensity(*g.field, rayCrossings, k, {});  // as an MIS-weighted ray
     if (density.empty()) continue;
     for (int i = 0; i < n; ++i) {
       const double t = density.sample(rng.nextDouble());
