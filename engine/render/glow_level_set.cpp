@@ -10,6 +10,7 @@ namespace glow {
 namespace {
 
 constexpr int kMaxSteps = 64;
+constexpr double kNewtonReach = 8.0;
 
 // A strand the ray may enter: where to start tracing it, and the slope of its active radius
 // (R'(s) near the ray), which bounds how fast f changes along s.
@@ -22,6 +23,7 @@ struct Candidate {
 struct LevelSetValue {
   double f = kInfinity;  // r - R(s), or the distance past an end plane
   double radius = 0.0;   // R(s) at the closest point
+  double rate = 0.0;     // df/dt along the ray: the gradient's component along its direction
   Vec3 normal{0.0};
 };
 
@@ -37,7 +39,8 @@ double activeRadiusSlope(const GlowField& field, uint32_t strand, double s) {
 // radial direction minus R'(s) times the tangent. The region is the tube between the strand's
 // end planes (GlowField::strandEmission is zero beyond them), so past an end f is the larger of
 // the radial excess and the distance past the plane.
-LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, const Vec3& x) {
+LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, const Ray& ray, double t) {
+  const Vec3 x = ray.at(t);
   const GlowStrand& g = field.strand(strand);
   const CurvePoint p = field.closestPoint(strand, x);
   const Vec3 T = g.curve.unitTangent(p.t);
@@ -53,6 +56,7 @@ LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, co
       v.normal = outward;
     }
   }
+  v.rate = glm::dot(v.normal, ray.direction);
   const double len = glm::length(v.normal);
   v.normal = len > 0.0 ? v.normal / len : Vec3(0.0);
   return v;
@@ -91,28 +95,44 @@ std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossi
   if (candidates.empty()) return std::nullopt;
   double t = kInfinity;
   for (const Candidate& c : candidates) t = std::min(t, c.tStart);
+  // Sphere steps f / (1 + |R'|) never cross the level set but crawl where the ray meets it
+  // obliquely (each step closes a fixed fraction of the gap). So the step is also a Newton step
+  // on each strand's own f: the distance to a straight axis is convex along a ray, so from
+  // outside a Newton step lands at or before that strand's entry, and the smallest over the
+  // strands before the first. Curved strands are only nearly convex: the step is capped at
+  // kNewtonReach sphere steps, and one that lands inside goes back to plain sphere tracing.
+  bool newton = true;
+  double lastT = t, lastStep = 0.0;
   for (int step = 0; step < kMaxSteps && t <= tLast; ++step) {
-    const Vec3 x = ray.at(t);
     LevelSetValue best;
-    double lipschitz = 1.0;
+    double lipschitz = 1.0, newtonStep = kInfinity;
     for (const Candidate& c : candidates) {
       if (c.tStart > t) continue;
-      const LevelSetValue v = levelSet(field, c.strand, c.slope, x);
+      const LevelSetValue v = levelSet(field, c.strand, c.slope, ray, t);
+      if (v.rate < 0.0) newtonStep = std::min(newtonStep, v.f / -v.rate);
       if (v.f < best.f) {
         best = v;
         lipschitz = 1.0 + std::abs(c.slope);
       }
     }
     // Converged to a small fraction of the channel (or started inside it).
-    const double tolerance = std::max(1e-3 * best.radius, 1e-9 * (1.0 + glm::length(x)));
+    const double tolerance = std::max(1e-3 * best.radius, 1e-9 * (1.0 + glm::length(ray.at(t))));
+    if (newton && step > 0 && best.f < -tolerance) {  // a Newton step overshot: redo it safely
+      newton = false;
+      t = lastT + lastStep;
+      continue;
+    }
     if (best.f <= tolerance) {
       if (step == 0 && glm::dot(best.normal, ray.direction) > 0.0) best.normal = -ray.direction;
       return GlowSurfaceHit{t, best.normal};
     }
-    // f / (1 + |R'|) never crosses the level set; a strand not yet started is waited for.
-    double next = t + std::max(best.f / lipschitz, tolerance);
+    // A strand not yet started is waited for.
+    const double sphereStep = std::max(best.f / lipschitz, tolerance);
+    double next = t + (newton ? std::clamp(newtonStep, sphereStep, kNewtonReach * sphereStep) : sphereStep);
     for (const Candidate& c : candidates)
       if (c.tStart > t) next = std::min(next, c.tStart);
+    lastT = t;
+    lastStep = std::min(sphereStep, next - t);
     t = next;
   }
   return std::nullopt;

@@ -12,6 +12,7 @@
 #include "core/rng.h"
 #include "glow_scenes.h"
 #include "render/glow_light.h"
+#include "render/glow_level_set.h"
 #include "render/glow_line_sampler.h"
 #include "render/truncated_normal.h"
 
@@ -385,6 +386,49 @@ TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
       EXPECT_NEAR(b.depth[i], 6.0f, 1e-4) << j;
     }
   }
+}
+
+TEST(GlowFeatures, ObliqueRaysFindTheActiveRegionsEntryWhereverTheyMeetIt) {
+  // The level-set trace against the closed form: a straight strand of constant width is the
+  // cylinder r = R between its end planes. Rays from all sides at every angle to the axis (head
+  // on to nearly grazing, where sphere tracing alone crawls), aimed to pass within R of the axis
+  // away from the ends: each must report the cylinder's entry, r within the trace's tolerance
+  // (1e-3 R) of R, at the analytic distance.
+  Scene scene = orthographicStrandScene(4);
+  const auto g = buildGlowScene(scene);
+  const GlowLight& light = *g.render->glow;
+  const double R = 0.05 * std::sqrt(std::log(1000.0));
+  ASSERT_NEAR(g.field->activeRadius(0, 1.0), R, 1e-12);
+  Pcg32 rng(21);
+  RayCrossings crossings;
+  int traced = 0;
+  for (int i = 0; i < 4000; ++i) {
+    // A point inside the cylinder near the middle, and a direction at angle theta to the axis.
+    const double cosTheta = 2.0 * rng.nextDouble() - 1.0, phi = 2.0 * kPi * rng.nextDouble();
+    const double sinTheta = std::sqrt(1.0 - cosTheta * cosTheta);
+    if (sinTheta < 0.05) continue;  // along the axis the ray enters through an end plane
+    const Vec3 d(cosTheta, sinTheta * std::cos(phi), sinTheta * std::sin(phi));
+    const double aim = R * std::sqrt(rng.nextDouble()), psi = 2.0 * kPi * rng.nextDouble();
+    const Vec3 inside(0.4 * (2.0 * rng.nextDouble() - 1.0), aim * std::cos(psi), aim * std::sin(psi));
+    const Ray ray{inside - 3.0 * d, d, kInfinity};
+    // Entry of the infinite cylinder y^2 + z^2 = R^2: |o_perp + t d_perp|^2 = R^2, smaller root.
+    const Vec2 o(ray.origin.y, ray.origin.z), v(d.y, d.z);
+    const double a = glm::dot(v, v), b = glm::dot(o, v), c = glm::dot(o, o) - R * R;
+    const double entry = (-b - std::sqrt(b * b - a * c)) / a;
+    if (!(entry > 0.1) || std::abs(ray.at(entry).x) > 0.9) continue;  // not through the side
+    crossings.find(light.accel(), ray, kInfinity);
+    const std::optional<GlowSurfaceHit> hit = traceActiveRegion(light, crossings, kInfinity);
+    ASSERT_TRUE(hit) << "ray " << i << " at sin theta " << sinTheta << " missed the channel";
+    const Vec3 x = ray.at(hit->t);
+    const double r = std::sqrt(x.y * x.y + x.z * x.z);
+    EXPECT_NEAR(r, R, 1.001e-3 * R) << "ray " << i << " at sin theta " << sinTheta;
+    // r changes along the ray at rate sin theta times the cosine of the angle to the radial
+    // direction, so the distance error is the radial error over that rate.
+    const double rate = std::abs(glm::dot(Vec2(ray.at(entry).y, ray.at(entry).z) / R, v));
+    EXPECT_NEAR(hit->t, entry, 1.001e-3 * R / rate + 1e-9) << "ray " << i;
+    ++traced;
+  }
+  EXPECT_GT(traced, 2000);
 }
 
 // The film's light-path split (PixelSample::emission): the emission is exactly what the camera
