@@ -277,6 +277,45 @@ TEST(TruncatedNormal, SamplesMatchTheDensityByChiSquare) {
     EXPECT_NEAR(normalCdf(inverseNormalCdf(p)), p, 1e-12 * std::max(p, 1e-3)) << p;
 }
 
+TEST(GlowBounds, ACapsulesIntervalIsWhereTheRayIsWithinItsRadiusOfTheChord) {
+  // rayCapsuleInterval against its definition, point by point along the ray: t is in [t0, t1]
+  // exactly where |x(t) - chord| <= radius (the capsule is convex, so that set is one interval).
+  // Rays from anywhere: through the middle, through an end sphere only, along the axis, and
+  // missing; origins inside and outside.
+  Pcg32 rng(5);
+  int entered = 0, missed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    auto point = [&](double scale) {
+      return Vec3(2.0 * rng.nextDouble() - 1.0, 2.0 * rng.nextDouble() - 1.0, 2.0 * rng.nextDouble() - 1.0) * scale;
+    };
+    SegmentCapsule cap{point(1.0), point(1.0), 0.05 + 0.5 * rng.nextDouble()};
+    if (i % 10 == 0) cap.b = cap.a;  // a sphere
+    Vec3 target = glm::mix(cap.a, cap.b, 1.4 * rng.nextDouble() - 0.2) + point(cap.radius);
+    Vec3 origin = target + point(3.0);
+    if (i % 7 == 0 && glm::length(cap.b - cap.a) > 0.0) {  // along the axis, off it by up to 1.5 r
+      const Vec3 axis = glm::normalize(cap.b - cap.a);
+      const Vec3 side = glm::normalize(glm::cross(axis, glm::normalize(point(1.0))));
+      origin = cap.a - 2.0 * axis + side * (1.5 * cap.radius * rng.nextDouble());
+      target = origin + axis;
+    }
+    const Ray ray{origin, glm::normalize(target - origin), kInfinity};
+    double t0 = 0.0, t1 = 0.0;
+    const bool hit = rayCapsuleInterval(ray, cap, t0, t1);
+    (hit ? entered : missed)++;
+    for (int k = 0; k <= 400; ++k) {
+      const double t = 8.0 * k / 400.0;
+      const double margin = distanceToSegment(ray.at(t), cap.a, cap.b) - cap.radius;
+      if (std::abs(margin) < 1e-9) continue;  // on the surface: either answer
+      const bool inside = margin < 0.0;
+      const bool inInterval = hit && t >= t0 - 1e-9 && t <= t1 + 1e-9;
+      ASSERT_EQ(inside, inInterval) << "case " << i << " t " << t << " interval " << hit << " [" << t0 << ", " << t1
+                                    << "] margin " << margin;
+    }
+  }
+  EXPECT_GT(entered, 1000);
+  EXPECT_GT(missed, 300);
+}
+
 TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   // The MIS weights of light sampling evaluate lineSamplingPdf for a point: it must be the
   // density with which the line integral's per-crossing sampling (with the ownership rule)
