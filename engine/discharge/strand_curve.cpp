@@ -71,8 +71,12 @@ StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier), power_(be
     for (const Vec3& p : q.p) seg.hull.extend(p);
     seg.hull = seg.hull.expanded(1e-12 * glm::length(q.p[3] - q.p[0]));  // the same hair
   }
-  for (int i = 0; i <= kClosestSamples; ++i) samples_[i] = position(static_cast<double>(i) / kClosestSamples);
+  for (int i = 0; i <= kClosestSamples; ++i) {
+    samples_[i] = position(static_cast<double>(i) / kClosestSamples);
+    sampleDerivatives_[i] = derivative(static_cast<double>(i) / kClosestSamples);
+  }
   arcTable_[0] = 0.0;
+  for (int j = 0; j <= kArcIntervals; ++j) arcSpeed_[j] = speed(static_cast<double>(j) / kArcIntervals);
   for (int j = 0; j < kArcIntervals; ++j) {
     const double a = static_cast<double>(j) / kArcIntervals, h = 1.0 / kArcIntervals;
     double sum = 0.0;
@@ -97,7 +101,19 @@ double StrandCurve::parameterAt(double s) const {
                                  arcTable_.begin()) - 1;
   double a = static_cast<double>(j) / kArcIntervals, b = a + 1.0 / kArcIntervals;
   const double sa = arcTable_[j], sb = arcTable_[j + 1];
-  double t = a + (b - a) * (s - sa) / std::max(sb - sa, 1e-300);
+  // The start: s(t) on the interval as the cubic Hermite through its ends' lengths and speeds,
+  // inverted by two Newton steps from the chord's guess (no square roots): an error of O(h^4)
+  // instead of O(h^2), one exact iteration fewer.
+  const double h = b - a, ma = h * arcSpeed_[j], mb = h * arcSpeed_[j + 1];
+  double u = std::clamp((s - sa) / std::max(sb - sa, 1e-300), 0.0, 1.0);
+  for (int step = 0; step < 2; ++step) {
+    const double u2 = u * u, u3 = u2 * u;
+    const double value = (2 * u3 - 3 * u2 + 1) * sa + (u3 - 2 * u2 + u) * ma + (-2 * u3 + 3 * u2) * sb + (u3 - u2) * mb;
+    const double slope = (6 * u2 - 6 * u) * (sa - sb) + (3 * u2 - 4 * u + 1) * ma + (3 * u2 - 2 * u) * mb;
+    if (!(slope > 0.0)) break;
+    u = std::clamp(u - (value - s) / slope, 0.0, 1.0);
+  }
+  double t = a + h * u;
   for (int iteration = 0; iteration < 30; ++iteration) {
     const double f = arcLength(t) - s;
     if (std::abs(f) <= 1e-15 * length()) return t;
@@ -126,11 +142,11 @@ Vec3 StrandCurve::curvatureVector(double t) const {
   return (d2 - glm::dot(d2, tangent) * tangent) / speedSq;
 }
 
-// The minimum over [a, b] of a function whose derivative is f: its end if f keeps one sign,
-// else the root of f by Newton from t, safeguarded by bisection. `fdf(t)` returns {f, f'}.
+// The minimum over [a, b] of a function whose derivative is f: its end if f keeps one sign
+// (fa = f(a), fb = f(b)), else the root of f by Newton from t, safeguarded by bisection.
+// `fdf(t)` returns {f, f'}.
 template <typename FDF>
-double minimiseOnBracket(double a, double b, double t, FDF&& fdf) {
-  const double fa = fdf(a).first, fb = fdf(b).first;
+double minimiseOnBracket(double a, double b, double fa, double fb, double t, FDF&& fdf) {
   if (fa >= 0.0 && fb >= 0.0) return a;
   if (fa <= 0.0 && fb <= 0.0) return b;
   if (fa > 0.0) return std::nan("");  // a maximum inside: the caller compares the ends
@@ -146,14 +162,27 @@ double minimiseOnBracket(double a, double b, double t, FDF&& fdf) {
   return t;
 }
 
-double StrandCurve::refine(const Vec3& x, double a, double b, double t) const {
+double StrandCurve::refine(const Vec3& x, int i) const {
+  const int ia = std::max(0, i - 1), ib = std::min(kClosestSamples, i + 1);
+  const double a = static_cast<double>(ia) / kClosestSamples, b = static_cast<double>(ib) / kClosestSamples;
   // (B - x) . B' is the half-derivative of |B - x|^2; its derivative is |B'|^2 + (B - x) . B''.
-  const double m = minimiseOnBracket(a, b, t, [&](double u) {
+  // At the bracket's ends, samples the curve keeps.
+  const double fa = glm::dot(samples_[ia] - x, sampleDerivatives_[ia]);
+  const double fb = glm::dot(samples_[ib] - x, sampleDerivatives_[ib]);
+  // Newton starts at the vertex of the parabola through the three samples' |B - x|^2: an error
+  // of O(h^3) instead of O(h), two or three iterations fewer.
+  double seed = static_cast<double>(i) / kClosestSamples;
+  if (ia < i && i < ib) {
+    const double d0 = distanceSq(samples_[ia], x), d1 = distanceSq(samples_[i], x), d2 = distanceSq(samples_[ib], x);
+    const double curvature = d0 - 2.0 * d1 + d2;
+    if (curvature > 0.0) seed += std::clamp(0.5 * (d0 - d2) / curvature, -1.0, 1.0) / kClosestSamples;
+  }
+  const double m = minimiseOnBracket(a, b, fa, fb, seed, [&](double u) {
     const Vec3 r = power_.position(u) - x, d1 = power_.derivative(u);
     return std::pair{glm::dot(r, d1), glm::dot(d1, d1) + glm::dot(r, power_.secondDerivative(u))};
   });
   if (!std::isnan(m)) return m;
-  return distanceSq(position(a), x) < distanceSq(position(b), x) ? a : b;
+  return distanceSq(samples_[ia], x) < distanceSq(samples_[ib], x) ? a : b;
 }
 
 void StrandCurve::searchSegment(const Vec3& x, int k, Best& best) const {
@@ -166,9 +195,7 @@ void StrandCurve::searchSegment(const Vec3& x, int k, Best& best) const {
   for (int i = first; i <= last; ++i) {
     const double here = d2[i - first + 1];
     if (!(here <= d2[i - first] && here <= d2[i - first + 2])) continue;  // not a discrete local minimum
-    const double a = static_cast<double>(std::max(0, i - 1)) / kClosestSamples;
-    const double b = static_cast<double>(std::min(kClosestSamples, i + 1)) / kClosestSamples;
-    const double t = refine(x, a, b, static_cast<double>(i) / kClosestSamples);
+    const double t = refine(x, i);
     const Vec3 p = position(t);
     const double candidate = distanceSq(p, x);
     if (candidate < best.d2) best = {t, p, candidate};
@@ -229,7 +256,7 @@ RayApproach StrandCurve::closestApproach(const Vec3& origin, const Vec3& directi
     if (!localMin) continue;
     const double a = static_cast<double>(std::max(0, i - 1)) / kClosestSamples;
     const double b = static_cast<double>(std::min(kClosestSamples, i + 1)) / kClosestSamples;
-    double t = minimiseOnBracket(a, b, static_cast<double>(i) / kClosestSamples, fdf);
+    double t = minimiseOnBracket(a, b, fdf(a).first, fdf(b).first, static_cast<double>(i) / kClosestSamples, fdf);
     if (std::isnan(t)) t = glm::dot(gap(a), gap(a)) < glm::dot(gap(b), gap(b)) ? a : b;
     const double candidate = glm::dot(gap(t), gap(t));
     if (candidate < bestD2) {

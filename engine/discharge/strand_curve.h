@@ -94,7 +94,9 @@ class StrandCurve {
     }
   };
   double speed(double t) const { return power_.speed(t); }
-  double refine(const Vec3& x, double a, double b, double t) const;
+  // The local minimum of |B(t) - x| near the discrete local minimum at sample i, bracketed by
+  // samples i - 1 and i + 1.
+  double refine(const Vec3& x, int i) const;
   // The closest point found so far: its parameter, B(t) and |B(t) - x|^2.
   struct Best {
     double t = 0.0;
@@ -107,7 +109,9 @@ class StrandCurve {
   CubicBezier bezier_;
   PowerBasis power_;
   std::array<Vec3, kClosestSamples + 1> samples_{};  // B(i / kClosestSamples): the searches' seeds
+  std::array<Vec3, kClosestSamples + 1> sampleDerivatives_{};  // B'(i / kClosestSamples)
   std::array<double, kArcIntervals + 1> arcTable_{};
+  std::array<double, kArcIntervals + 1> arcSpeed_{};  // |B'| at the arc table's nodes
   std::array<CurveSegment, kSegments> segments_{};
 };
 
