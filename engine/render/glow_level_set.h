@@ -15,8 +15,10 @@ struct GlowSurfaceHit {
 };
 
 // Sphere tracing of f(x) = min over strands of (r(x) - R(s(x))), the distance to the curve minus
-// the active radius (Hart 1996). f is not a distance function (R varies along s), so each step is
-// f / (1 + |R'(s)|), with R' taken where the ray passes the strand. Only strands the ray passes
+// the active radius (Hart 1996). f is not a distance function (R varies along s), so each safe
+// step is f / (1 + |R'(s)|), with R' taken where the ray passes the strand; a step goes further,
+// up to 8 safe steps, where a Newton step on every strand's own f says its entry is further still
+// (glow_level_set.cpp says why that does not step over it). Only strands the ray passes
 // within 1.5 R of (by its closest approach to each segment) are traced, from where it first comes
 // that close: a feature buffer, so a rare entry missed on a strongly bent segment only shows the
 // surface behind for that sample.

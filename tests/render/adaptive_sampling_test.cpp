@@ -135,8 +135,8 @@ TEST(AdaptiveSampling, TheReportedVarianceIsTheEstimatesVariance) {
 }
 
 // A glowing strand over the materials scene: the strand's and the glass's pixels are the noisy ones.
-testing::GlowTestScene strandScene() {
-  Scene scene = testing::materialsScene(32, 24);
+testing::GlowTestScene strandScene(int width = 32, int height = 24) {
+  Scene scene = testing::materialsScene(width, height);
   scene.discharge = testing::constantStrandSettings(0.03);
   scene.strands.push_back(ExplicitStrand{testing::straightCurve(Vec3(-1, 1.2, 0.2), Vec3(1, 0.9, -0.2))});
   return testing::buildGlowScene(scene);
@@ -182,6 +182,65 @@ bool sameEstimates(const Film& a, const Film& b) {
           a.varianceOfMean(x, y) != b.varianceOfMean(x, y))
         return false;
   return true;
+}
+
+TEST(AdaptiveSampling, EachRoundOfTheRendererDrawsSamplesOfItsOwn) {
+  // What keeps a round's mean unbiased is that its samples are independent of the earlier rounds'
+  // (render/film.h), which chose its counts: each round r > 0 of Renderer::renderRound must draw
+  // from a scramble of its own. Rounds 1 and 2 are given the first round's plan (4 samples
+  // everywhere): reusing round 0's scramble would repeat its means exactly, and continuing its
+  // sequence (samples 4..7) would balance them, a negative correlation of the rounds' errors. Both
+  // are measured on the pixels that are noisy at all, against a 256-spp uniform reference (whose
+  // own error, shared by the rounds, adds a correlation of 4/256).
+  const int w = 64, h = 48;
+  const auto g = strandScene(w, h);
+  const RendererOptions options = rendererOptions(g.scene.render);
+  const Renderer renderer(g.render, options);
+  Film reference(w, h);
+  renderer.renderPass(reference, 256);
+  Film film(w, h);
+  std::vector<std::vector<double>> roundMeans;
+  for (uint32_t r = 0; r < 3; ++r) {
+    SampleRound plan{r, 4, std::vector<uint32_t>(static_cast<size_t>(w) * h, 4)};
+    std::vector<double> sumBefore(plan.samples.size());
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) sumBefore[static_cast<size_t>(y) * w + x] = luminance(film.mean(x, y)) * r;
+    renderer.renderRound(film, plan);
+    std::vector<double> m(plan.samples.size());
+    // The film's estimate is the mean of its rounds' means: round r's mean is what it added.
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const size_t i = static_cast<size_t>(y) * w + x;
+        m[i] = luminance(film.mean(x, y)) * (r + 1) - sumBefore[i];
+      }
+    roundMeans.push_back(std::move(m));
+  }
+  int noisy = 0, repeated = 0;
+  double c01 = 0.0, c12 = 0.0, v0 = 0.0, v1 = 0.0, v2 = 0.0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      if (!(reference.sampleVariance(x, y) > 1e-6)) continue;
+      ++noisy;
+      const double truth = luminance(reference.mean(x, y)), sd = std::sqrt(reference.sampleVariance(x, y) / 4.0);
+      const double e0 = (roundMeans[0][i] - truth) / sd, e1 = (roundMeans[1][i] - truth) / sd,
+                   e2 = (roundMeans[2][i] - truth) / sd;
+      repeated += std::abs(roundMeans[1][i] - roundMeans[0][i]) <= 1e-12 * std::abs(truth) ||
+                  std::abs(roundMeans[2][i] - roundMeans[1][i]) <= 1e-12 * std::abs(truth);
+      c01 += e0 * e1;
+      c12 += e1 * e2;
+      v0 += e0 * e0;
+      v1 += e1 * e1;
+      v2 += e2 * e2;
+    }
+  const double r01 = c01 / std::sqrt(v0 * v1), r12 = c12 / std::sqrt(v1 * v2);
+  std::printf("[ adaptive ] %d noisy pixels: %d repeat a round's mean; error correlation of rounds 0 and 1 %.3f, "
+              "1 and 2 %.3f\n", noisy, repeated, r01, r12);
+  ASSERT_GT(noisy, 1000);
+  EXPECT_LT(repeated, noisy / 20);
+  // Independent rounds: correlations within about 3 standard errors (1 / sqrt(noisy)) of zero.
+  EXPECT_LT(std::abs(r01), 3.0 / std::sqrt(noisy));
+  EXPECT_LT(std::abs(r12), 3.0 / std::sqrt(noisy));
 }
 
 TEST(AdaptiveSampling, TheSameImageBitForBitOnOneAndTwoThreads) {
