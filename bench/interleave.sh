@@ -23,7 +23,10 @@ echo "# $(date -u +%FT%TZ), load average $(cut -d' ' -f1-3 /proc/loadavg), $roun
 runs=$(mktemp)
 trap 'rm -f "$runs"' EXIT
 for round in $(seq "$rounds"); do
-  for side in before after; do
+  # Each side goes first in every other round, so a drift of the load favours neither.
+  order="before after"
+  [ $((round % 2)) -eq 0 ] && order="after before"
+  for side in $order; do
     bin=$before
     [ "$side" = after ] && bin=$after
     # Medians of 3 repetitions; the time column in the benchmark's own unit.
@@ -45,7 +48,8 @@ awk '
   }
   END {
     for (key in names) {
+      if (!n["before", key] || !n["after", key]) { printf "%s: in one binary only\n", key; continue }
       b = median("before", key); a = median("after", key)
-      printf "%s: %.4g, %.4g %s, %.3f\n", key, b, a, unit[key], a / b
+      printf "%s: %.4g, %.4g %s, %.3f\n", key, b, a, unit[key], b > 0 ? a / b : 0
     }
   }' "$runs" | sort

@@ -86,8 +86,8 @@ double StrandSample::emissionAt(double r) const {
 
 uint64_t GlowField::memoryFor(uint64_t strands, uint64_t tableNodes) {
   // Per strand: its geometry and solver, its box in the BVH (two, while it is built) and CDF
-  // entry, and its input; per node: the node, the table's contiguous copies of its s and Q
-  // (strand_table.h) and a double of margin.
+  // entry, and its input; per node: the node, the table's contiguous copies of its s and Q and its
+  // interval's first-knot index (strand_table.h; an int32, counted as a double).
   constexpr uint64_t kPerStrand =
       sizeof(GlowStrand) + 3 * sizeof(Bounds3) + sizeof(double) + sizeof(GlowStrandInput) + 2 * sizeof(DischargeSettings);
   constexpr uint64_t kPerNode = sizeof(StrandNode) + 3 * sizeof(double);

@@ -50,8 +50,10 @@ double CurveSegment::distanceBound(const Vec3& x) const {
 }
 
 StrandCurve::PowerBasis::PowerBasis(const CubicBezier& b) {
-  const auto& p = b.p;
-  c = {p[0], 3.0 * (p[1] - p[0]), 3.0 * (p[2] - 2.0 * p[1] + p[0]), p[3] - 3.0 * p[2] + 3.0 * p[1] - p[0]};
+  // From the control points' differences, which are exact for nearby points (a small strand far
+  // from the origin keeps the relative accuracy of its derivatives).
+  const Vec3 d0 = b.p[1] - b.p[0], d1 = b.p[2] - b.p[1], d2 = b.p[3] - b.p[2];
+  c = {b.p[0], 3.0 * d0, 3.0 * (d1 - d0), d2 - 2.0 * d1 + d0};
   // B' = c1 + 2 c2 t + 3 c3 t^2, so |B'|^2 = |c1|^2 + 4 c1.c2 t + (4|c2|^2 + 6 c1.c3) t^2
   //                                      + 12 c2.c3 t^3 + 9 |c3|^2 t^4.
   speedSq = {glm::dot(c[1], c[1]), 4.0 * glm::dot(c[1], c[2]), 4.0 * glm::dot(c[2], c[2]) + 6.0 * glm::dot(c[1], c[3]),
@@ -170,7 +172,7 @@ double StrandCurve::refine(const Vec3& x, int i) const {
   const double fa = glm::dot(samples_[ia] - x, sampleDerivatives_[ia]);
   const double fb = glm::dot(samples_[ib] - x, sampleDerivatives_[ib]);
   // Newton starts at the vertex of the parabola through the three samples' |B - x|^2: an error
-  // of O(h^3) instead of O(h), two or three iterations fewer.
+  // of O(h^2) instead of O(h), two or three iterations fewer.
   double seed = static_cast<double>(i) / kClosestSamples;
   if (ia < i && i < ib) {
     const double d0 = distanceSq(samples_[ia], x), d1 = distanceSq(samples_[i], x), d2 = distanceSq(samples_[ib], x);

@@ -47,7 +47,7 @@ class StrandTable {
 
   double length() const { return grid_.length(); }
   int64_t intervals() const { return grid_.intervals(); }
-  double nodePosition(int64_t n) const { return nodeS_[static_cast<size_t>(n)]; }
+  double nodePosition(int64_t n) const { return nodeS_.empty() ? grid_.position(n) : nodeS_[static_cast<size_t>(n)]; }
   const NodeGrid& grid() const { return grid_; }
   const std::vector<StrandNode>& nodes() const { return nodes_; }
   const std::vector<InteriorKnot>& knots() const { return knots_; }

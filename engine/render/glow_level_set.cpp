@@ -64,10 +64,11 @@ LevelSetValue levelSet(const GlowField& field, uint32_t strand, double slope, co
 
 }  // namespace
 
-std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossings& rayCrossings, double tEnd) {
+std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const RayCrossings& rayCrossings) {
   thread_local std::vector<Candidate> candidates;
   candidates.clear();
   const Ray& ray = rayCrossings.ray();
+  const double tEnd = rayCrossings.tEnd();
   const std::span<const SegmentCrossing> crossings = rayCrossings.crossings();
   const GlowField& field = glow.field();
   double tLast = 0.0;
@@ -97,10 +98,13 @@ std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossi
   for (const Candidate& c : candidates) t = std::min(t, c.tStart);
   // Sphere steps f / (1 + |R'|) never cross the level set but crawl where the ray meets it
   // obliquely (each step closes a fixed fraction of the gap). So the step is also a Newton step
-  // on each strand's own f: the distance to a straight axis is convex along a ray, so from
-  // outside a Newton step lands at or before that strand's entry, and the smallest over the
-  // strands before the first. Curved strands are only nearly convex: the step is capped at
-  // kNewtonReach sphere steps, and one that lands inside goes back to plain sphere tracing.
+  // on each strand's own f: along a ray, the distance to a straight axis is convex, and so is f
+  // where R is constant or linear in s (and R' is the candidate's slope) between the end planes;
+  // from outside, a Newton step on a convex f lands at or before its entry, and the smallest
+  // over the strands before the first. Elsewhere (bent strands, R' changing, across an end
+  // plane) f is only nearly convex: the step is capped at kNewtonReach sphere steps and at the
+  // last crossing's end, and one that lands inside is redone as a sphere step, the trace going on
+  // with sphere steps alone.
   bool newton = true;
   double lastT = t, lastStep = 0.0;
   for (int step = 0; step < kMaxSteps && t <= tLast; ++step) {
@@ -129,6 +133,7 @@ std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossi
     // A strand not yet started is waited for.
     const double sphereStep = std::max(best.f / lipschitz, tolerance);
     double next = t + (newton ? std::clamp(newtonStep, sphereStep, kNewtonReach * sphereStep) : sphereStep);
+    if (newton && t < tLast) next = std::min(next, tLast);  // a Newton step checks the last point
     for (const Candidate& c : candidates)
       if (c.tStart > t) next = std::min(next, c.tStart);
     lastT = t;

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "render/glow_light.h"
+#include "render/glow_line_sampler.h"
 
 namespace glow {
 
@@ -18,11 +19,13 @@ struct GlowSurfaceHit {
 // the active radius (Hart 1996). f is not a distance function (R varies along s), so each safe
 // step is f / (1 + |R'(s)|), with R' taken where the ray passes the strand; a step goes further,
 // up to 8 safe steps, where a Newton step on every strand's own f says its entry is further still
-// (glow_level_set.cpp says why that does not step over it). Only strands the ray passes
+// (glow_level_set.cpp says where that provably steps over nothing, and what guards it elsewhere).
+// Only strands the ray passes
 // within 1.5 R of (by its closest approach to each segment) are traced, from where it first comes
 // that close: a feature buffer, so a rare entry missed on a strongly bent segment only shows the
 // surface behind for that sample.
-// `ray` holds the ray's crossings up to tEnd (RayCrossings::find), shared with its line integral.
-std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, RayCrossings& ray, double tEnd);
+// `crossings`: the camera ray's, up to its first surface (RayCrossings::find), shared with its
+// line integral.
+std::optional<GlowSurfaceHit> traceActiveRegion(const GlowLight& glow, const RayCrossings& crossings);
 
 }  // namespace glow

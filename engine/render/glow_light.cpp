@@ -20,10 +20,11 @@ double rotated(double u, size_t k) {
 GlowLight::GlowLight(std::shared_ptr<const GlowField> field)
     : field_(std::move(field)), accel_(*field_), sampler_(*field_) {}
 
-Rgb GlowLight::crossingEstimate(RayCrossings& rayCrossings, size_t k, std::span<const SegmentCrossing> sameStrand,
-                                double tEnd, double u, std::optional<double> bsdfPdf) const {
-  const Ray& ray = rayCrossings.ray();
-  const SegmentCrossing& c = rayCrossings.crossings()[k];
+Rgb GlowLight::crossingEstimate(const RayCrossings& crossings, size_t k, std::span<const SegmentCrossing> sameStrand,
+                                double u, std::optional<double> bsdfPdf) const {
+  const Ray& ray = crossings.ray();
+  const double tEnd = crossings.tEnd();
+  const SegmentCrossing& c = crossings.crossings()[k];
   // A ray that will be MIS-weighted samples the whole crossing, so its density does not depend
   // on where the ray ends (light sampling cannot know that); points past the end count zero.
   // Camera and specular rays clip to the end so no sample is wasted behind the surface.
@@ -31,7 +32,7 @@ Rgb GlowLight::crossingEstimate(RayCrossings& rayCrossings, size_t k, std::span<
   if (!(t1 > c.t0)) return Rgb(0.0);
   // Only rays that are not MIS-weighted sample just their own pieces (glow_line_sampler.h).
   const CrossingDensity density =
-      segmentLineDensity(*field_, rayCrossings, k, bsdfPdf ? std::span<const SegmentCrossing>() : sameStrand, t1);
+      segmentLineDensity(*field_, crossings, k, bsdfPdf ? std::span<const SegmentCrossing>() : sameStrand, t1);
   if (density.empty()) return Rgb(0.0);
   const double t = density.sample(u);
   if (t > tEnd || !ownsPoint(c, sameStrand, t)) return Rgb(0.0);
@@ -48,17 +49,17 @@ Rgb GlowLight::crossingEstimate(RayCrossings& rayCrossings, size_t k, std::span<
 Rgb GlowLight::lineIntegral(const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
   thread_local RayCrossings crossings;
   crossings.find(accel_, ray, tEnd);
-  return lineIntegral(crossings, tEnd, u, bsdfPdf);
+  return lineIntegral(crossings, u, bsdfPdf);
 }
 
-Rgb GlowLight::lineIntegral(RayCrossings& ray, double tEnd, double u, std::optional<double> bsdfPdf) const {
-  const std::span<const SegmentCrossing> crossings = ray.crossings();
+Rgb GlowLight::lineIntegral(const RayCrossings& crossings, double u, std::optional<double> bsdfPdf) const {
+  const std::span<const SegmentCrossing> all = crossings.crossings();
   Rgb sum(0.0);
   // Crossings come sorted by strand: estimate each strand's group with its ownership rule.
-  for (size_t begin = 0, end = 0; begin < crossings.size(); begin = end) {
-    while (end < crossings.size() && crossings[end].strand == crossings[begin].strand) ++end;
-    const std::span<const SegmentCrossing> sameStrand = crossings.subspan(begin, end - begin);
-    for (size_t k = begin; k < end; ++k) sum += crossingEstimate(ray, k, sameStrand, tEnd, rotated(u, k), bsdfPdf);
+  for (size_t begin = 0, end = 0; begin < all.size(); begin = end) {
+    while (end < all.size() && all[end].strand == all[begin].strand) ++end;
+    const std::span<const SegmentCrossing> sameStrand = all.subspan(begin, end - begin);
+    for (size_t k = begin; k < end; ++k) sum += crossingEstimate(crossings, k, sameStrand, rotated(u, k), bsdfPdf);
   }
   return sum;
 }

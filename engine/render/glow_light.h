@@ -46,8 +46,8 @@ class GlowLight {
   // `u` for all crossings (rotated per crossing). With `bsdfPdf` (the solid-angle density of the
   // BSDF that chose this ray), every sample is MIS-weighted against light sampling.
   Rgb lineIntegral(const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf = std::nullopt) const;
-  // The same over crossings already found for this ray and tEnd (RayCrossings::find).
-  Rgb lineIntegral(RayCrossings& ray, double tEnd, double u, std::optional<double> bsdfPdf = std::nullopt) const;
+  // The same over the crossings already found for a ray and its end (RayCrossings::find).
+  Rgb lineIntegral(const RayCrossings& crossings, double u, std::optional<double> bsdfPdf = std::nullopt) const;
 
   // A point on the glow for next-event estimation: where it is, its emission, and the density
   // p_i(x) it was drawn with (volume measure); nullopt when the glow emits nothing.
@@ -58,7 +58,7 @@ class GlowLight {
   double lightSampleWeight(const EmissionSample& sample, const Ray& ray, double t, double bsdfPdf) const;
 
  private:
-  Rgb crossingEstimate(RayCrossings& ray, size_t k, std::span<const SegmentCrossing> sameStrand, double tEnd, double u,
+  Rgb crossingEstimate(const RayCrossings& crossings, size_t k, std::span<const SegmentCrossing> sameStrand, double u,
                        std::optional<double> bsdfPdf) const;
 
   std::shared_ptr<const GlowField> field_;

@@ -49,7 +49,11 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   for (int iteration = 0; iteration < 3; ++iteration) {
     const Vec3 d = curve.derivative(tc);
     const double speed = glm::length(d);
-    if (!(speed > 0.0)) break;
+    if (!(speed > 0.0)) {  // a cusp: no tangent line, so the distance to the curve point itself
+      tangent = Vec3(0.0);
+      a.tau = 0.0;
+      break;
+    }
     tangent = d / speed;
     a = approachLine(ray, c, tangent);
     if (iteration == 2) break;
@@ -59,7 +63,6 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   SegmentApproach out;
   out.t = a.t;
   out.sinTheta = a.sinTheta;
-  // Without a tangent (a cusp) the distance is to the curve point itself.
   out.distance = glm::length(ray.at(a.t) - (c + a.tau * tangent));
   // Arc length by linear interpolation inside the segment: sigma only needs a good guess, and
   // the guess is a deterministic function of the ray, which is all the pdf needs.
@@ -71,12 +74,14 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
 
 void RayCrossings::find(const GlowAccel& accel, const Ray& ray, double tEnd) {
   ray_ = ray;
+  tEnd_ = tEnd;
   accel.crossings(ray, tEnd, crossings_);
   forget();
 }
 
 void RayCrossings::findOnStrand(const GlowAccel& accel, uint32_t strand, const Ray& ray) {
   ray_ = ray;
+  tEnd_ = kInfinity;
   accel.strandCrossings(strand, ray, crossings_);
   forget();
 }
@@ -86,7 +91,7 @@ void RayCrossings::forget() {
   known_.assign(crossings_.size(), false);
 }
 
-const SegmentApproach& RayCrossings::approach(const GlowField& field, size_t k) {
+const SegmentApproach& RayCrossings::approach(const GlowField& field, size_t k) const {
   if (!known_[k]) {
     approaches_[k] = approachSegment(field, crossings_[k], ray_);
     known_[k] = true;
@@ -94,14 +99,14 @@ const SegmentApproach& RayCrossings::approach(const GlowField& field, size_t k) 
   return approaches_[k];
 }
 
-CrossingDensity segmentLineDensity(const GlowField& field, RayCrossings& ray, size_t k,
+CrossingDensity segmentLineDensity(const GlowField& field, const RayCrossings& crossings, size_t k,
                                    std::span<const SegmentCrossing> strandCrossings, double t1Max) {
-  const SegmentCrossing& crossing = ray.crossings()[k];
+  const SegmentCrossing& crossing = crossings.crossings()[k];
   CrossingDensity density({crossing.t0, std::min(crossing.t1, t1Max)});
   for (const SegmentCrossing& other : strandCrossings)
     if (other.segment < crossing.segment) density.subtract(other.t0, other.t1);
   if (density.empty()) return density;
-  const SegmentApproach& a = ray.approach(field, k);
+  const SegmentApproach& a = crossings.approach(field, k);
   // sigma = w / (sqrt 2 |sin theta|); a ray along the strand sees a nearly flat profile.
   const double sigma = std::sqrt(0.5 * a.widthSq) / std::max(a.sinTheta, 1e-6);
   const bool known = field.strand(crossing.strand).segmentProfileKnown[crossing.segment];

@@ -44,24 +44,26 @@ class RayCrossings {
   // One strand's segments along the whole ray (GlowAccel::strandCrossings).
   void findOnStrand(const GlowAccel& accel, uint32_t strand, const Ray& ray);
   const Ray& ray() const { return ray_; }
+  double tEnd() const { return tEnd_; }  // where the ray ends: its first surface, or infinity
   std::span<const SegmentCrossing> crossings() const { return crossings_; }
   // approachSegment of crossing k, computed on first use.
-  const SegmentApproach& approach(const GlowField& field, size_t k);
+  const SegmentApproach& approach(const GlowField& field, size_t k) const;
 
  private:
   void forget();
   Ray ray_;
+  double tEnd_ = kInfinity;
   std::vector<SegmentCrossing> crossings_;
-  std::vector<SegmentApproach> approaches_;
-  std::vector<bool> known_;
+  mutable std::vector<SegmentApproach> approaches_;  // a cache: the crossings determine them
+  mutable std::vector<bool> known_;
 };
 
-// The line sampler of crossing k of `ray` on the part of its [t0, min(t1, t1Max)] it owns among
+// The line sampler of crossing k on the part of its [t0, min(t1, t1Max)] it owns among
 // `strandCrossings` (the same strand's crossings on this ray). A ray that will be MIS-weighted
 // passes none and no t1Max and samples the whole interval: light sampling must reproduce its
 // density (lineSamplingPdf) without knowing where the ray ends, and so which crossings its query
 // returned.
-CrossingDensity segmentLineDensity(const GlowField& field, RayCrossings& ray, size_t k,
+CrossingDensity segmentLineDensity(const GlowField& field, const RayCrossings& crossings, size_t k,
                                    std::span<const SegmentCrossing> strandCrossings, double t1Max = kInfinity);
 
 // True when t belongs to `crossing` under the ownership rule above; `strandCrossings` are all

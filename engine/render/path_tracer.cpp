@@ -147,27 +147,27 @@ bool seesGlowAlongRay(const LastScatter& last, LightStrategy strategy) {
   return !last.behindGlass && (last.specular || strategy != LightStrategy::LightOnly);
 }
 
-// The glow's emission along the ray of `crossings` up to tEnd, weighted as the ray was chosen.
-Rgb glowAlongRay(const RenderScene& scene, RayCrossings& crossings, double tEnd, double u, const LastScatter& last,
+// The glow's emission along the ray of `crossings`, weighted as the ray was chosen; for a ray
+// that sees it (seesGlowAlongRay).
+Rgb glowAlongRay(const RenderScene& scene, const RayCrossings& crossings, double u, const LastScatter& last,
                  LightStrategy strategy) {
-  if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(crossings, tEnd, u);
-  return scene.glow->lineIntegral(crossings, tEnd, u, last.pdf);
+  if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(crossings, u);
+  return scene.glow->lineIntegral(crossings, u, last.pdf);
 }
 
 // The first hit's feature buffers (MODEL.md section 4): the glow's level set where the camera
 // ray enters an active region before any surface (when `glowSurface`; `crossings` then holds the
 // camera ray's glow crossings), else the surface's albedo and normal; and the first surface's,
 // looking through the glow (PixelSample::surfaceAlbedo and the rest).
-void recordFeatures(const RenderScene& scene, RayCrossings& crossings, const std::optional<SurfaceHit>& hit,
+void recordFeatures(const RenderScene& scene, const RayCrossings& crossings, const std::optional<SurfaceHit>& hit,
                     bool glowSurface, PixelSample& out) {
-  const double tEnd = hit ? hit->t : kInfinity;
   if (hit) {
     out.surfaceAlbedo = bsdfAlbedo(scene.bsdf(hit->mesh));
     out.surfaceNormal = hit->shadingNormal;
     out.surfaceDepth = hit->t;
   }
   if (scene.glow && glowSurface) {
-    if (const auto g = traceActiveRegion(*scene.glow, crossings, tEnd)) {
+    if (const auto g = traceActiveRegion(*scene.glow, crossings)) {
       out.albedo = Rgb(0.0);
       out.normal = g->normal;
       out.depth = g->t;
@@ -205,7 +205,7 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
       // One glow query per ray, shared by its line integral and the camera ray's level set.
       const bool alongRay = seesGlowAlongRay(last, strategy);
       if (alongRay || (depth == 0 && settings.glowSurfaceFeatures)) crossings.find(scene.glow->accel(), ray, tEnd);
-      if (alongRay) add(beta * glowAlongRay(scene, crossings, tEnd, lineU, last, strategy));
+      if (alongRay) add(beta * glowAlongRay(scene, crossings, lineU, last, strategy));
     }
     if (depth == 0) recordFeatures(scene, crossings, hit, settings.glowSurfaceFeatures, out);
     if (!hit) {

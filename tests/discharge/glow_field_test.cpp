@@ -372,6 +372,26 @@ TEST(GlowField, SamplingPdfIsConsistentAndUnbiased) {
   EXPECT_GT(sameEmission, samples * 0.999);
 }
 
+TEST(GlowField, TheActiveRadiusAloneIsTheProfilesInEveryEvaluationMode) {
+  // GlowField::activeRadius serves the level-set trace without Gamma, alpha or Q; it must be the
+  // profile's own R(s) bit for bit: cached, point-wise, and point-wise where the accuracy target
+  // lets the table answer.
+  DischargeSettings cached = testSettings();
+  cached.solver.steps = 64;
+  DischargeSettings pointwise = cached;
+  pointwise.solver.mode = EvaluationMode::PointWise;
+  DischargeSettings targeted = pointwise;
+  targeted.solver.accuracy = 1e-3;
+  for (const DischargeSettings& settings : {cached, pointwise, targeted}) {
+    const GlowField field = fieldOf({curvedStrand()}, settings);
+    const double length = field.strand(0).curve.length();
+    for (int i = 0; i <= 97; ++i) {
+      const double s = length * i / 97.0;
+      EXPECT_EQ(field.activeRadius(0, s), field.profile(0, s).activeRadius) << "s = " << s;
+    }
+  }
+}
+
 TEST(GlowField, PointWiseAndCachedAgree) {
   DischargeSettings cached = testSettings();
   DischargeSettings pointwise = cached;

@@ -190,14 +190,16 @@ TEST(AdaptiveSampling, EachRoundOfTheRendererDrawsSamplesOfItsOwn) {
   // from a scramble of its own. Rounds 1 and 2 are given the first round's plan (4 samples
   // everywhere): reusing round 0's scramble would repeat its means exactly, and continuing its
   // sequence (samples 4..7) would balance them, a negative correlation of the rounds' errors. Both
-  // are measured on the pixels that are noisy at all, against a 256-spp uniform reference (whose
-  // own error, shared by the rounds, adds a correlation of 4/256).
+  // are measured on the pixels that are noisy at all, against a 256-spp uniform reference of
+  // another seed (whose own error, shared by the rounds, adds a correlation of 4/256).
   const int w = 64, h = 48;
   const auto g = strandScene(w, h);
   const RendererOptions options = rendererOptions(g.scene.render);
   const Renderer renderer(g.render, options);
+  RendererOptions referenceOptions = options;
+  referenceOptions.seed = options.seed + 1;
   Film reference(w, h);
-  renderer.renderPass(reference, 256);
+  Renderer(g.render, referenceOptions).renderPass(reference, 256);
   Film film(w, h);
   std::vector<std::vector<double>> roundMeans;
   for (uint32_t r = 0; r < 3; ++r) {

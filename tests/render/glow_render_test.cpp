@@ -456,7 +456,7 @@ TEST(GlowFeatures, ObliqueRaysFindTheActiveRegionsEntryWhereverTheyMeetIt) {
     const double entry = (-b - std::sqrt(b * b - a * c)) / a;
     if (!(entry > 0.1) || std::abs(ray.at(entry).x) > 0.9) continue;  // not through the side
     crossings.find(light.accel(), ray, kInfinity);
-    const std::optional<GlowSurfaceHit> hit = traceActiveRegion(light, crossings, kInfinity);
+    const std::optional<GlowSurfaceHit> hit = traceActiveRegion(light, crossings);
     ASSERT_TRUE(hit) << "ray " << i << " at sin theta " << sinTheta << " missed the channel";
     const Vec3 x = ray.at(hit->t);
     const double r = std::sqrt(x.y * x.y + x.z * x.z);
@@ -468,6 +468,86 @@ TEST(GlowFeatures, ObliqueRaysFindTheActiveRegionsEntryWhereverTheyMeetIt) {
     ++traced;
   }
   EXPECT_GT(traced, 2000);
+}
+
+TEST(GlowFeatures, OnABentWideningStrandTheTraceStopsAtTheFirstEntryAMarchFinds) {
+  // Where the Newton steps' convexity does not hold (a bent strand whose channel widens along s),
+  // the trace against a brute-force march of the region itself: x is inside where the strand
+  // emits (GlowField::strandEmission, zero outside r <= R(s) and beyond the end planes). Steps of
+  // R/20 bracket the first entry, bisection finds it; the trace must stop there, within its own
+  // tolerance (|f| <= 1e-3 R, checked at 2e-3 of the largest R): never past it (points inside by
+  // more than that before the hit: a stepped-over entry) and never well before it.
+  Scene scene;
+  DischargeSettings d = testing::constantStrandSettings(0.03);
+  d.diffusion = 40.0;  // w^2 grows by 4D/v along s: the radius by about 1.8
+  scene.discharge = d;
+  scene.strands.push_back(
+      ExplicitStrand{CubicBezier{{Vec3(-0.6, 0, 0), Vec3(-0.2, 0.5, 0.1), Vec3(0.2, -0.5, -0.1), Vec3(0.6, 0.05, 0)}}});
+  scene.render.width = scene.render.height = 4;
+  const auto g = buildGlowScene(scene);
+  const GlowField& field = *g.field;
+  const GlowLight& light = *g.render->glow;
+  const double length = field.strand(0).curve.length();
+  const double R0 = field.activeRadius(0, 0.0), R1 = field.activeRadius(0, length);
+  std::printf("[ level set ] active radius %.4f at the root, %.4f at the tip\n", R0, R1);
+  ASSERT_GT(R1, 1.5 * R0) << "the test needs a widening channel";
+  auto inside = [&](double t, const Ray& ray) { return luminance(field.strandEmission(0, ray.at(t))) > 0.0; };
+  auto levelSet = [&](const Vec3& x) {  // r - R(s), or the distance past an end plane where larger
+    const StrandCurve& curve = field.strand(0).curve;
+    const CurvePoint p = field.closestPoint(0, x);
+    double f = p.distance - field.activeRadius(0, p.s);
+    if (p.t <= 0.0) f = std::max(f, glm::dot(x - p.position, -curve.unitTangent(0.0)));
+    if (p.t >= 1.0) f = std::max(f, glm::dot(x - p.position, curve.unitTangent(1.0)));
+    return f;
+  };
+  Pcg32 rng(17);
+  RayCrossings crossings;
+  int entries = 0, missed = 0;
+  for (int i = 0; i < 600; ++i) {
+    // Aimed at a point near the curve from 2 away, in any direction.
+    const double s = length * (0.05 + 0.9 * rng.nextDouble());
+    const Vec3 target = field.strand(0).curve.position(field.strand(0).curve.parameterAt(s)) +
+                        Vec3(rng.nextDouble() - 0.5, rng.nextDouble() - 0.5, rng.nextDouble() - 0.5) * (2.0 * R1);
+    const double z = 2.0 * rng.nextDouble() - 1.0, phi = 2.0 * kPi * rng.nextDouble();
+    const Vec3 d(std::sqrt(1.0 - z * z) * std::cos(phi), std::sqrt(1.0 - z * z) * std::sin(phi), z);
+    const Ray ray{target - 2.0 * d, d, kInfinity};
+    crossings.find(light.accel(), ray, kInfinity);
+    const std::optional<GlowSurfaceHit> hit = traceActiveRegion(light, crossings);
+    const double dt = R0 / 20.0;
+    double entry = -1.0;
+    for (double t = 0.0; t < 4.0; t += dt)
+      if (inside(t, ray)) {
+        double lo = std::max(0.0, t - dt), hi = t;
+        for (int k = 0; k < 60; ++k) (inside(0.5 * (lo + hi), ray) ? hi : lo) = 0.5 * (lo + hi);
+        entry = hi;
+        break;
+      }
+    if (entry <= 0.0) {
+      // A grazing touch thinner than the march's step: the trace may find it, on the surface.
+      if (hit) {
+        EXPECT_LT(std::abs(levelSet(ray.at(hit->t))), 2e-3 * R1) << "ray " << i;
+      }
+      continue;
+    }
+    ++entries;
+    if (!hit) {
+      ++missed;
+      continue;
+    }
+    // Past the entry, every point up to the hit is at most the tolerance inside (else the trace
+    // stepped over the region); before it, the hit is within the tolerance of the surface.
+    const double toleranceF = 2e-3 * R1;
+    if (hit->t <= entry) {
+      EXPECT_LE(levelSet(ray.at(hit->t)), toleranceF) << "ray " << i << ": stopped before the entry at " << entry;
+    } else {
+      for (int k = 0; k <= 20; ++k)
+        EXPECT_GE(levelSet(ray.at(entry + (hit->t - entry) * k / 20.0)), -toleranceF)
+            << "ray " << i << ": stepped over the entry at " << entry << " to " << hit->t;
+    }
+  }
+  std::printf("[ level set ] %d rays entering the channel, %d missed\n", entries, missed);
+  EXPECT_GT(entries, 200);
+  EXPECT_LE(missed, entries / 100);  // a feature buffer: rare misses on bent segments show the floor
 }
 
 // The film's light-path split (PixelSample::emission): the emission is exactly what the camera
