@@ -50,6 +50,6 @@ awk '
     for (key in names) {
       if (!n["before", key] || !n["after", key]) { printf "%s: in one binary only\n", key; continue }
       b = median("before", key); a = median("after", key)
-      printf "%s: %.4g, %.4g %s, %.3f\n", key, b, a, unit[key], b > 0 ? a / b : 0
+      printf "%s: %.4g, %.4g %s, %.3f\n", key, b, a, unit[key], (b > 0 ? a / b : 0)
     }
   }' "$runs" | sort
