@@ -78,7 +78,6 @@ StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier), power_(be
     sampleDerivatives_[i] = derivative(static_cast<double>(i) / kClosestSamples);
   }
   arcTable_[0] = 0.0;
-  for (int j = 0; j <= kArcIntervals; ++j) arcSpeed_[j] = speed(static_cast<double>(j) / kArcIntervals);
   for (int j = 0; j < kArcIntervals; ++j) {
     const double a = static_cast<double>(j) / kArcIntervals, h = 1.0 / kArcIntervals;
     double sum = 0.0;
@@ -103,19 +102,7 @@ double StrandCurve::parameterAt(double s) const {
                                  arcTable_.begin()) - 1;
   double a = static_cast<double>(j) / kArcIntervals, b = a + 1.0 / kArcIntervals;
   const double sa = arcTable_[j], sb = arcTable_[j + 1];
-  // The start: s(t) on the interval as the cubic Hermite through its ends' lengths and speeds,
-  // inverted by two Newton steps from the chord's guess (no square roots): an error of O(h^4)
-  // instead of O(h^2), one exact iteration fewer.
-  const double h = b - a, ma = h * arcSpeed_[j], mb = h * arcSpeed_[j + 1];
-  double u = std::clamp((s - sa) / std::max(sb - sa, 1e-300), 0.0, 1.0);
-  for (int step = 0; step < 2; ++step) {
-    const double u2 = u * u, u3 = u2 * u;
-    const double value = (2 * u3 - 3 * u2 + 1) * sa + (u3 - 2 * u2 + u) * ma + (-2 * u3 + 3 * u2) * sb + (u3 - u2) * mb;
-    const double slope = (6 * u2 - 6 * u) * (sa - sb) + (3 * u2 - 4 * u + 1) * ma + (3 * u2 - 2 * u) * mb;
-    if (!(slope > 0.0)) break;
-    u = std::clamp(u - (value - s) / slope, 0.0, 1.0);
-  }
-  double t = a + h * u;
+  double t = a + (b - a) * (s - sa) / std::max(sb - sa, 1e-300);
   for (int iteration = 0; iteration < 30; ++iteration) {
     const double f = arcLength(t) - s;
     if (std::abs(f) <= 1e-15 * length()) return t;

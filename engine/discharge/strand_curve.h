@@ -111,7 +111,6 @@ class StrandCurve {
   std::array<Vec3, kClosestSamples + 1> samples_{};  // B(i / kClosestSamples): the searches' seeds
   std::array<Vec3, kClosestSamples + 1> sampleDerivatives_{};  // B'(i / kClosestSamples)
   std::array<double, kArcIntervals + 1> arcTable_{};
-  std::array<double, kArcIntervals + 1> arcSpeed_{};  // |B'| at the arc table's nodes
   std::array<CurveSegment, kSegments> segments_{};
 };
 

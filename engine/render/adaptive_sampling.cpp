@@ -11,8 +11,8 @@ namespace glow {
 
 namespace {
 
-// The noise of every pixel, row-major. Display: sigma / sqrt(mu + eps), the error the pixel's sample adds to sqrt(I),
-// by the first-order d sqrt(I) = dI / (2 sqrt(I)). The square root stands for the display's
+// The noise of every pixel, row-major. Display: sigma / sqrt(mu + eps), the error the pixel's
+// sample adds to sqrt(I), by the first-order d sqrt(I) = dI / (2 sqrt(I)). The square root stands for the display's
 // curve (sRGB is close to I^(1/2.2)), so the shares minimise the error a viewer sees, as Cycles'
 // sqrt-scaled error does: sigma alone (the linear image's error) starves the shadows, sigma / mu
 // (relative error) the highlights (docs/renderer.md measures all three).
@@ -51,7 +51,6 @@ std::vector<double> neighbourhoodMean(const std::vector<double>& v, int w, int h
     }
   return out;
 }
-
 
 // Share i: round(k a r_i) clamped to [floor, hi], r_i the pixel's need over the image's mean need.
 uint32_t share(double relativeNeed, double k, double a, double floor, double hi) {
