@@ -19,10 +19,20 @@ constexpr double kMinLength = 1e-12;
 // leave this much room.
 constexpr double kBoundsPadding = 1.001;
 
+void buildEndPlanes(GlowStrand& g) {
+  g.endPlanes = {GlowStrand::EndPlane{g.curve.position(0.0), -g.curve.unitTangent(0.0)},
+                 GlowStrand::EndPlane{g.curve.position(1.0), g.curve.unitTangent(1.0)}};
+  g.curveBetweenEndPlanes = g.curve.length() > kMinLength;
+  for (const GlowStrand::EndPlane& plane : g.endPlanes)
+    for (const Vec3& p : g.curve.bezier().p)
+      if (glm::dot(p - plane.point, plane.outward) > 1e-12 * g.curve.length()) g.curveBetweenEndPlanes = false;
+}
+
 void buildGeometry(GlowStrand& g, const CubicBezier& curve) {
   g.curve = StrandCurve(curve);
   for (int i = 0; i <= GlowStrand::kBoundSegments; ++i)
     g.segmentArcLength[i] = g.curve.arcLength(static_cast<double>(i) / GlowStrand::kBoundSegments);
+  buildEndPlanes(g);
 }
 
 // A ray's emission across segment i is the line sampler's Gaussian itself (MODEL.md section 2:

@@ -55,6 +55,16 @@ struct GlowStrand {
   // Whether a ray's emission across segment i is a Gaussian in t (straight, of nearly constant
   // width and power per unit length), so the line sampler drops its defensive mixture there.
   std::array<bool, kBoundSegments> segmentProfileKnown{};
+  // The glow is cut flat at the strand's ends: nothing emits past the plane through an end,
+  // normal to the tangent there (GlowField::tubePoint). When the whole curve lies between the two
+  // planes (its control points do, so its convex hull does), a ray's emission past them is zero
+  // unless the strand comes back beside the ray, and the line sampler aims only between them.
+  struct EndPlane {
+    Vec3 point{0.0};
+    Vec3 outward{0.0};  // unit; the side that does not emit
+  };
+  std::array<EndPlane, 2> endPlanes{};
+  bool curveBetweenEndPlanes = false;
   Bounds3 bounds;
 
   bool degenerate() const { return table.nodes().empty(); }

@@ -3,8 +3,11 @@
 // the crossing's interval less the intervals of the same strand's lower-numbered segments, at
 // most a few pieces. Its normal part is N(mu, sigma^2) truncated to those pieces, so where two
 // capsules overlap (at every joint of a straight strand) each crossing puts its samples only
-// where they count; its defensive part is uniform on the pieces (truncated_normal.h).
-//   p(t) = f / |pieces| + (1 - f) phi((t - mu) / sigma) / (sigma M),  M = the normal's mass on them.
+// where they count, and further to the ray's part between the strand's end planes, past which
+// it emits nothing (glow_line_sampler.cpp); its defensive part is uniform on the pieces
+// (truncated_normal.h), so it still covers the points a strand curving back could light there.
+//   p(t) = f / |pieces| + (1 - f) [t in aim] phi((t - mu) / sigma) / (sigma M),
+//   M = the normal's mass on the pieces' part in the aim.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -50,16 +53,21 @@ class CrossingDensity {
     count_ = n;
   }
 
-  // Fixes the distribution once the pieces are final.
-  void setDistribution(double mu, double sigma, double defensiveFraction) {
+  // Fixes the distribution once the pieces are final. The normal part is further truncated to
+  // `aim` (where the emission may be nonzero: between the strand's end planes); the defensive
+  // part covers all the pieces, so the density stays positive wherever the crossing owns.
+  void setDistribution(double mu, double sigma, double defensiveFraction,
+                       LineInterval aim = {-kInfinity, kInfinity}) {
     mu_ = mu;
     sigma_ = sigma;
     defensive_ = defensiveFraction;
+    aim_ = aim;
     length_ = 0.0;
     mass_ = 0.0;
     for (int i = 0; i < count_; ++i) {
       length_ += pieces_[i].length();
-      normals_[i] = TruncatedNormal(pieces_[i].t0, pieces_[i].t1, mu, sigma, 0.0);
+      const double a = std::max(pieces_[i].t0, aim.t0), b = std::min(pieces_[i].t1, aim.t1);
+      normals_[i] = a < b ? TruncatedNormal(a, b, mu, sigma, 0.0) : TruncatedNormal();
       pieceMass_[i] = normals_[i].normalMass();
       mass_ += pieceMass_[i];
     }
@@ -87,6 +95,7 @@ class CrossingDensity {
   double pdf(double t) const {
     if (!contains(t)) return 0.0;
     if (!normalUsable_) return 1.0 / length_;
+    if (!(t >= aim_.t0 && t <= aim_.t1)) return defensive_ / length_;
     const double z = (t - mu_) / sigma_;
     const double normal = std::exp(-0.5 * z * z) / (std::sqrt(2.0 * kPi) * sigma_ * mass_);
     return defensive_ / length_ + (1.0 - defensive_) * normal;
@@ -112,6 +121,7 @@ class CrossingDensity {
   std::array<TruncatedNormal, kMaxPieces> normals_{};
   std::array<double, kMaxPieces> pieceMass_{};
   int count_ = 0;
+  LineInterval aim_{-kInfinity, kInfinity};
   double mu_ = 0.0, sigma_ = 1.0, defensive_ = TruncatedNormal::kDefensiveFraction;
   double length_ = 0.0, mass_ = 0.0;
   bool normalUsable_ = false;

@@ -31,6 +31,22 @@ LineApproach approachLine(const Ray& ray, const Vec3& c, const Vec3& T) {
   return a;
 }
 
+// The part of the ray between strand g's end planes, where its emission may be nonzero (and, when
+// the curve lies between them, the only part unless the strand comes back beside the ray).
+LineInterval betweenEndPlanes(const GlowStrand& g, const Ray& ray) {
+  LineInterval between{-kInfinity, kInfinity};
+  if (!g.curveBetweenEndPlanes) return between;
+  for (const GlowStrand::EndPlane& plane : g.endPlanes) {
+    // outward . (o + t d - point) <= 0
+    const double rate = glm::dot(plane.outward, ray.direction);
+    const double height = glm::dot(plane.outward, ray.origin - plane.point);
+    if (rate > 0.0) between.t1 = std::min(between.t1, -height / rate);
+    else if (rate < 0.0) between.t0 = std::max(between.t0, -height / rate);
+    else if (height > 0.0) return {0.0, 0.0};  // parallel, wholly past the plane
+  }
+  return between;
+}
+
 }  // namespace
 
 SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& crossing, const Ray& ray) {
@@ -109,9 +125,11 @@ CrossingDensity segmentLineDensity(const GlowField& field, const RayCrossings& c
   const SegmentApproach& a = crossings.approach(field, k);
   // sigma = w / (sqrt 2 |sin theta|); a ray along the strand sees a nearly flat profile.
   const double sigma = std::sqrt(0.5 * a.widthSq) / std::max(a.sinTheta, 1e-6);
-  const bool known = field.strand(crossing.strand).segmentProfileKnown[crossing.segment];
+  const GlowStrand& g = field.strand(crossing.strand);
+  const bool known = g.segmentProfileKnown[crossing.segment];
   density.setDistribution(a.t, sigma,
-                          known ? TruncatedNormal::kKnownProfileDefensiveFraction : TruncatedNormal::kDefensiveFraction);
+                          known ? TruncatedNormal::kKnownProfileDefensiveFraction : TruncatedNormal::kDefensiveFraction,
+                          betweenEndPlanes(g, crossings.ray()));
   return density;
 }
 

@@ -397,6 +397,88 @@ TEST(GlowLineSampler, AStraightChannelSeenAcrossIsNearlyNoiseFreePerSample) {
     }
 }
 
+TEST(GlowLineSampler, ARayThroughAStrandsFlatEndIsNearlyNoiseFreePerSample) {
+  // The glow is cut flat at a strand's end (GlowField::tubePoint), so a ray crossing the end
+  // plane sees only part of the Gaussian: x(t) = (1 - delta + a t, y, -c t) meets the strand along
+  // x in [-1, 1] up to t = delta / a, and
+  //   integral e dt = axial e^(-y^2/w^2) (w / c) (sqrt(pi) / 2) [erf(c t1 / w) - erf(c t0 / w)],
+  //   t0 = -sqrt(R^2 - y^2) / c, t1 = min(-t0, delta / a).
+  // The line sampler aims its Gaussian only between the end planes (crossing_density.h); one
+  // aimed at the whole capsule wastes the samples past the plane, and each sample's estimate is
+  // then either 0 or the integral over the mass it hit: a spread of 25-260% on these rays
+  // (measured by aiming at the whole capsule).
+  Scene scene = orthographicStrandScene(4);
+  const DischargeSettings& d = scene.discharge;
+  const auto g = buildGlowScene(scene);
+  const GlowLight& light = *g.render->glow;
+  ASSERT_TRUE(g.field->strand(0).curveBetweenEndPlanes);
+  const double w = d.rootWidth, R = w * std::sqrt(std::log(1.0 / d.cutoff));
+  const double axial = axialEmission(d) * g.field->colour(0)[0];
+  for (double angle : {0.3, 0.8, 1.4})  // from the strand's axis
+    for (double deltaOverR : {-0.3, 0.0, 0.4})
+      for (double yOverR : {0.0, 0.5}) {
+        const double a = std::cos(angle), c = std::sin(angle), y = yOverR * R, delta = deltaOverR * R;
+        const Vec3 through(1.0 - delta, y, 0.0), direction(a, 0.0, -c);
+        const Ray ray{through - 3.0 * direction, direction, kInfinity};
+        const double t0 = -std::sqrt(R * R - y * y) / c, t1 = std::min(-t0, delta / a);
+        const double exact = t1 <= t0 ? 0.0
+                                       : axial * std::exp(-y * y / (w * w)) * (w / c) * 0.5 * std::sqrt(kPi) *
+                                             (std::erf(c * t1 / w) - std::erf(c * t0 / w));
+        constexpr int n = 4096;
+        double sum = 0.0, sumSq = 0.0;
+        for (int i = 0; i < n; ++i) {
+          const double v = light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
+          sum += v;
+          sumSq += v * v;
+        }
+        const double mean = sum / n;
+        SCOPED_TRACE("angle " + std::to_string(angle) + ", delta / R " + std::to_string(deltaOverR) + ", y / R " +
+                     std::to_string(yOverR));
+        if (exact == 0.0) {
+          EXPECT_EQ(mean, 0.0);
+          continue;
+        }
+        const double spread = std::sqrt(std::max(0.0, sumSq / n - mean * mean)) / mean;
+        EXPECT_NEAR(mean, exact, 2e-3 * exact);
+        EXPECT_LT(spread, 0.05);
+      }
+}
+
+TEST(GlowLineSampler, AStrandBetweenItsEndPlanesThatLightsTheRayPastOneIsStillIntegrated) {
+  // A strand whose control points all lie between its end planes, yet whose body runs along its
+  // start plane, so it emits past that plane: the line sampler's Gaussian aims only between the
+  // planes, and its defensive part must still find the light past them. The mean over stratified
+  // numbers against Gauss-Legendre quadrature of the emission along the ray (GlowField's own
+  // strandEmission: what the renderer must integrate, whatever the sampler).
+  Scene scene;
+  scene.discharge = constantStrandSettings(0.03);
+  scene.strands.push_back(
+      ExplicitStrand{CubicBezier{{Vec3(0, 0, 0), Vec3(0.002, 0, 0), Vec3(0.002, 1, 0), Vec3(0.004, 1.2, 0)}}});
+  scene.render.width = scene.render.height = 4;
+  const auto g = buildGlowScene(scene);
+  ASSERT_TRUE(g.field->strand(0).curveBetweenEndPlanes);
+  const GlowLight& light = *g.render->glow;
+  const Ray ray{Vec3(-0.5, 0.5, 0.01), Vec3(1, 0, 0), kInfinity};  // crosses the start plane x = 0 at the strand
+  std::vector<double> gx, gw;
+  gaussLegendre(8, gx, gw);
+  double exact = 0.0, pastPlane = 0.0;
+  constexpr int pieces = 800;  // t in [0.3, 0.7], the strand at t = 0.5; the cut-off r = R inside a piece
+  for (int k = 0; k < pieces; ++k) {
+    const double lo = 0.3 + 0.4 * k / pieces, h = 0.4 / pieces;
+    for (size_t q = 0; q < gx.size(); ++q) {
+      const double t = lo + h * 0.5 * (gx[q] + 1.0);
+      const double e = 0.5 * h * gw[q] * g.field->strandEmission(0, ray.at(t))[0];
+      exact += e;
+      if (t < 0.5) pastPlane += e;
+    }
+  }
+  ASSERT_GT(pastPlane, 0.2 * exact);  // the case is what it says: much of the light is past the plane
+  constexpr int n = 1 << 20;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
+  EXPECT_NEAR(sum / n, exact, 0.01 * exact);
+}
+
 TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
   // Orthographic view of a straight strand in front of a white wall: pixels whose ray enters
   // the active region hold albedo 0, the level-set normal (facing the camera on the axis) and
