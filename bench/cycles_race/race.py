@@ -10,7 +10,7 @@ constant emission over a Lambertian floor, black environment); cycles_twin.py bu
 scene in Cycles from that file. The run:
 
  1. converged references of both renderers (cached in --out, keyed by the preset, the spp and
-    the seed; --fresh renders them again);
+    the seed, Glow's also by its build; --fresh renders them again);
  2. checks the two agree: the mean over each pixel class within 1% (else it stops), and that
     Cycles' ray-marching step is not biasing the column (step rate 1 against 0.05);
  3. Cycles at 256 spp: its RMSE per class against its own reference;
@@ -153,9 +153,15 @@ def preset_key(args):
     return digest
 
 
+def glow_key(args):
+    """The preset's key and the Glow build's: a reference rendered by another build may not be converged to
+    the same image (a change of the sampler changes the noise, a change of the model the mean)."""
+    return hashlib.sha256(preset_key(args).encode() + Path(args.glow).read_bytes()).hexdigest()[:12]
+
+
 def references(args, render=True):
     key = preset_key(args)
-    glow_ref = args.out / f"ref-glow-{key}-{args.glow_ref_spp}spp-seed{REF_SEED}.exr"
+    glow_ref = args.out / f"ref-glow-{glow_key(args)}-{args.glow_ref_spp}spp-seed{REF_SEED}.exr"
     cycles_ref = args.out / f"ref-cycles-{key}-{args.cycles_ref_spp}spp-seed{REF_SEED}.exr"
     if not render:
         if not (glow_ref.exists() and cycles_ref.exists()):
