@@ -60,6 +60,8 @@ void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLib
   g.colour = emissionColour(settings, gas.colour);
   g.bounds = Bounds3{};
   g.segmentProfileKnown = {};
+  g.segmentPower = {};
+  g.segmentWidthSq = {};
   const double length = g.curve.length();
   if (!(length > kMinLength)) {
     g.table = StrandTable();
@@ -82,6 +84,9 @@ void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLib
   const double factor = g.solver.coefficients().activeRadiusFactor() * kBoundsPadding;
   for (int i = 0; i < GlowStrand::kBoundSegments; ++i) {
     g.segmentRadius[i] = factor * std::sqrt(g.table.widthSqBound(g.segmentArcLength[i + 1]));
+    g.segmentWidthSq[i] = g.table.widthSqAt(0.5 * (g.segmentArcLength[i] + g.segmentArcLength[i + 1]));
+    g.segmentPower[i] = g.table.totalPower() * std::max(0.0, g.table.powerCdf(g.segmentArcLength[i + 1]) -
+                                                                 g.table.powerCdf(g.segmentArcLength[i]));
     g.bounds.extend(g.segmentBounds(i));
     g.segmentProfileKnown[i] = crossingProfileIsGaussian(g, i);
   }

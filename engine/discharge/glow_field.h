@@ -52,6 +52,8 @@ struct GlowStrand {
   // the largest active-region radius over it, and their union.
   std::array<double, kBoundSegments + 1> segmentArcLength{};
   std::array<double, kBoundSegments> segmentRadius{};
+  std::array<double, kBoundSegments> segmentPower{};    // Q(s_{i+1}) - Q(s_i): what segment i emits
+  std::array<double, kBoundSegments> segmentWidthSq{};  // w^2 at the middle of segment i
   // Whether a ray's emission across segment i is a Gaussian in t (straight, of nearly constant
   // width and power per unit length), so the line sampler drops its defensive mixture there.
   std::array<bool, kBoundSegments> segmentProfileKnown{};

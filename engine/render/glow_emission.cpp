@@ -29,7 +29,37 @@ double GlowEmissionSampler::selectionProbability(size_t strand) const {
   return total > 0.0 ? field_->strand(strand).power() / total : 0.0;
 }
 
-EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Vec2& uDisc) const {
+namespace {
+
+// Whether s is drawn toward the receiver: only where the strand is near against its length, so
+// that 1/d^2 changes along it by more than (1 + L/d)^2 = 4x; farther, drawing by power is as good
+// and the irradiance density's eight chords are not worth their cost (glow_emission.h).
+bool worthAiming(const GlowStrand& g, const std::optional<Receiver>& receiver) {
+  return receiver && g.bounds.distance(receiver->position) < g.curve.length();
+}
+
+}  // namespace
+
+ArcLengthSample GlowEmissionSampler::sampleArc(const GlowStrand& g, double u,
+                                               const std::optional<Receiver>& receiver) const {
+  if (!worthAiming(g, receiver)) return g.table.samplePower(u);
+  const IrradianceArcDensity toward(g, *receiver);
+  if (!toward.usable()) return g.table.samplePower(u);
+  // One number for both: its first kPowerShare picks the power density, the rest the other.
+  const double s = u < kPowerShare ? g.table.samplePower(u / kPowerShare).s
+                                   : toward.sample((u - kPowerShare) / (1.0 - kPowerShare)).s;
+  return {s, kPowerShare * g.table.powerPdf(s) + (1.0 - kPowerShare) * toward.pdf(s)};
+}
+
+double GlowEmissionSampler::arcPdf(const GlowStrand& g, double s, const std::optional<Receiver>& receiver) const {
+  if (!worthAiming(g, receiver)) return g.table.powerPdf(s);
+  const IrradianceArcDensity toward(g, *receiver);
+  if (!toward.usable()) return g.table.powerPdf(s);
+  return kPowerShare * g.table.powerPdf(s) + (1.0 - kPowerShare) * toward.pdf(s);
+}
+
+EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Vec2& uDisc,
+                                           const std::optional<Receiver>& receiver) const {
   EmissionSample out;
   const double total = strandCdf_.empty() ? 0.0 : strandCdf_.back();
   if (!(total > 0.0)) return out;
@@ -37,7 +67,7 @@ EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Ve
   out.strand = std::min<size_t>(strandCdf_.size() - 1, static_cast<size_t>(it - strandCdf_.begin()));
   const GlowStrand& g = field_->strand(out.strand);
   const StrandCoefficients& c = g.solver.coefficients();
-  const ArcLengthSample arc = g.table.samplePower(uArc);
+  const ArcLengthSample arc = sampleArc(g, uArc, receiver);
   const double t = g.curve.parameterAt(arc.s);
   const double widthSq = g.table.widthSqAt(arc.s);
   // Truncated 2D Gaussian exp(-r^2/w^2) / (pi w^2) on r <= R: r^2 = -w^2 ln(1 - u (1 - tau)).
@@ -60,7 +90,8 @@ EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Ve
   return out;
 }
 
-double GlowEmissionSampler::pdfAt(size_t strand, const CurvePoint& p, const Vec3& x) const {
+double GlowEmissionSampler::pdfAt(size_t strand, const CurvePoint& p, const Vec3& x,
+                                  const std::optional<Receiver>& receiver) const {
   const GlowStrand& g = field_->strand(strand);
   if (!(g.power() > 0.0)) return 0.0;
   const StrandCoefficients& c = g.solver.coefficients();
@@ -69,19 +100,20 @@ double GlowEmissionSampler::pdfAt(size_t strand, const CurvePoint& p, const Vec3
   const Vec3 offset = x - p.position;
   const double jacobian = std::max(1e-6, 1.0 - glm::dot(offset, g.curve.curvatureVector(p.t)));
   const double disc = std::exp(-p.distance * p.distance / widthSq) / (kPi * widthSq * (1.0 - c.cutoff));
-  return selectionProbability(strand) * g.table.powerPdf(p.s) * disc / jacobian;
+  return selectionProbability(strand) * arcPdf(g, p.s, receiver) * disc / jacobian;
 }
 
-double GlowEmissionSampler::strandPdf(size_t strand, const Vec3& x) const {
+double GlowEmissionSampler::strandPdf(size_t strand, const Vec3& x, const std::optional<Receiver>& receiver) const {
   if (!(field_->strand(strand).power() > 0.0)) return 0.0;
   const std::optional<CurvePoint> p = field_->tubePoint(strand, x);
-  return p ? pdfAt(strand, *p, x) : 0.0;
+  return p ? pdfAt(strand, *p, x, receiver) : 0.0;
 }
 
-GlowEmissionSampler::EmissionAndPdf GlowEmissionSampler::strandEmissionAndPdf(size_t strand, const Vec3& x) const {
+GlowEmissionSampler::EmissionAndPdf GlowEmissionSampler::strandEmissionAndPdf(
+    size_t strand, const Vec3& x, const std::optional<Receiver>& receiver) const {
   const std::optional<CurvePoint> p = field_->tubePoint(strand, x);
   if (!p) return {};
-  return {field_->emissionAt(strand, *p), pdfAt(strand, *p, x)};
+  return {field_->emissionAt(strand, *p), pdfAt(strand, *p, x, receiver)};
 }
 
 }  // namespace glow

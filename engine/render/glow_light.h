@@ -16,7 +16,8 @@
 // reaches x = p + t wi with density
 //     p_B(x) = p_bsdf(wi) p_line,i(t | wi) / t^2      (p_line,i: strand i's line sampler),
 // light sampling proposes x as a point of strand i with density
-//     p_N,i(x) = P_i p(s) p(r) / J = GlowEmissionSampler::strandPdf(i, x)  (= EmissionSample::pdf).
+//     p_N,i(x) = P_i p(s | p) p(r) / J = GlowEmissionSampler::strandPdf(i, x, receiver p)
+// (= EmissionSample::pdf; s is drawn toward the receiver p, glow_emission.h).
 // Both sides weight a point of term i with the power heuristic of (p_N,i, p_B), so the two
 // weights of every term sum to one and the combination is unbiased; each estimator divides by
 // the density of what it actually sampled.
@@ -33,6 +34,13 @@
 
 namespace glow {
 
+// A ray a BSDF chose at a surface point: its solid-angle density and where it left from (the
+// receiver light sampling aimed from there), what the MIS weights of its glow need.
+struct ScatteredRay {
+  double bsdfPdf = 0.0;
+  Receiver from;
+};
+
 class GlowLight {
  public:
   explicit GlowLight(std::shared_ptr<const GlowField> field);
@@ -43,15 +51,16 @@ class GlowLight {
   bool emits() const { return field_->totalPower() > 0.0; }
 
   // Estimate of the line integral of emission along `ray` over [0, tEnd], one uniform number
-  // `u` for all crossings (rotated per crossing). With `bsdfPdf` (the solid-angle density of the
-  // BSDF that chose this ray), every sample is MIS-weighted against light sampling.
-  Rgb lineIntegral(const Ray& ray, double tEnd, double u, std::optional<double> bsdfPdf = std::nullopt) const;
+  // `u` for all crossings (rotated per crossing). For a `scattered` ray (one a BSDF chose), every
+  // sample is MIS-weighted against light sampling from the surface it left.
+  Rgb lineIntegral(const Ray& ray, double tEnd, double u, const std::optional<ScatteredRay>& scattered = std::nullopt) const;
   // The same over the crossings already found for a ray and its end (RayCrossings::find).
-  Rgb lineIntegral(const RayCrossings& crossings, double u, std::optional<double> bsdfPdf = std::nullopt) const;
+  Rgb lineIntegral(const RayCrossings& crossings, double u, const std::optional<ScatteredRay>& scattered = std::nullopt) const;
 
-  // A point on the glow for next-event estimation: where it is, its emission, and the density
-  // p_i(x) it was drawn with (volume measure); nullopt when the glow emits nothing.
-  std::optional<EmissionSample> sampleEmission(const Vec2& u0, const Vec2& u1) const;
+  // A point on the glow for next-event estimation from `receiver`: where it is, its emission, and
+  // the density p_i(x) it was drawn with (volume measure); nullopt when the glow emits nothing.
+  std::optional<EmissionSample> sampleEmission(const Vec2& u0, const Vec2& u1,
+                                               const std::optional<Receiver>& receiver = std::nullopt) const;
 
   // The MIS weight of a light-sampled point at distance t along `ray` (the ray the BSDF would
   // have traced towards it), given the BSDF's solid-angle density for that direction.
@@ -59,7 +68,7 @@ class GlowLight {
 
  private:
   Rgb crossingEstimate(const RayCrossings& crossings, size_t k, std::span<const SegmentCrossing> sameStrand, double u,
-                       std::optional<double> bsdfPdf) const;
+                       const std::optional<ScatteredRay>& scattered) const;
 
   std::shared_ptr<const GlowField> field_;
   GlowAccel accel_;

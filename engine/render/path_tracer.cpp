@@ -44,6 +44,9 @@ struct Vertex {
   const Bsdf& bsdf;
   Frame frame;
   Vec3 wo;  // local
+  // The point as a receiver of light: its normal on the side the path arrived from, the side a
+  // non-transmitting BSDF reflects to.
+  Receiver receiver() const { return {hit.position, wo.z >= 0.0 ? hit.shadingNormal : -hit.shadingNormal}; }
 };
 
 // How the previous vertex chose the current ray: what the emission found along it is weighted by.
@@ -54,6 +57,7 @@ struct LastScatter {
   // A specular chain that refracted through glass since the last light-sampled vertex: its
   // emission was already counted by that vertex's transmissive shadow rays.
   bool behindGlass = false;
+  Receiver from;  // the surface point it left, for the MIS weights of the glow it finds
 };
 
 bool isDielectric(const Bsdf& b) { return std::holds_alternative<DielectricBsdf>(b); }
@@ -120,7 +124,7 @@ Rgb sampleEnvironmentLight(const RenderScene& scene, const Vertex& v, const Vec2
 // f |cos| e(x) / (|x - o|^2 p(x)), MIS-weighted against the BSDF strategy's volume density.
 Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSamples& u, const IntegratorSettings& settings) {
   const GlowLight& glow = *scene.glow;
-  const auto es = glow.sampleEmission(u.glowStrandArc, u.glowDisc);
+  const auto es = glow.sampleEmission(u.glowStrandArc, u.glowDisc, v.receiver());
   if (!es || isBlack(es->emission)) return Rgb(0.0);
   // The ray BSDF sampling would have traced towards x starts at the same offset origin.
   const Vec3 origin = offsetRayOrigin(v.hit.position, v.hit.geometricNormal, es->position - v.hit.position);
@@ -152,7 +156,7 @@ bool seesGlowAlongRay(const LastScatter& last, LightStrategy strategy) {
 Rgb glowAlongRay(const RenderScene& scene, const RayCrossings& crossings, double u, const LastScatter& last,
                  LightStrategy strategy) {
   if (last.specular || strategy == LightStrategy::BsdfOnly) return scene.glow->lineIntegral(crossings, u);
-  return scene.glow->lineIntegral(crossings, u, last.pdf);
+  return scene.glow->lineIntegral(crossings, u, ScatteredRay{last.pdf, last.from});
 }
 
 // The first hit's feature buffers (MODEL.md section 4): the glow's level set where the camera
@@ -237,7 +241,7 @@ PixelSample tracePath(const RenderScene& scene, const Ray& cameraRay, Sampler& s
     const bool refracted = bs->specular && isDielectric(bsdf) && v.wo.z * bs->wi.z < 0.0;
     const bool behindGlass = settings.transmissiveShadows && bs->specular &&
                              ((last.lightSampled && refracted) || last.behindGlass);
-    last = LastScatter{bs->specular, bs->pdf, lightSampled, behindGlass};
+    last = LastScatter{bs->specular, bs->pdf, lightSampled, behindGlass, v.receiver()};
     lineU = u.line;
     ray = spawnRay(hit->position, hit->geometricNormal, frame.toWorld(bs->wi));
 
