@@ -19,20 +19,10 @@ constexpr double kMinLength = 1e-12;
 // leave this much room.
 constexpr double kBoundsPadding = 1.001;
 
-void buildEndPlanes(GlowStrand& g) {
-  g.endPlanes = {GlowStrand::EndPlane{g.curve.position(0.0), -g.curve.unitTangent(0.0)},
-                 GlowStrand::EndPlane{g.curve.position(1.0), g.curve.unitTangent(1.0)}};
-  g.curveBetweenEndPlanes = g.curve.length() > kMinLength;
-  for (const GlowStrand::EndPlane& plane : g.endPlanes)
-    for (const Vec3& p : g.curve.bezier().p)
-      if (glm::dot(p - plane.point, plane.outward) > 1e-12 * g.curve.length()) g.curveBetweenEndPlanes = false;
-}
-
 void buildGeometry(GlowStrand& g, const CubicBezier& curve) {
   g.curve = StrandCurve(curve);
   for (int i = 0; i <= GlowStrand::kBoundSegments; ++i)
     g.segmentArcLength[i] = g.curve.arcLength(static_cast<double>(i) / GlowStrand::kBoundSegments);
-  buildEndPlanes(g);
 }
 
 // A ray's emission across segment i is the line sampler's Gaussian itself (MODEL.md section 2:
@@ -55,11 +45,38 @@ bool crossingProfileIsGaussian(const GlowStrand& g, int i) {
          dHi <= (1.0 + kProfileChange) * dLo && dLo > 0.0;
 }
 
+// Whether nothing of strand g emits past `plane` (GlowStrand::EndPlane): a segment's glow lies
+// within its capsule, so only the segments whose capsule reaches past the plane could light
+// something there, and a straight one along the end's tangent lights nothing past it (the
+// closest point of its points there is the end).
+constexpr double kAlongTangent = 1e-4;  // 1 - cos of the largest angle between chord and tangent
+bool planeBoundsGlow(const GlowStrand& g, const GlowStrand::EndPlane& plane) {
+  for (int i = 0; i < GlowStrand::kBoundSegments; ++i) {
+    const CurveSegment& segment = g.curve.segment(i);
+    const double reach = g.segmentRadius[i] + segment.deviation;
+    const double depth = -std::max(glm::dot(segment.a - plane.point, plane.outward),
+                                   glm::dot(segment.b - plane.point, plane.outward));
+    if (depth >= reach) continue;  // the capsule stays in front of the plane
+    const double chord = glm::length(segment.b - segment.a);
+    if (!g.segmentProfileKnown[i] || !(chord > 0.0) ||
+        std::abs(glm::dot(segment.b - segment.a, plane.outward)) < (1.0 - kAlongTangent) * chord)
+      return false;
+  }
+  return true;
+}
+
+void buildEndPlanes(GlowStrand& g) {
+  g.endPlanes = {GlowStrand::EndPlane{g.curve.position(0.0), -g.curve.unitTangent(0.0)},
+                 GlowStrand::EndPlane{g.curve.position(1.0), g.curve.unitTangent(1.0)}};
+  for (GlowStrand::EndPlane& plane : g.endPlanes) plane.boundsGlow = planeBoundsGlow(g, plane);
+}
+
 void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLibrary& gases) {
   const Gas& gas = gases.find(settings.gas);
   g.colour = emissionColour(settings, gas.colour);
   g.bounds = Bounds3{};
   g.segmentProfileKnown = {};
+  g.endPlanes = {};
   g.segmentPower = {};
   g.segmentWidthSq = {};
   const double length = g.curve.length();
@@ -90,6 +107,7 @@ void solvePhysics(GlowStrand& g, const DischargeSettings& settings, const GasLib
     g.bounds.extend(g.segmentBounds(i));
     g.segmentProfileKnown[i] = crossingProfileIsGaussian(g, i);
   }
+  buildEndPlanes(g);
 }
 
 }  // namespace

@@ -57,16 +57,18 @@ struct GlowStrand {
   // Whether a ray's emission across segment i is a Gaussian in t (straight, of nearly constant
   // width and power per unit length), so the line sampler drops its defensive mixture there.
   std::array<bool, kBoundSegments> segmentProfileKnown{};
-  // The glow is cut flat at the strand's ends: nothing emits past the plane through an end,
-  // normal to the tangent there (GlowField::tubePoint). When the whole curve lies between the two
-  // planes (its control points do, so its convex hull does), a ray's emission past them is zero
-  // unless the strand comes back beside the ray, and the line sampler aims only between them.
+  // The glow is cut flat at the strand's ends: the strand's own closest point to a point past the
+  // plane through an end, normal to the tangent there, is that end, and lights it not
+  // (GlowField::tubePoint). Past the plane the strand still lights what lies within R of another
+  // of its parts; `boundsGlow` when none can: every segment whose capsule reaches past the plane
+  // is straight (segmentProfileKnown) and runs along the end's tangent. There the line sampler
+  // aims only in front of the plane (glow_line_sampler.cpp).
   struct EndPlane {
     Vec3 point{0.0};
-    Vec3 outward{0.0};  // unit; the side that does not emit
+    Vec3 outward{0.0};  // unit: the side past the end
+    bool boundsGlow = false;
   };
   std::array<EndPlane, 2> endPlanes{};
-  bool curveBetweenEndPlanes = false;
   Bounds3 bounds;
 
   bool degenerate() const { return table.nodes().empty(); }

@@ -3,9 +3,9 @@
 // the crossing's interval less the intervals of the same strand's lower-numbered segments, at
 // most a few pieces. Its normal part is N(mu, sigma^2) truncated to those pieces, so where two
 // capsules overlap (at every joint of a straight strand) each crossing puts its samples only
-// where they count, and further to the ray's part between the strand's end planes, past which
-// it emits nothing (glow_line_sampler.cpp); its defensive part is uniform on the pieces
-// (truncated_normal.h), so it still covers the points a strand curving back could light there.
+// where they count, and further to the ray's part in front of the strand's end planes where
+// nothing emits past them (GlowStrand::EndPlane); its defensive part is uniform on the pieces
+// (truncated_normal.h), so the density stays positive on all the crossing owns.
 //   p(t) = f / |pieces| + (1 - f) [t in aim] phi((t - mu) / sigma) / (sigma M),
 //   M = the normal's mass on the pieces' part in the aim.
 #include <algorithm>
@@ -54,8 +54,8 @@ class CrossingDensity {
   }
 
   // Fixes the distribution once the pieces are final. The normal part is further truncated to
-  // `aim` (where the emission may be nonzero: between the strand's end planes); the defensive
-  // part covers all the pieces, so the density stays positive wherever the crossing owns.
+  // `aim` (in front of the end planes past which the strand emits nothing); the defensive part
+  // covers all the pieces.
   void setDistribution(double mu, double sigma, double defensiveFraction,
                        LineInterval aim = {-kInfinity, kInfinity}) {
     mu_ = mu;

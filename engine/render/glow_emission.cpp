@@ -31,31 +31,36 @@ double GlowEmissionSampler::selectionProbability(size_t strand) const {
 
 namespace {
 
-// Whether s is drawn toward the receiver: only where the strand is near against its length, so
-// that 1/d^2 changes along it by more than (1 + L/d)^2 = 4x; farther, drawing by power is as good
-// and the irradiance density's eight chords are not worth their cost (glow_emission.h).
-bool worthAiming(const GlowStrand& g, const std::optional<Receiver>& receiver) {
-  return receiver && g.bounds.distance(receiver->position) < g.curve.length();
+// The receiver's own density for strand g, where it is worth aiming: where the receiver is nearer
+// the strand's bounds than the strand's length (farther, 1/d^2 changes along it by under
+// (1 + L/d)^2 = 4x, drawing by power is about as good and the eight chords are not worth their
+// cost) and some segment lights it.
+std::optional<IrradianceArcDensity> aimedDensity(const GlowStrand& g, const std::optional<Receiver>& receiver) {
+  if (!receiver || !(g.bounds.distance(receiver->position) < g.curve.length())) return std::nullopt;
+  IrradianceArcDensity toward(g, *receiver);
+  if (!toward.usable()) return std::nullopt;
+  return toward;
 }
 
 }  // namespace
 
+double GlowEmissionSampler::mixturePdf(const GlowStrand& g, const IrradianceArcDensity& toward, double s) {
+  return kPowerShare * g.table.powerPdf(s) + (1.0 - kPowerShare) * toward.pdf(s);
+}
+
 ArcLengthSample GlowEmissionSampler::sampleArc(const GlowStrand& g, double u,
                                                const std::optional<Receiver>& receiver) const {
-  if (!worthAiming(g, receiver)) return g.table.samplePower(u);
-  const IrradianceArcDensity toward(g, *receiver);
-  if (!toward.usable()) return g.table.samplePower(u);
+  const std::optional<IrradianceArcDensity> toward = aimedDensity(g, receiver);
+  if (!toward) return g.table.samplePower(u);
   // One number for both: its first kPowerShare picks the power density, the rest the other.
   const double s = u < kPowerShare ? g.table.samplePower(u / kPowerShare).s
-                                   : toward.sample((u - kPowerShare) / (1.0 - kPowerShare)).s;
-  return {s, kPowerShare * g.table.powerPdf(s) + (1.0 - kPowerShare) * toward.pdf(s)};
+                                   : toward->sample((u - kPowerShare) / (1.0 - kPowerShare)).s;
+  return {s, mixturePdf(g, *toward, s)};
 }
 
 double GlowEmissionSampler::arcPdf(const GlowStrand& g, double s, const std::optional<Receiver>& receiver) const {
-  if (!worthAiming(g, receiver)) return g.table.powerPdf(s);
-  const IrradianceArcDensity toward(g, *receiver);
-  if (!toward.usable()) return g.table.powerPdf(s);
-  return kPowerShare * g.table.powerPdf(s) + (1.0 - kPowerShare) * toward.pdf(s);
+  const std::optional<IrradianceArcDensity> toward = aimedDensity(g, receiver);
+  return toward ? mixturePdf(g, *toward, s) : g.table.powerPdf(s);
 }
 
 EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Vec2& uDisc,

@@ -16,8 +16,8 @@
 // reaches x = p + t wi with density
 //     p_B(x) = p_bsdf(wi) p_line,i(t | wi) / t^2      (p_line,i: strand i's line sampler),
 // light sampling proposes x as a point of strand i with density
-//     p_N,i(x) = P_i p(s | p) p(r) / J = GlowEmissionSampler::strandPdf(i, x, receiver p)
-// (= EmissionSample::pdf; s is drawn toward the receiver p, glow_emission.h).
+//     p_N,i(x) = (P_i / P) p(s | y) p(r) / J = GlowEmissionSampler::strandPdf(i, x, receiver y)
+// (= EmissionSample::pdf; s is drawn toward the receiving surface point y, glow_emission.h).
 // Both sides weight a point of term i with the power heuristic of (p_N,i, p_B), so the two
 // weights of every term sum to one and the combination is unbiased; each estimator divides by
 // the density of what it actually sampled.

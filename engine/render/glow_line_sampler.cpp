@@ -31,12 +31,12 @@ LineApproach approachLine(const Ray& ray, const Vec3& c, const Vec3& T) {
   return a;
 }
 
-// The part of the ray between strand g's end planes, where its emission may be nonzero (and, when
-// the curve lies between them, the only part unless the strand comes back beside the ray).
+// The part of the ray in front of those of strand g's end planes past which it lights nothing
+// (GlowStrand::EndPlane::boundsGlow).
 LineInterval betweenEndPlanes(const GlowStrand& g, const Ray& ray) {
   LineInterval between{-kInfinity, kInfinity};
-  if (!g.curveBetweenEndPlanes) return between;
   for (const GlowStrand::EndPlane& plane : g.endPlanes) {
+    if (!plane.boundsGlow) continue;
     // outward . (o + t d - point) <= 0
     const double rate = glm::dot(plane.outward, ray.direction);
     const double height = glm::dot(plane.outward, ray.origin - plane.point);

@@ -411,7 +411,7 @@ TEST(GlowLineSampler, ARayThroughAStrandsFlatEndIsNearlyNoiseFreePerSample) {
   const DischargeSettings& d = scene.discharge;
   const auto g = buildGlowScene(scene);
   const GlowLight& light = *g.render->glow;
-  ASSERT_TRUE(g.field->strand(0).curveBetweenEndPlanes);
+  ASSERT_TRUE(g.field->strand(0).endPlanes[1].boundsGlow);  // the end at x = 1
   const double w = d.rootWidth, R = w * std::sqrt(std::log(1.0 / d.cutoff));
   const double axial = axialEmission(d) * g.field->colour(0)[0];
   for (double angle : {0.3, 0.8, 1.4})  // from the strand's axis
@@ -444,19 +444,21 @@ TEST(GlowLineSampler, ARayThroughAStrandsFlatEndIsNearlyNoiseFreePerSample) {
       }
 }
 
-TEST(GlowLineSampler, AStrandBetweenItsEndPlanesThatLightsTheRayPastOneIsStillIntegrated) {
-  // A strand whose control points all lie between its end planes, yet whose body runs along its
-  // start plane, so it emits past that plane: the line sampler's Gaussian aims only between the
-  // planes, and its defensive part must still find the light past them. The mean over stratified
-  // numbers against Gauss-Legendre quadrature of the emission along the ray (GlowField's own
-  // strandEmission: what the renderer must integrate, whatever the sampler).
+TEST(GlowLineSampler, AStrandAlongItsEndPlaneIsNotAimedInFrontOfIt) {
+  // A strand whose control points all lie in front of its start plane, yet whose body runs along
+  // that plane 0.002 in front of it, so it lights the ray past the plane: the sampler must not aim
+  // its Gaussian only in front there (GlowStrand::EndPlane::boundsGlow), or that light would be
+  // left to the 0.1% defensive part, 1000x fireflies. The mean over stratified numbers against
+  // Gauss-Legendre quadrature of the emission along the ray (GlowField's strandEmission, whatever
+  // the sampler), and the spread over independent numbers: 0.004 here, 25 when aimed in front of
+  // the plane anyway (measured by setting boundsGlow).
   Scene scene;
   scene.discharge = constantStrandSettings(0.03);
   scene.strands.push_back(
       ExplicitStrand{CubicBezier{{Vec3(0, 0, 0), Vec3(0.002, 0, 0), Vec3(0.002, 1, 0), Vec3(0.004, 1.2, 0)}}});
   scene.render.width = scene.render.height = 4;
   const auto g = buildGlowScene(scene);
-  ASSERT_TRUE(g.field->strand(0).curveBetweenEndPlanes);
+  EXPECT_FALSE(g.field->strand(0).endPlanes[0].boundsGlow);
   const GlowLight& light = *g.render->glow;
   const Ray ray{Vec3(-0.5, 0.5, 0.01), Vec3(1, 0, 0), kInfinity};  // crosses the start plane x = 0 at the strand
   std::vector<double> gx, gw;
@@ -473,10 +475,21 @@ TEST(GlowLineSampler, AStrandBetweenItsEndPlanesThatLightsTheRayPastOneIsStillIn
     }
   }
   ASSERT_GT(pastPlane, 0.2 * exact);  // the case is what it says: much of the light is past the plane
-  constexpr int n = 1 << 20;
+  constexpr int n = 1 << 16;
   double sum = 0.0;
   for (int i = 0; i < n; ++i) sum += light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
   EXPECT_NEAR(sum / n, exact, 0.01 * exact);
+  Pcg32 rng(9);
+  double sumSq = 0.0;
+  sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double v = light.lineIntegral(ray, kInfinity, rng.nextDouble())[0];
+    sum += v;
+    sumSq += v * v;
+  }
+  const double mean = sum / n, spread = std::sqrt(std::max(0.0, sumSq / n - mean * mean)) / mean;
+  std::printf("[ sample] a ray past the start plane of a strand along it: spread per sample %.3f\n", spread);
+  EXPECT_LT(spread, 0.1);
 }
 
 TEST(GlowFeatures, CameraRaysIntoTheGlowStoreTheLevelSetNormalAndZeroAlbedo) {
