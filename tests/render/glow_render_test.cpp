@@ -364,6 +364,22 @@ TEST(GlowLineSampler, DensityOfOwnedSamplesIsWhatLightSamplingAssumes) {
   EXPECT_GT(r.pValue, 0.001) << r.describe();
 }
 
+// The line integral along `ray` over n stratified numbers (i + 1/2) / n: its mean, and the
+// relative spread of one sample's estimate.
+struct LineEstimate {
+  double mean = 0.0, spread = 0.0;
+};
+LineEstimate stratifiedLineIntegral(const GlowLight& light, const Ray& ray, int n) {
+  double sum = 0.0, sumSq = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double v = light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
+    sum += v;
+    sumSq += v * v;
+  }
+  const double mean = sum / n;
+  return {mean, mean > 0.0 ? std::sqrt(std::max(0.0, sumSq / n - mean * mean)) / mean : 0.0};
+}
+
 TEST(GlowLineSampler, AStraightChannelSeenAcrossIsNearlyNoiseFreePerSample) {
   // Across a straight strand of constant width the emission along a ray is the sampler's own
   // Gaussian (crossing_density.h), so one sample's estimate of the line integral is nearly the
@@ -383,14 +399,7 @@ TEST(GlowLineSampler, AStraightChannelSeenAcrossIsNearlyNoiseFreePerSample) {
       const Ray ray{Vec3(x, y, 5), Vec3(0, 0, -1), kInfinity};
       const double exact = axialEmission(d) * colour * std::sqrt(kPi) * w * std::exp(-y * y / (w * w)) *
                            std::erf(std::sqrt(R * R - y * y) / w);
-      constexpr int n = 4096;
-      double sum = 0.0, sumSq = 0.0;
-      for (int i = 0; i < n; ++i) {
-        const double v = light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
-        sum += v;
-        sumSq += v * v;
-      }
-      const double mean = sum / n, spread = std::sqrt(std::max(0.0, sumSq / n - mean * mean)) / mean;
+      const auto [mean, spread] = stratifiedLineIntegral(light, ray, 4096);
       SCOPED_TRACE("x " + std::to_string(x) + ", y / R " + std::to_string(yOverR));
       EXPECT_NEAR(mean, exact, 2e-3 * exact);
       EXPECT_LT(spread, 0.05);  // 17% with the defensive mixture of a bent strand's 0.1
@@ -424,21 +433,13 @@ TEST(GlowLineSampler, ARayThroughAStrandsFlatEndIsNearlyNoiseFreePerSample) {
         const double exact = t1 <= t0 ? 0.0
                                        : axial * std::exp(-y * y / (w * w)) * (w / c) * 0.5 * std::sqrt(kPi) *
                                              (std::erf(c * t1 / w) - std::erf(c * t0 / w));
-        constexpr int n = 4096;
-        double sum = 0.0, sumSq = 0.0;
-        for (int i = 0; i < n; ++i) {
-          const double v = light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
-          sum += v;
-          sumSq += v * v;
-        }
-        const double mean = sum / n;
+        const auto [mean, spread] = stratifiedLineIntegral(light, ray, 4096);
         SCOPED_TRACE("angle " + std::to_string(angle) + ", delta / R " + std::to_string(deltaOverR) + ", y / R " +
                      std::to_string(yOverR));
         if (exact == 0.0) {
           EXPECT_EQ(mean, 0.0);
           continue;
         }
-        const double spread = std::sqrt(std::max(0.0, sumSq / n - mean * mean)) / mean;
         EXPECT_NEAR(mean, exact, 2e-3 * exact);
         EXPECT_LT(spread, 0.05);
       }
@@ -475,13 +476,10 @@ TEST(GlowLineSampler, AStrandAlongItsEndPlaneIsNotAimedInFrontOfIt) {
     }
   }
   ASSERT_GT(pastPlane, 0.2 * exact);  // the case is what it says: much of the light is past the plane
+  EXPECT_NEAR(stratifiedLineIntegral(light, ray, 1 << 16).mean, exact, 0.01 * exact);
   constexpr int n = 1 << 16;
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) sum += light.lineIntegral(ray, kInfinity, (i + 0.5) / n)[0];
-  EXPECT_NEAR(sum / n, exact, 0.01 * exact);
   Pcg32 rng(9);
-  double sumSq = 0.0;
-  sum = 0.0;
+  double sum = 0.0, sumSq = 0.0;
   for (int i = 0; i < n; ++i) {
     const double v = light.lineIntegral(ray, kInfinity, rng.nextDouble())[0];
     sum += v;

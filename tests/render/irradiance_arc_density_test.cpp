@@ -14,28 +14,22 @@
 #include "render/glow_emission.h"
 #include "render/irradiance_arc_density.h"
 #include "support/chi_square.h"
+#include "glow_scenes.h"
 
 namespace glow {
 namespace {
 
+// A column of constant coefficients (glow_scenes.h) of width 0.04, or, tipped, one whose field
+// falls off from a tip, so its power per unit length changes along it, and whose channel widens.
 DischargeSettings columnSettings(FieldProfile field) {
-  DischargeSettings s;
-  s.gas = "neon";
-  s.ionization = IonizationSource::Direct;
-  s.field = field;
-  s.falloffLength = 0.5;
-  s.alpha0 = 4.0;
-  s.eta = field == FieldProfile::Uniform ? 4.0 : 1.0;  // alpha0 = eta: constant current (Gamma)
-  s.kappa = 0.0;
-  s.beta = 0.0;
-  s.ionDensity = 0.0;
-  s.diffusion = field == FieldProfile::Uniform ? 0.0 : 1e-2;  // constant width, or widening
-  s.driftSpeed = 1e5;
-  s.rootWidth = 0.04;
-  s.rootCurrent = 1.0;
-  s.intensityScale = 1.0;
-  s.cutoff = 1e-3;
-  s.solver.steps = 256;
+  DischargeSettings s = testing::constantStrandSettings(0.04);
+  if (field == FieldProfile::Tip) {
+    s.field = FieldProfile::Tip;
+    s.falloffLength = 0.5;
+    s.eta = 1.0;
+    s.diffusion = 1e-2;
+    s.driftSpeed = 1e5;
+  }
   return s;
 }
 
