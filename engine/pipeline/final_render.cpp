@@ -13,14 +13,21 @@ using Clock = std::chrono::steady_clock;
 
 const char* denoiserName(DenoiserKind kind) { return kind == DenoiserKind::OpenImageDenoise ? "oidn" : "builtin"; }
 
-// A pass is one sample per pixel, or an adaptive round: ceil(spp / kFinalRoundSamples) rounds as
-// equal as whole samples allow (10 spp: 4, 3, 3), since the rounds weigh the same and a short
-// last one would add its variance at full weight.
-int64_t roundSamples(int64_t spp, int64_t done) {
-  const int64_t rounds = (spp + kFinalRoundSamples - 1) / kFinalRoundSamples;
-  const int64_t base = spp / rounds, longer = spp % rounds;  // the first `longer` rounds take base + 1
-  return done < longer * (base + 1) ? base + 1 : base;
+}  // namespace
+
+// Each round is a net of its own (a fresh scramble), and a smooth pixel's error falls faster than
+// 1/n within a net, so the rounds grow; the film weighs them by these planned sizes
+// (render/film.h), fixed before rendering.
+int64_t finalRoundSamples(int64_t spp, int64_t done) {
+  int64_t size = kFinalRoundSamples, planned = 0;
+  for (int round = 0; planned + size <= done; ++round) {
+    planned += size;
+    if (round >= 1) size = std::min(2 * size, kFinalRoundSamplesMax);
+  }
+  return std::min(size, spp - done);
 }
+
+namespace {
 
 uint64_t pixelsWithRounds(const Film& film, uint32_t rounds) {
   uint64_t n = 0;
@@ -47,7 +54,7 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
   // uniformly, so the tiles of a frame merge to the same image whatever renders them.
   const bool adaptive = renderer.options().adaptive && !out.isTile();
   while (out.spp < request.spp && !(request.seconds && elapsed() >= *request.seconds)) {
-    const int64_t passSpp = adaptive ? roundSamples(request.spp, out.spp) : 1;
+    const int64_t passSpp = adaptive ? finalRoundSamples(request.spp, out.spp) : 1;
     std::optional<SampleRound> round;
     if (adaptive) round = planSampleRound(film, static_cast<uint32_t>(passSpp));
     const PassResult r = round ? renderer.renderRound(film, *round, pass) : renderer.renderPass(film, out.region, 1, pass);

@@ -19,8 +19,13 @@
 
 namespace glow {
 
-// An adaptive final render's rounds (RendererOptions::adaptive) average this many samples per pixel.
+// An adaptive final render's rounds (RendererOptions::adaptive) average this many samples per
+// pixel at first; from the second on each doubles, up to kFinalRoundSamplesMax.
 inline constexpr int64_t kFinalRoundSamples = 4;
+inline constexpr int64_t kFinalRoundSamplesMax = 64;
+// The average samples of the round after `done` of a budget of `spp`: 4, 4, 8, 16, 32, 64, 64, ...,
+// the last cut to what the budget leaves (17 spp: 4, 4, 8, 1).
+int64_t finalRoundSamples(int64_t spp, int64_t done);
 
 struct FinalRenderProgress {
   int64_t spp = 0;        // samples per pixel of the complete passes (adaptive: their average)

@@ -2,15 +2,15 @@
 // Adaptive sampling (docs/renderer.md "Adaptive sampling"): samples are spent in rounds, and each
 // round gives a pixel a share of the round's budget in proportion to its measured noise,
 // as Cycles and pbrt-v4's adaptive samplers do. Unlike theirs, the estimate stays unbiased: the
-// film averages the rounds' means with equal weights (render/film.h), each round's samples are
-// freshly scrambled (Renderer::renderRound), and no pixel ever stops; the render stops after a
-// number of rounds fixed in advance by the sample budget, or at a time limit, neither of which
-// reads the pixels' values.
+// film averages the rounds' means with weights fixed by their planned sizes (render/film.h), each
+// round's samples are freshly scrambled (Renderer::renderRound), and no pixel ever stops; the
+// render stops after rounds fixed in advance by the sample budget, or at a time limit, neither of
+// which reads the pixels' values.
 //
-// Equal weights cost variance where a pixel's share changes from round to round (the first round
-// is uniform), so shares stay within [1/4, 16] of the average: a pixel that settles at 16 times
-// has 3.6x the variance weights by count would give after 4 rounds, 1.2x after 64, and still
-// 3.4x and 13x less than sampling uniformly (docs/renderer.md).
+// Weights by plan cost variance where a pixel's share departs from it (the first round is
+// uniform), so shares stay within [1/4, 16] of the average: with equal rounds, a pixel that
+// settles at 16 times has 3.6x the variance weights by count would give after 4 rounds, 1.2x
+// after 64, and still 3.4x and 13x less than sampling uniformly (docs/renderer.md).
 #include <cstdint>
 #include <vector>
 

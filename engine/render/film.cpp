@@ -80,20 +80,24 @@ void Film::addSample(int x, int y, const PixelSample& s, RoundSums* round) {
   }
 }
 
-void Film::closeRound(int x, int y, const RoundSums& round) {
+void Film::closeRound(int x, int y, const RoundSums& round, double weight) {
   if (round.count == 0) throw GlowError("film: a round of no samples at pixel " + std::to_string(x) + "," + std::to_string(y));
+  if (!(weight > 0.0) || !std::isfinite(weight))
+    throw GlowError("film: a round's weight must be positive, got " + std::to_string(weight));
   Pixel& p = pixel(x, y);
   const double n = round.count;
-  p.roundMeanSum += round.radiance / n;
-  p.emissionRoundMeanSum += round.emission / n;
-  p.inverseCountSum += 1.0 / n;
+  p.roundMeanSum += weight * (round.radiance / n);
+  p.emissionRoundMeanSum += weight * (round.emission / n);
+  p.roundWeightSum += weight;
+  p.squaredWeightPerCountSum += weight * weight / n;
   ++p.rounds;
 }
 
 namespace {
-// A pixel's estimate: the mean of its samples, or of its rounds' means once it has rounds.
-Vec3 estimate(const Vec3& sum, const Vec3& roundMeanSum, uint32_t count, uint32_t rounds) {
-  if (rounds) return roundMeanSum / static_cast<double>(rounds);
+// A pixel's estimate: the mean of its samples, or of its rounds' weighted means once it has more
+// than one round (one round is the mean of its samples, and so the same bits).
+Vec3 estimate(const Vec3& sum, const Vec3& roundMeanSum, double roundWeightSum, uint32_t count, uint32_t rounds) {
+  if (rounds > 1) return roundMeanSum / roundWeightSum;
   return count ? sum / static_cast<double>(count) : Vec3(0.0);
 }
 
@@ -107,14 +111,14 @@ double sampleVarianceFromSums(double sum, double sqSum, uint32_t count) {
 
 Rgb Film::mean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return estimate(p.radianceSum, p.roundMeanSum, p.count, p.rounds);
+  return estimate(p.radianceSum, p.roundMeanSum, p.roundWeightSum, p.count, p.rounds);
 }
 
-// Var(mean of N) = s^2 / N; Var(sum_r m_r / R) = sum_r (s^2 / n_r) / R^2 (the rounds are
-// independent given their counts, and share the pixel's per-sample variance s^2).
+// Var(mean of N) = s^2 / N; Var(sum_r w_r m_r / W) = sum_r w_r^2 (s^2 / n_r) / W^2 (the rounds
+// are independent given their counts, and share the pixel's per-sample variance s^2).
 double Film::varianceOfEstimate(double sampleVariance, const Pixel& p) {
   // One round is the plain mean (and, so, the same bits).
-  if (p.rounds > 1) return sampleVariance * p.inverseCountSum / (static_cast<double>(p.rounds) * p.rounds);
+  if (p.rounds > 1) return sampleVariance * p.squaredWeightPerCountSum / (p.roundWeightSum * p.roundWeightSum);
   return p.count ? sampleVariance / p.count : 0.0;
 }
 
@@ -173,8 +177,8 @@ FilmBuffers Film::resolve() const {
       const Pixel& p = pixels_[i];
       const double inv = p.count ? 1.0 / p.count : 0.0;
       // The features are plain means: only the radiance's estimate must be unbiased.
-      const Rgb radiance = estimate(p.radianceSum, p.roundMeanSum, p.count, p.rounds);
-      const Rgb emission = estimate(p.emissionSum, p.emissionRoundMeanSum, p.count, p.rounds);
+      const Rgb radiance = estimate(p.radianceSum, p.roundMeanSum, p.roundWeightSum, p.count, p.rounds);
+      const Rgb emission = estimate(p.emissionSum, p.emissionRoundMeanSum, p.roundWeightSum, p.count, p.rounds);
       for (int c = 0; c < 3; ++c) {
         b.beauty[3 * i + c] = toFloat(radiance[c]);
         b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);

@@ -6,10 +6,11 @@
 //
 // Two estimators of a pixel (docs/renderer.md "Adaptive sampling"): the mean of its samples, when
 // every pixel takes the same number; and, when the renderer allocates samples in rounds from what
-// earlier rounds measured, the mean of its rounds' means. The second stays unbiased although a
-// round's sample count depends on the earlier samples: each round's mean is an unbiased estimate
-// given the counts (its samples are freshly randomised, independent of the earlier ones), and the
-// rounds are weighted equally, not by a count that depends on the estimates.
+// earlier rounds measured, the weighted mean of its rounds' means. The second stays unbiased
+// although a round's sample count depends on the earlier samples: each round's mean is an
+// unbiased estimate given the counts (its samples are freshly randomised, independent of the
+// earlier ones), and round r weighs w_r, the round's planned average over the frame, fixed before
+// it is rendered, not the pixel's count, which depends on the estimates.
 //
 // Thread safety: a pixel is only ever written by one task at a time (the renderer gives each
 // tile to one task), and its samples arrive in sample-index order, so the film is the same
@@ -83,9 +84,11 @@ class Film {
   // rejected: it would otherwise bias the pixel for ever (an Inf never averages out).
   // With `round`, the sample also counts in that round's sums.
   void addSample(int x, int y, const PixelSample& sample, RoundSums* round = nullptr);
-  // Ends one of the pixel's rounds: from now on the pixel's estimate is the mean of its rounds'
-  // means (a round of no samples is refused). A pixel takes either rounds or plain samples.
-  void closeRound(int x, int y, const RoundSums& round);
+  // Ends one of the pixel's rounds, of weight w (the round's planned average samples per pixel):
+  // from now on the pixel's estimate is sum_r w_r m_r / sum_r w_r over its rounds' means (a round
+  // of no samples, or of a weight not positive, is refused). A pixel takes either rounds or plain
+  // samples.
+  void closeRound(int x, int y, const RoundSums& round, double weight);
   uint32_t rounds(int x, int y) const { return pixel(x, y).rounds; }
   // The per-sample variance of the luminance (unbiased, 0 below two samples): what the allocation
   // of the next round reads.
@@ -94,7 +97,8 @@ class Film {
   uint32_t sampleCount(int x, int y) const { return pixel(x, y).count; }
   Rgb mean(int x, int y) const;
   // Variance of the pixel's estimate of the luminance: the unbiased sample variance s^2 divided by
-  // N (0 with fewer than two samples); of a mean of R round means, s^2 sum_r (1 / n_r) / R^2.
+  // N (0 with fewer than two samples); of the rounds' weighted mean, s^2 sum_r (w_r^2 / n_r) / W^2,
+  // W = sum_r w_r.
   double varianceOfMean(int x, int y) const;
   double emissionVarianceOfMean(int x, int y) const;
   double scatteredVarianceOfMean(int x, int y) const;
@@ -122,13 +126,15 @@ class Film {
     uint32_t surfaceDepthCount = 0;
     uint32_t count = 0;
     uint32_t rejected = 0;
-    // The round estimator: sums of the rounds' means, and of 1 / n_r for its variance.
+    // The round estimator: sums of the rounds' weighted means and of their weights, and of
+    // w_r^2 / n_r for its variance.
     Vec3 roundMeanSum{0.0};
     Vec3 emissionRoundMeanSum{0.0};
-    double inverseCountSum = 0.0;
+    double roundWeightSum = 0.0;
+    double squaredWeightPerCountSum = 0.0;
     uint32_t rounds = 0;
   };
-  // s^2 / N for plain samples; s^2 sum 1/n_r / R^2 for rounds.
+  // s^2 / N for plain samples; s^2 sum_r (w_r^2 / n_r) / W^2 for rounds.
   static double varianceOfEstimate(double sampleVariance, const Pixel& p);
   const Pixel& pixel(int x, int y) const { return pixels_[static_cast<size_t>(y) * width_ + x]; }
   Pixel& pixel(int x, int y) { return pixels_[static_cast<size_t>(y) * width_ + x]; }

@@ -4,7 +4,9 @@
 
 #include <cerrno>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
+#include <string>
 #include <cstring>
 
 #include "core/error.h"
@@ -52,6 +54,34 @@ struct PngHeader {
   bool srgb = false;
   double gamma = 0.0;
 };
+
+// Walks the file's chunks before libpng does: a chunk that claims more bytes than the file holds
+// after it is damage, and libpng would first allocate and clear a buffer of the claimed size (up
+// to 2 GB: tests/fuzz/regressions/image/oom-png-chunk took 11 s under ASan). Empty when the
+// chunks fit (or the file is not a PNG, which libpng says); else what is wrong, and where.
+std::string chunkLengthError(std::FILE* file) {
+  std::fseek(file, 0, SEEK_END);
+  const long size = std::ftell(file);
+  std::fseek(file, 8, SEEK_SET);  // the signature
+  std::string problem;
+  for (long at = 8; size >= 0 && at + 8 <= size;) {
+    unsigned char head[8];
+    if (std::fread(head, 1, 8, file) != 8) break;
+    const uint64_t length = (uint64_t{head[0]} << 24) | (uint64_t{head[1]} << 16) | (uint64_t{head[2]} << 8) | head[3];
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    const uint64_t after = static_cast<uint64_t>(size - at - 8);
+    if (length + 4 > after) {  // its data and CRC
+      problem = "a damaged PNG: the chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) +
+                " bytes, and the file has " + std::to_string(after) + " after its header";
+      break;
+    }
+    if (type == "IEND") break;
+    at += 8 + static_cast<long>(length) + 4;
+    std::fseek(file, at, SEEK_SET);
+  }
+  std::fseek(file, 0, SEEK_SET);
+  return problem;
+}
 
 // The decoder's libpng calls in two parts around the allocation of the pixels (which happens in
 // C++, outside any setjmp): the header, then the rows. Each returns false on an error.
@@ -125,6 +155,7 @@ DecodedPng decodePng(const std::string& path) {
     failPath(path, why);
   };
   if (!info) fail("libpng cannot start a decoder");
+  if (const std::string damage = chunkLengthError(file); !damage.empty()) fail(damage);
   PngHeader header;
   if (!readHeader(png, info, file, &header)) fail("not a PNG glow can read (" + (error.empty() ? "unsupported layout" : error) + ")");
   const size_t w = header.width, h = header.height, sampleBytes = header.bitDepth == 16 ? 2 : 1;

@@ -80,7 +80,7 @@ uint64_t Renderer::renderRoundTile(Film& film, const SampleRound& round, int x0,
         Sampler sampler(options_.sampler, key, s);
         film.addSample(x, y, cameraSample(x, y, sampler), &sums);
       }
-      film.closeRound(x, y, sums);
+      film.closeRound(x, y, sums, static_cast<double>(round.averageSamples));
       traced += count;
     }
   return traced;

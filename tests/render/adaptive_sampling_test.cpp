@@ -25,14 +25,14 @@ namespace {
 // freshly seeded per (trial, pixel, round) as the renderer's per-round scramble is. Returns, per
 // pixel, the film's estimate and the plain mean of the same samples (what weighting by count gives).
 template <class Draw>
-void runSyntheticRounds(Film& film, int rounds, uint32_t average, uint64_t trial, Draw draw,
+void runSyntheticRounds(Film& film, const std::vector<uint32_t>& averages, uint64_t trial, Draw draw,
                         std::vector<double>& estimate, std::vector<double>& plainMean) {
   const int w = film.width(), h = film.height();
   film.clear();
   std::vector<double> sum(static_cast<size_t>(w) * h, 0.0);
   std::vector<uint32_t> count(sum.size(), 0);
-  for (int r = 0; r < rounds; ++r) {
-    const SampleRound plan = planSampleRound(film, average);
+  for (size_t r = 0; r < averages.size(); ++r) {
+    const SampleRound plan = planSampleRound(film, averages[r]);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const size_t i = static_cast<size_t>(y) * w + x;
@@ -45,7 +45,7 @@ void runSyntheticRounds(Film& film, int rounds, uint32_t average, uint64_t trial
           sum[i] += sample.radiance.x;
           ++count[i];
         }
-        film.closeRound(x, y, sums);
+        film.closeRound(x, y, sums, averages[r]);
       }
   }
   estimate.resize(sum.size());
@@ -62,8 +62,9 @@ void runSyntheticRounds(Film& film, int rounds, uint32_t average, uint64_t trial
 // i finds a value v_i with probability p_i, so its true mean is p_i v_i. A pixel that has seen
 // nothing looks noiseless and gets the fewest samples; one that has found a path gets the most.
 TEST(AdaptiveSampling, TheRoundEstimatorIsUnbiasedWhereTheAllocationFollowsRarePaths) {
-  constexpr int kW = 6, kH = 6, kRounds = 6;
+  constexpr int kW = 6, kH = 6;
   constexpr int kTrials = 6000;
+  const std::vector<uint32_t> rounds = {4, 4, 8, 16};  // growing, as a final render's (finalRoundSamples)
   auto probability = [](size_t i) { return 0.01 + 0.004 * static_cast<double>(i % 7); };
   auto value = [](size_t i) { return 20.0 + 5.0 * static_cast<double>(i % 5); };
   auto draw = [&](size_t i, Pcg32& rng) { return rng.nextDouble() < probability(i) ? value(i) : 0.0; };
@@ -72,7 +73,7 @@ TEST(AdaptiveSampling, TheRoundEstimatorIsUnbiasedWhereTheAllocationFollowsRareP
   std::vector<double> estimate, plain;
   std::vector<double> sum(kW * kH, 0.0), sumSq(kW * kH, 0.0), plainSum(kW * kH, 0.0);
   for (int t = 0; t < kTrials; ++t) {
-    runSyntheticRounds(film, kRounds, 4, static_cast<uint64_t>(t), draw, estimate, plain);
+    runSyntheticRounds(film, rounds, static_cast<uint64_t>(t), draw, estimate, plain);
     for (size_t i = 0; i < sum.size(); ++i) {
       sum[i] += estimate[i];
       sumSq[i] += estimate[i] * estimate[i];
@@ -99,10 +100,12 @@ TEST(AdaptiveSampling, TheRoundEstimatorIsUnbiasedWhereTheAllocationFollowsRareP
   EXPECT_NEAR(estimateSum, truthSum, 4.0 * sigma);
 }
 
-// Var(sum_r m_r / R) = s^2 sum_r (1 / n_r) / R^2: the film's variance of its estimate against the
-// spread of the estimate over independent trials, with shares that differ from pixel to pixel.
+// Var(sum_r w_r m_r / W) = s^2 sum_r (w_r^2 / n_r) / W^2: the film's variance of its estimate
+// against the spread of the estimate over independent trials, with shares that differ from pixel
+// to pixel and rounds of different weights.
 TEST(AdaptiveSampling, TheReportedVarianceIsTheEstimatesVariance) {
-  constexpr int kW = 8, kH = 4, kRounds = 5, kTrials = 3000;
+  constexpr int kW = 8, kH = 4, kTrials = 3000;
+  const std::vector<uint32_t> rounds = {4, 4, 8, 16, 4};
   // The left half exponential (relative noise 1), the right half uniform (1 / sqrt 3), each pixel
   // its own scale: the halves take different shares.
   auto draw = [](size_t i, Pcg32& rng) {
@@ -113,7 +116,7 @@ TEST(AdaptiveSampling, TheReportedVarianceIsTheEstimatesVariance) {
   std::vector<double> estimate, plain;
   std::vector<double> sum(kW * kH, 0.0), sumSq(kW * kH, 0.0), reported(kW * kH, 0.0);
   for (int t = 0; t < kTrials; ++t) {
-    runSyntheticRounds(film, kRounds, 4, 1000000u + t, draw, estimate, plain);
+    runSyntheticRounds(film, rounds, 1000000u + t, draw, estimate, plain);
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
         const size_t i = static_cast<size_t>(y) * kW + x;
@@ -284,13 +287,32 @@ TEST(AdaptiveSampling, ACancelledRoundIsFinishedBitForBitWithItsPlan) {
   EXPECT_TRUE(sameEstimates(film, reference));
 }
 
+TEST(AdaptiveSampling, AFinalRendersRoundsGrowAndSpendTheBudgetExactly) {
+  // 4, 4, 8, 16, 32, 64, 64, ...: every budget spent exactly, the first two rounds 4 (up to 4 spp
+  // a final render is the uniform one), each later round twice the one before up to 64, only the
+  // last one cut.
+  for (int64_t spp = 1; spp <= 700; ++spp) {
+    std::vector<int64_t> rounds;
+    for (int64_t done = 0; done < spp; done += rounds.back()) rounds.push_back(finalRoundSamples(spp, done));
+    int64_t total = 0;
+    for (size_t r = 0; r < rounds.size(); ++r) {
+      total += rounds[r];
+      const int64_t planned = r < 2 ? kFinalRoundSamples : std::min<int64_t>(kFinalRoundSamples << (r - 1), kFinalRoundSamplesMax);
+      if (r + 1 < rounds.size()) ASSERT_EQ(rounds[r], planned) << spp << " spp, round " << r;
+      else ASSERT_TRUE(rounds[r] >= 1 && rounds[r] <= planned) << spp << " spp, last round " << rounds[r];
+    }
+    ASSERT_EQ(total, spp);
+  }
+  EXPECT_EQ(finalRoundSamples(17, 16), 1);
+}
+
 TEST(AdaptiveSampling, AFinalRenderAdaptsAndItsTilesSampleUniformly) {
   const auto g = strandScene();
   RendererOptions options = rendererOptions(g.scene.render);
   ASSERT_TRUE(options.adaptive) << "render.adaptive defaults to true";
   const Renderer renderer(g.render, options);
   FinalRenderRequest request;
-  request.spp = 10;  // rounds of 4, 4 and 2
+  request.spp = 10;  // rounds of 4, 4 and 2 (finalRoundSamples)
   const FinalRender whole = renderFinal(renderer, request);
   EXPECT_EQ(whole.spp, 10);
   const auto [lo, hi] = std::minmax_element(whole.film.sampleCount.begin(), whole.film.sampleCount.end());

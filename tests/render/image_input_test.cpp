@@ -111,6 +111,10 @@ TEST(ImageInput, OtherFormatsAndCutFilesAreRefusedNamingTheFile) {
   }
   std::ofstream(dir.file("tall.hdr")) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 100000000 +X 100000000\n";
   EXPECT_NE(errorOf(dir.file("tall.hdr")).find("1 to 65536 pixels a side"), std::string::npos) << errorOf(dir.file("tall.hdr"));
+  // A chunk that claims more than the file holds (the fuzzer's regression: libpng would clear
+  // a buffer of the claimed 1.9 GB first) is refused before libpng reads it.
+  const std::string damaged = std::string(GLOW_TEST_DATA_DIR) + "/../fuzz/regressions/image/oom-png-chunk";
+  EXPECT_NE(errorOf(damaged).find("the chunk at byte 152 claims 1862271075 bytes"), std::string::npos) << errorOf(damaged);
   std::ofstream(dir.file("xyz.hdr")) << "#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n";
   EXPECT_NE(errorOf(dir.file("xyz.hdr")).find("32-bit_rle_xyze"), std::string::npos) << errorOf(dir.file("xyz.hdr"));
 }
