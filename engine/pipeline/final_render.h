@@ -20,7 +20,7 @@
 namespace glow {
 
 // An adaptive final render's rounds (RendererOptions::adaptive) average this many samples per
-// pixel at first; from the second on each doubles, up to kFinalRoundSamplesMax.
+// pixel in the first two rounds; from the third on each doubles, up to kFinalRoundSamplesMax.
 inline constexpr int64_t kFinalRoundSamples = 4;
 inline constexpr int64_t kFinalRoundSamplesMax = 64;
 // The average samples of the round after `done` of a budget of `spp`: 4, 4, 8, 16, 32, 64, 64, ...,

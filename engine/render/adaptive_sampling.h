@@ -8,9 +8,9 @@
 // which reads the pixels' values.
 //
 // Weights by plan cost variance where a pixel's share departs from it (the first round is
-// uniform), so shares stay within [1/4, 16] of the average: with equal rounds, a pixel that
-// settles at 16 times has 3.6x the variance weights by count would give after 4 rounds, 1.2x
-// after 64, and still 3.4x and 13x less than sampling uniformly (docs/renderer.md).
+// uniform), so shares stay within [1/4, 16] of the average: a pixel that settles at 16 times
+// has 3.6x the variance weights by count would give at 16 spp, 1.2x at 256, and still 3.4x and
+// 13x less than sampling uniformly (docs/renderer.md).
 #include <cstdint>
 #include <vector>
 

@@ -60,6 +60,10 @@ struct PngHeader {
 // to 2 GB: tests/fuzz/regressions/image/oom-png-chunk took 11 s under ASan). Empty when the
 // chunks fit (or the file is not a PNG, which libpng says); else what is wrong, and where.
 std::string chunkLengthError(std::FILE* file) {
+  png_byte signature[8];
+  const bool png = std::fread(signature, 1, 8, file) == 8 && png_sig_cmp(signature, 0, 8) == 0;
+  std::fseek(file, 0, SEEK_SET);
+  if (!png) return {};  // libpng says what is wrong with it
   std::fseek(file, 0, SEEK_END);
   const long size = std::ftell(file);
   std::fseek(file, 8, SEEK_SET);  // the signature

@@ -54,7 +54,7 @@ std::vector<std::string> keys(const ExrContents& c) {
 
 // A small version of the default scene, saved as a preset the CLI can read.
 // Uniform sampling unless asked: the viewport's adaptive rounds are its pass size, a final
-// render's 4 samples (render/adaptive_sampling.h), so only uniform films are the same in all three.
+// render's growing ones (finalRoundSamples), so only uniform films are the same in all three.
 Scene smallDefaultScene(const test::TempDir& dir, bool adaptive = false, int64_t spp = 3) {
   Scene scene = readPresetFile(std::string(GLOW_RESOURCE_DIR) + "/default.json");
   scene.render.width = 48;

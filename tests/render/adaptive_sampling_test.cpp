@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "core/error.h"
 #include "core/rng.h"
 #include "glow_scenes.h"
 #include "pipeline/final_render.h"
@@ -56,6 +57,33 @@ void runSyntheticRounds(Film& film, const std::vector<uint32_t>& averages, uint6
       estimate[i] = luminance(film.mean(x, y));
       plainMean[i] = sum[i] / count[i];
     }
+}
+
+// The weighted round estimator by hand: rounds of weights 1 and 3 with two and four samples give
+// (m0 + 3 m1) / 4 and the variance s^2 (1/2 + 9/4) / 16 (s^2 the pixel's per-sample variance).
+TEST(AdaptiveSampling, RoundsWeighTheirPlannedSizes) {
+  Film film(1, 1);
+  const std::vector<std::vector<double>> rounds = {{1.0, 3.0}, {4.0, 6.0, 8.0, 10.0}};
+  const double weights[] = {1.0, 3.0};
+  std::vector<double> all;
+  for (size_t r = 0; r < rounds.size(); ++r) {
+    RoundSums sums;
+    for (double v : rounds[r]) {
+      PixelSample sample;
+      sample.radiance = Rgb(v);
+      film.addSample(0, 0, sample, &sums);
+      all.push_back(v);
+    }
+    film.closeRound(0, 0, sums, weights[r]);
+  }
+  EXPECT_NEAR(luminance(film.mean(0, 0)), (2.0 + 3.0 * 7.0) / 4.0, 1e-12);
+  double mean = 0.0, ss = 0.0;
+  for (double v : all) mean += v / all.size();
+  for (double v : all) ss += (v - mean) * (v - mean);
+  const double s2 = ss / (all.size() - 1.0);
+  EXPECT_NEAR(film.varianceOfMean(0, 0), s2 * (1.0 / 2.0 + 9.0 / 4.0) / 16.0, 1e-9 * s2);
+  RoundSums none;
+  EXPECT_THROW(film.closeRound(0, 0, none, 1.0), GlowError);
 }
 
 // Rare bright paths, the case where a noise-driven allocation goes wrong (Cycles' far rows): pixel
