@@ -44,23 +44,27 @@ std::optional<IrradianceArcDensity> aimedDensity(const GlowStrand& g, const std:
 
 }  // namespace
 
-double GlowEmissionSampler::mixturePdf(const GlowStrand& g, const IrradianceArcDensity& toward, double s) {
-  return kPowerShare * g.table.powerPdf(s) + (1.0 - kPowerShare) * toward.pdf(s);
+double GlowEmissionSampler::mixturePdf(double powerPdf, double towardPdf) {
+  return kPowerShare * powerPdf + (1.0 - kPowerShare) * towardPdf;
 }
 
 ArcLengthSample GlowEmissionSampler::sampleArc(const GlowStrand& g, double u,
                                                const std::optional<Receiver>& receiver) const {
   const std::optional<IrradianceArcDensity> toward = aimedDensity(g, receiver);
   if (!toward) return g.table.samplePower(u);
-  // One number for both: its first kPowerShare picks the power density, the rest the other.
-  const double s = u < kPowerShare ? g.table.samplePower(u / kPowerShare).s
-                                   : toward->sample((u - kPowerShare) / (1.0 - kPowerShare)).s;
-  return {s, mixturePdf(g, *toward, s)};
+  // One number for both: its first kPowerShare picks the power density, the rest the other (whose
+  // sample brings its own density, so each part is evaluated once).
+  if (u < kPowerShare) {
+    const double s = g.table.samplePower(u / kPowerShare).s;
+    return {s, mixturePdf(g.table.powerPdf(s), toward->pdf(s))};
+  }
+  const ArcLengthSample a = toward->sample((u - kPowerShare) / (1.0 - kPowerShare));
+  return {a.s, mixturePdf(g.table.powerPdf(a.s), a.pdf)};
 }
 
 double GlowEmissionSampler::arcPdf(const GlowStrand& g, double s, const std::optional<Receiver>& receiver) const {
   const std::optional<IrradianceArcDensity> toward = aimedDensity(g, receiver);
-  return toward ? mixturePdf(g, *toward, s) : g.table.powerPdf(s);
+  return toward ? mixturePdf(g.table.powerPdf(s), toward->pdf(s)) : g.table.powerPdf(s);
 }
 
 EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Vec2& uDisc,

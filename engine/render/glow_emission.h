@@ -61,7 +61,7 @@ class GlowEmissionSampler {
   double selectionProbability(size_t strand) const;
 
  private:
-  static double mixturePdf(const GlowStrand& g, const IrradianceArcDensity& toward, double s);
+  static double mixturePdf(double powerPdf, double towardPdf);
   ArcLengthSample sampleArc(const GlowStrand& g, double u, const std::optional<Receiver>& receiver) const;
   double arcPdf(const GlowStrand& g, double s, const std::optional<Receiver>& receiver) const;
   double pdfAt(size_t strand, const CurvePoint& p, const Vec3& x, const std::optional<Receiver>& receiver) const;
