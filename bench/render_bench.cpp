@@ -368,22 +368,31 @@ void timeToRmse(benchmark::State& state, LightStrategy strategy, const TubeScene
   }
   state.counters["spp"] = spp;
 }
-// Uniform passes against adaptive rounds (render/adaptive_sampling.h), to the same relative RMSE of
-// the whole image, checked every 4 samples per pixel on average in both.
+// Uniform against adaptive sampling (render/adaptive_sampling.h), to the same relative RMSE of the
+// whole image: each budget of the ladder 8, 12, 16, 24, 32, ... rendered afresh (an adaptive plan
+// is made for its budget), the time of the first that reaches it.
 void columnTimeToRmse(benchmark::State& state, std::optional<NoiseMeasure> adaptive) {
   const TubeScene& column = columnOverFloorScene();
   const Renderer renderer(column.scene, rendererOptions(glowingColumnOverFloor().render));
   for (auto _ : state) {
-    Film film(kTubeWidth, kTubeHeight);
-    const auto start = std::chrono::steady_clock::now();
-    for (int spp = 0; spp < (1 << 16); spp += 4) {
-      if (adaptive) renderer.renderRound(film, planSampleRound(film, 4, *adaptive));
-      else renderer.renderPass(film, 4);
-      if (relativeRmse(film, column) < kTargetRmse) break;
+    for (int budget = 8;; budget = budget % 3 == 0 ? budget / 3 * 4 : budget / 2 * 3) {
+      Film film(kTubeWidth, kTubeHeight);
+      const auto start = std::chrono::steady_clock::now();
+      if (adaptive) {
+        const uint32_t pilot = adaptivePilotSamples(budget);
+        renderer.renderPilotTo(film, pilot);
+        renderer.renderPlanTo(film, planSamples(film, budget - pilot, *adaptive), 1.0);
+      } else {
+        renderer.renderPass(film, budget);
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (relativeRmse(film, column) < kTargetRmse || budget >= (1 << 14)) {
+        state.SetIterationTime(seconds);
+        // The samples taken, on average per pixel.
+        state.counters["spp"] = static_cast<double>(film.totalSamples()) / (kTubeWidth * kTubeHeight);
+        break;
+      }
     }
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    // The samples taken, on average per pixel.
-    state.counters["spp"] = static_cast<double>(film.totalSamples()) / (kTubeWidth * kTubeHeight);
   }
 }
 // The relative RMSE is of the linear image, so Linear is the shares' best case here, and Display

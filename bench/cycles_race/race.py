@@ -386,8 +386,8 @@ def adaptive_sentence(row):
     return (" Adaptive sampling (Glow's default, docs/renderer.md) against uniform, the same spp on average: "
             + "; ".join(f"{n} {a['spp']} against {u['spp']} spp, {fmt_time(a['glow_time'])} against "
                         f"{fmt_time(u['glow_time'])}" for n, a, u in pairs)
-            + " (the shares follow the noise a viewer sees, sigma / sqrt(mu), which puts the column's pixels"
-            " at up to 16 times the average).")
+            + " (the counts follow the noise a viewer sees, sigma / sqrt(mu), measured by a pilot: the column's"
+            " pixels take up to 16 times the average, each in a whole Sobol net).")
 
 
 def write_doc(path, text):

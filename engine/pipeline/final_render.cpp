@@ -15,9 +15,8 @@ const char* denoiserName(DenoiserKind kind) { return kind == DenoiserKind::OpenI
 
 }  // namespace
 
-// Each round is a net of its own (a fresh scramble), and a smooth pixel's error falls faster than
-// 1/n within a net, so the rounds grow; the film weighs them by these planned sizes
-// (render/film.h), fixed before rendering.
+// The main sequence's rounds of an adaptive render grow so a --time limit has rounds to stop
+// between early on, and stay at most 64 so it loses little to the round it stops in.
 int64_t finalRoundSamples(int64_t spp, int64_t done) {
   int64_t size = kFinalRoundSamples, planned = 0;
   for (int round = 0; planned + size <= done; ++round) {
@@ -29,11 +28,13 @@ int64_t finalRoundSamples(int64_t spp, int64_t done) {
 
 namespace {
 
-uint64_t pixelsWithRounds(const Film& film, uint32_t rounds) {
-  uint64_t n = 0;
+// How many of the film's pixels have `n(x, y)` samples or more of what `has(x, y)` counts.
+template <class Has, class Needs>
+uint64_t pixelsWith(const Film& film, Has has, Needs n) {
+  uint64_t count = 0;
   for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) n += film.rounds(x, y) >= rounds;
-  return n;
+    for (int x = 0; x < film.width(); ++x) count += has(x, y) >= n(x, y);
+  return count;
 }
 }  // namespace
 
@@ -50,23 +51,19 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
     const auto limit = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*request.seconds));
     pass.deadline = request.cancel.deadline ? std::min(*request.cancel.deadline, limit) : limit;
   }
-  // Adaptive rounds need the whole frame (their shares compare its pixels); a tile samples
-  // uniformly, so the tiles of a frame merge to the same image whatever renders them.
-  const bool adaptive = renderer.options().adaptive && !out.isTile();
-  while (out.spp < request.spp && !(request.seconds && elapsed() >= *request.seconds)) {
-    const int64_t passSpp = adaptive ? finalRoundSamples(request.spp, out.spp) : 1;
-    std::optional<SampleRound> round;
-    if (adaptive) round = planSampleRound(film, static_cast<uint32_t>(passSpp));
-    const PassResult r = round ? renderer.renderRound(film, *round, pass) : renderer.renderPass(film, out.region, 1, pass);
+  auto timeLeft = [&] { return !(request.seconds && elapsed() >= *request.seconds); };
+  // One pass of `passSpp` on average; false once the render must stop. `done(x, y)` says whether
+  // a pixel has the pass, for a pass the time limit cut.
+  auto step = [&](int64_t passSpp, const PassResult& r, auto done) {
     out.samples += r.samples;
     if (request.cancel.cancelled()) {
       out.cancelled = true;
-      break;
+      return false;
     }
     if (!r.completed) {  // the time ran out within the pass: keep its finished tiles
       out.partialPass = true;
-      out.partialPixels = round ? pixelsWithRounds(film, round->round + 1) : r.samples;
-      break;
+      out.partialPixels = done();
+      return false;
     }
     out.spp += passSpp;
     if (request.progress) {
@@ -75,6 +72,32 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
       const double bySamples = static_cast<double>(out.spp) / request.spp;
       const double byTime = request.seconds ? t / *request.seconds : 0.0;
       request.progress({out.spp, std::min(1.0, std::max(bySamples, byTime)), t, out.samples});
+    }
+    return true;
+  };
+  // Adaptive sampling needs the whole frame (its plan compares its pixels); a tile samples
+  // uniformly, so the tiles of a frame merge to the same image whatever renders them.
+  const uint32_t pilot = renderer.options().adaptive && !out.isTile() ? adaptivePilotSamples(request.spp) : 0;
+  if (pilot == 0) {
+    while (out.spp < request.spp && timeLeft()) {
+      const PassResult r = renderer.renderPass(film, out.region, 1, pass);
+      if (!step(1, r, [&] { return r.samples; })) break;
+    }
+  } else if (timeLeft() && step(pilot, renderer.renderPilotTo(film, pilot, pass), [&] {
+               return pixelsWith(film, [&](int x, int y) { return film.pilotSamples(x, y); },
+                                 [&](int, int) { return pilot; });
+             })) {
+    const int64_t mainAverage = request.spp - pilot;
+    const SamplePlan plan = planSamples(film, static_cast<uint32_t>(mainAverage));
+    for (int64_t done = 0; done < mainAverage && timeLeft();) {
+      const int64_t size = finalRoundSamples(mainAverage, done);
+      const double fraction = static_cast<double>(done + size) / mainAverage;
+      done += size;
+      if (!step(size, renderer.renderPlanTo(film, plan, fraction, pass), [&] {
+            return pixelsWith(film, [&](int x, int y) { return film.mainSamples(x, y); },
+                              [&](int x, int y) { return plan.samplesAt(plan.index(x, y), fraction); });
+          }))
+        break;
     }
   }
   out.seconds = elapsed();

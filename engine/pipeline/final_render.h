@@ -19,11 +19,12 @@
 
 namespace glow {
 
-// An adaptive final render's rounds (RendererOptions::adaptive) average this many samples per
-// pixel in the first two rounds; from the third on each doubles, up to kFinalRoundSamplesMax.
+// An adaptive final render (RendererOptions::adaptive) takes its pilot (adaptivePilotSamples),
+// then brings the main sequence to its plan in rounds that average this many samples per pixel in
+// the first two; from the third on each doubles, up to kFinalRoundSamplesMax.
 inline constexpr int64_t kFinalRoundSamples = 4;
 inline constexpr int64_t kFinalRoundSamplesMax = 64;
-// The average samples of the round after `done` of a budget of `spp`: 4, 4, 8, 16, 32, 64, 64, ...,
+// The average samples of the round after `done` of a main budget of `spp`: 4, 4, 8, 16, 32, 64, 64, ...,
 // the last cut to what the budget leaves (17 spp: 4, 4, 8, 1).
 int64_t finalRoundSamples(int64_t spp, int64_t done);
 
@@ -65,8 +66,10 @@ struct FinalRender {
   bool isTile() const { return !(region == PixelBounds{0, 0, frameWidth, frameHeight}); }
 };
 
-// Renders pass by pass (one sample per pixel each), calling progress after every pass. The time
-// limit is checked before every tile, not only between passes.
+// Renders pass by pass (uniform: one sample per pixel each; adaptive: the pilot, then the plan's
+// rounds), calling progress after every pass. The time limit is checked before every tile, not
+// only between passes. An adaptive render's spp is its budget's average: the plan's powers of two
+// spend it to within a few pixels' counts (the Sample Count buffer has every pixel's).
 FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& request);
 
 // Runs `kind` on the render's film into render.denoised; a failure is recorded in denoiseError.

@@ -125,9 +125,9 @@ void LiveSession::runLoop() {
   Denoiser denoiser;
   std::shared_ptr<const SceneStages> stages;
   std::unique_ptr<Film> film;
-  // The adaptive round in progress (RendererOptions::adaptive): kept until it completes, so an
-  // interrupted round is finished with the counts it was planned with.
-  std::optional<SampleRound> round;
+  // The adaptive plan (RendererOptions::adaptive), made once the pilot is done, kept until the
+  // film restarts: every pass brings the pixels to a further fraction of it.
+  std::optional<SamplePlan> plan;
   std::unique_ptr<Renderer> renderer;
   std::shared_ptr<const LiveFrame> last;  // the newest frame of this accumulation
   uint64_t generation = 0;
@@ -245,7 +245,7 @@ void LiveSession::runLoop() {
       }
       renderer = std::make_unique<Renderer>(stages->render, options);
       film = std::move(nextFilm);
-      round.reset();
+      plan.reset();
       continue;  // re-check for a newer edit before the first full pass
     }
 
@@ -263,20 +263,26 @@ void LiveSession::runLoop() {
     const auto t0 = Clock::now();
     // To a target count, so a pass an edit interrupted is finished, not repeated, when the edit
     // turns out not to change the render.
-    const int target = spp + settings.samplesPerPass;
+    int target = spp + settings.samplesPerPass;
     PassResult r;
-    if (renderer->options().adaptive) {
-      if (!round) round = planSampleRound(*film, static_cast<uint32_t>(settings.samplesPerPass));
-      r = renderer->renderRound(*film, *round, cancel);
-      if (r.completed) round.reset();
-    } else {
+    // Adaptive as a final render of maxSamples is: its pilot pass by pass, then its plan's
+    // fractions, a pass's worth of the average at a time.
+    const uint32_t pilot = renderer->options().adaptive ? adaptivePilotSamples(settings.maxSamples) : 0;
+    if (pilot == 0) {
       r = renderer->renderPassTo(*film, static_cast<uint32_t>(target), cancel);
+    } else if (spp < static_cast<int64_t>(pilot)) {
+      target = std::min<int>(target, static_cast<int>(pilot));
+      r = renderer->renderPilotTo(*film, static_cast<uint32_t>(target), cancel);
+    } else {
+      const int64_t mainAverage = std::min<int64_t>(settings.maxSamples - pilot, kMaxPlanAverageSamples);
+      if (!plan) plan = planSamples(*film, static_cast<uint32_t>(mainAverage));
+      r = renderer->renderPlanTo(*film, *plan, static_cast<double>(target - pilot) / mainAverage, cancel);
     }
     renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
     samples += r.samples;
     if (!r.completed) continue;  // an edit or a pause arrived
-    // Passes, not samples: an adaptive pass gives every pixel one sample and noisy ones up to 16
-    // (the Sample Count buffer says how many), and maxSamples counts passes alike.
+    // Passes, not samples: an adaptive pass gives each pixel its share of the pass's average (the
+    // Sample Count buffer says how many), and maxSamples counts passes alike.
     spp = target;
 
     auto frame = std::make_shared<LiveFrame>();

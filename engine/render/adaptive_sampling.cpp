@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -16,113 +17,188 @@ namespace {
 // curve (sRGB is close to I^(1/2.2)), so the shares minimise the error a viewer sees, as Cycles'
 // sqrt-scaled error does: sigma alone (the linear image's error) starves the shadows, sigma / mu
 // (relative error) the highlights (docs/renderer.md measures all three).
-std::vector<double> pixelNoise(const Film& film, NoiseMeasure measure) {
+std::vector<double> pixelNoise(const Film& film, NoiseMeasure measure, double eps) {
   const int w = film.width(), h = film.height();
-  std::vector<double> mu(static_cast<size_t>(w) * h), noise(mu.size());
-  double meanMu = 0.0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) meanMu += mu[static_cast<size_t>(y) * w + x] = std::max(0.0, luminance(film.mean(x, y)));
-  meanMu /= static_cast<double>(mu.size());
-  // A black pixel is not infinitely noisy: eps, a tenth of the image's mean.
-  const double eps = std::max(0.1 * meanMu, 1e-12);
+  std::vector<double> noise(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      const double variance = film.sampleVariance(x, y);
+      const double mu = std::max(0.0, luminance(film.pilotMean(x, y)));
+      const double variance = film.pilotSampleVariance(x, y);
+      double& n = noise[static_cast<size_t>(y) * w + x];
       switch (measure) {
-        case NoiseMeasure::Display: noise[i] = std::sqrt(variance / (mu[i] + eps)); break;
-        case NoiseMeasure::Linear: noise[i] = std::sqrt(variance); break;
-        case NoiseMeasure::Relative: noise[i] = std::sqrt(variance) / (mu[i] + eps); break;
+        case NoiseMeasure::Display: n = std::sqrt(variance / (mu + eps)); break;
+        case NoiseMeasure::Linear: n = std::sqrt(variance); break;
+        case NoiseMeasure::Relative: n = std::sqrt(variance) / (mu + eps); break;
       }
     }
   return noise;
 }
 
-// The 3x3 box average (clipped at the border).
-std::vector<double> neighbourhoodMean(const std::vector<double>& v, int w, int h) {
+// A black pixel is not infinitely noisy: eps, a tenth of the mean of the pixels `counted` admits.
+template <class Counted>
+double blackLevel(const Film& film, Counted counted) {
+  double sum = 0.0;
+  int n = 0;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x)
+      if (counted(x, y)) {
+        sum += std::max(0.0, luminance(film.pilotMean(x, y)));
+        ++n;
+      }
+  return std::max(0.1 * sum / std::max(n, 1), 1e-12);
+}
+
+// The pixels whose pilots set the scale of every other pixel's pilot weight, one in 8 x 8: their
+// own pilots weigh nothing (so no pixel's weight reads its own samples, not even through the
+// image's scale), a 1/64 part of the pilots' samples.
+bool setsTheScale(int x, int y) { return x % 8 == 0 && y % 8 == 0; }
+
+// The 3x3 box average (clipped at the border), with or without the centre pixel. Without it, a
+// pixel with no neighbours (a 1x1 film) gets -1: it has nothing to go by.
+std::vector<double> neighbourhoodMean(const std::vector<double>& v, int w, int h, bool withCentre) {
   std::vector<double> out(v.size());
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       double sum = 0.0;
       int n = 0;
       for (int yy = std::max(0, y - 1); yy <= std::min(h - 1, y + 1); ++yy)
-        for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx, ++n) sum += v[static_cast<size_t>(yy) * w + xx];
-      out[static_cast<size_t>(y) * w + x] = sum / n;
+        for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx) {
+          if (!withCentre && xx == x && yy == y) continue;
+          sum += v[static_cast<size_t>(yy) * w + xx];
+          ++n;
+        }
+      out[static_cast<size_t>(y) * w + x] = n ? sum / n : -1.0;
     }
   return out;
 }
 
-// Share i: round(k a r_i) clamped to [floor, hi], r_i the pixel's need over the image's mean need.
-uint32_t share(double relativeNeed, double k, double a, double floor, double hi) {
-  return static_cast<uint32_t>(std::clamp(std::round(k * a * relativeNeed), floor, hi));
-}
+double largestPowerOfTwoAtMost(double v) { return std::exp2(std::floor(std::log2(v))); }
+double smallestPowerOfTwoAtLeast(double v) { return std::exp2(std::ceil(std::log2(v))); }
 
-uint64_t totalShares(const std::vector<double>& relativeNeed, double k, double a, double floor, double hi) {
-  uint64_t total = 0;
-  for (double r : relativeNeed) total += share(r, k, a, floor, hi);
-  return total;
-}
-
-// The shares of a round of average a: proportional to the need (k = 1) and clamped to
-// [max(1, a/4), 16a]; the clamps move the total, so k is found by bisection (the total only grows
-// with k) that brings it to a x pixels. Where even every noisy pixel at 16a leaves it short (a
-// thin glow on a black sky), the floor rises instead; a round of average 1 (the viewport's)
-// cannot take less than one sample anywhere, keeps k = 1 and averages more.
-void assignShares(const std::vector<double>& relativeNeed, uint32_t averageSamples,
-                  std::vector<uint32_t>& shares) {
-  constexpr int kBisectionSteps = 40;  // k to 2^-40 of its bracket: far below one sample's change
-  const double a = averageSamples, hi = 16.0 * a;
-  double floor = std::max(1.0, a / 4.0);
-  const uint64_t budget = static_cast<uint64_t>(averageSamples) * relativeNeed.size();
-  double k = 1.0;
-  if (totalShares(relativeNeed, 0.0, a, floor, hi) < budget) {
-    // Every nonzero need reaches hi once k a r >= hi, that is k >= 16 / r.
-    double minNeed = 0.0;
-    for (double r : relativeNeed)
-      if (r > 0.0 && (minNeed == 0.0 || r < minNeed)) minNeed = r;
-    double below = 0.0, above = minNeed > 0.0 ? 32.0 / minNeed : 1.0;
-    if (totalShares(relativeNeed, above, a, floor, hi) < budget) {
-      k = above;  // short even so: raise the floor, a whole sample at a time
-      while (floor < a && totalShares(relativeNeed, k, a, floor, hi) < budget) floor += 1.0;
-    } else {
-      for (int step = 0; step < kBisectionSteps; ++step) {
-        const double mid = 0.5 * (below + above);
-        (totalShares(relativeNeed, mid, a, floor, hi) < budget ? below : above) = mid;
-      }
-      k = above;
-    }
+// The counts of a plan: N_i = 2^round(log2(k a r_i)) in [floor, hi], r_i the pixel's need over the
+// image's mean need.
+struct Counts {
+  double k = 1.0, floor = 1.0, hi = 1.0, a = 1.0;
+  double exact(double relativeNeed) const { return std::clamp(k * a * relativeNeed, floor, hi); }
+  uint32_t count(double relativeNeed) const {
+    const double v = k * a * relativeNeed;
+    if (!(v > floor)) return static_cast<uint32_t>(floor);
+    return static_cast<uint32_t>(std::clamp(std::exp2(std::round(std::log2(v))), floor, hi));
   }
-  for (size_t i = 0; i < relativeNeed.size(); ++i) shares[i] = share(relativeNeed[i], k, a, floor, hi);
+  uint64_t total(const std::vector<double>& relativeNeed) const {
+    uint64_t t = 0;
+    for (double r : relativeNeed) t += count(r);
+    return t;
+  }
+};
+
+// k (and, where it must, the floor) bringing the counts' total nearest the budget a x pixels: the
+// total only grows with k, so k is bisected between the floor's total and every noisy pixel at hi.
+// Where even that leaves it short (a thin glow on a black sky), the floor doubles instead.
+Counts assignCounts(const std::vector<double>& relativeNeed, uint32_t mainAverage) {
+  constexpr int kBisectionSteps = 60;
+  Counts c;
+  c.a = mainAverage;
+  c.hi = largestPowerOfTwoAtMost(16.0 * c.a);
+  c.floor = smallestPowerOfTwoAtLeast(std::max(1.0, c.a / 4.0));
+  const uint64_t budget = static_cast<uint64_t>(mainAverage) * relativeNeed.size();
+  double minNeed = 0.0;
+  for (double r : relativeNeed)
+    if (r > 0.0 && (minNeed == 0.0 || r < minNeed)) minNeed = r;
+  // Every nonzero need is at hi once k a r >= hi, that is k >= 16 / r (twice that: rounding).
+  const double kMax = minNeed > 0.0 ? 64.0 / minNeed : 1.0;
+  for (;;) {
+    c.k = kMax;
+    if (c.total(relativeNeed) >= budget || c.floor >= c.hi) break;
+    c.floor *= 2.0;
+  }
+  double below = 0.0, above = kMax;
+  c.k = below;
+  if (c.total(relativeNeed) >= budget) return c;  // the floor alone spends it
+  for (int step = 0; step < kBisectionSteps; ++step) {
+    c.k = 0.5 * (below + above);
+    (c.total(relativeNeed) < budget ? below : above) = c.k;
+  }
+  // The nearer of the two totals around the budget.
+  c.k = below;
+  const uint64_t short_ = c.total(relativeNeed);
+  c.k = above;
+  const uint64_t over = c.total(relativeNeed);
+  if (budget - short_ < over - budget) c.k = below;
+  return c;
 }
 
 }  // namespace
 
-SampleRound planSampleRound(const Film& film, uint32_t averageSamples, NoiseMeasure measure) {
-  if (averageSamples < 1 || averageSamples > kMaxRoundAverageSamples)
-    throw GlowError("adaptive sampling: a round's average must be 1 .. " + std::to_string(kMaxRoundAverageSamples) +
-                    " samples, got " + std::to_string(averageSamples));
+uint32_t SamplePlan::samplesAt(size_t i, double fraction) const {
+  if (fraction >= 1.0) return samples[i];
+  return std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(samples[i] * fraction)));
+}
+
+double SamplePlan::pilotWeight(size_t i, double fraction) const {
+  return pilotSamples / (pilotSamples + neighbourSamples[i] * std::min(1.0, fraction));
+}
+
+uint32_t adaptivePilotSamples(int64_t averageSamples) {
+  if (averageSamples < 8) return 0;
+  return averageSamples < 16 ? 2 : 4;
+}
+
+SamplePlan planSamples(const Film& film, uint32_t mainAverage, NoiseMeasure measure) {
+  if (mainAverage < 1 || mainAverage > kMaxPlanAverageSamples)
+    throw GlowError("adaptive sampling: a plan's average must be 1 .. " + std::to_string(kMaxPlanAverageSamples) +
+                    " samples, got " + std::to_string(mainAverage));
   const int w = film.width(), h = film.height();
-  SampleRound plan;
-  plan.round = film.rounds(0, 0);
-  // A round is planned for the film as a whole: a part-done one is finished with its own plan.
+  SamplePlan plan;
+  plan.width = w;
+  plan.height = h;
+  plan.pilotSamples = film.pilotSamples(0, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      if (film.rounds(x, y) != plan.round)
+      if (film.pilotSamples(x, y) != plan.pilotSamples)
         throw GlowError("adaptive sampling: pixel " + std::to_string(x) + "," + std::to_string(y) + " has " +
-                        std::to_string(film.rounds(x, y)) + " rounds, pixel 0,0 " + std::to_string(plan.round) +
-                        ": finish the part-done round with the plan it started with");
-  plan.averageSamples = averageSamples;
-  plan.samples.assign(static_cast<size_t>(w) * h, averageSamples);
-  if (plan.round == 0) return plan;  // nothing measured yet
+                        std::to_string(film.pilotSamples(x, y)) + " pilot samples, pixel 0,0 " +
+                        std::to_string(plan.pilotSamples) + ": plan once the whole pilot is done");
+  if (plan.pilotSamples < 2) throw GlowError("adaptive sampling: a plan needs a pilot of at least 2 samples per pixel");
+  const size_t n = static_cast<size_t>(w) * h;
+  plan.samples.assign(n, mainAverage);
+  plan.neighbourSamples.assign(n, mainAverage);
 
-  std::vector<double> need = neighbourhoodMean(pixelNoise(film, measure), w, h);
+  // The counts, from every pixel's noise.
+  std::vector<double> need = neighbourhoodMean(pixelNoise(film, measure, blackLevel(film, [](int, int) { return true; })), w, h, true);
   double meanNeed = 0.0;
-  for (double n : need) meanNeed += n;
-  meanNeed /= static_cast<double>(need.size());
-  if (!(meanNeed > 0.0) || !std::isfinite(meanNeed)) return plan;  // a noiseless image: stay uniform
+  for (double v : need) meanNeed += v;
+  meanNeed /= static_cast<double>(n);
+  if (meanNeed > 0.0 && std::isfinite(meanNeed)) {  // else a noiseless pilot: stay uniform
+    for (double& v : need) v /= meanNeed;
+    const Counts counts = assignCounts(need, mainAverage);
+    for (size_t i = 0; i < n; ++i) plan.samples[i] = counts.count(need[i]);
+  }
 
-  for (double& n : need) n /= meanNeed;  // once, not in every bisection step
-  assignShares(need, averageSamples, plan.samples);
+  // The pilot weights' counts N^: each pixel's 8 neighbours' noise, on the scale of the pixels
+  // that set it (their black level and mean noise), clamped as the counts are. Nothing of it reads
+  // the pixel's own pilot, unless it is one that sets the scale: those weigh nothing.
+  const auto scaleSetter = [](int x, int y) { return setsTheScale(x, y); };
+  const std::vector<double> noise = pixelNoise(film, measure, blackLevel(film, scaleSetter));
+  const std::vector<double> neighbourNeed = neighbourhoodMean(noise, w, h, false);
+  double scaleNoise = 0.0;
+  int setters = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (setsTheScale(x, y)) {
+        scaleNoise += noise[plan.index(x, y)];
+        ++setters;
+      }
+  scaleNoise /= setters;
+  const double a = mainAverage, floor = smallestPowerOfTwoAtLeast(std::max(1.0, a / 4.0)),
+               hi = largestPowerOfTwoAtMost(16.0 * a);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = plan.index(x, y);
+      if (setsTheScale(x, y)) plan.neighbourSamples[i] = std::numeric_limits<double>::infinity();  // weight 0
+      else if (neighbourNeed[i] >= 0.0 && scaleNoise > 0.0 && std::isfinite(scaleNoise))
+        plan.neighbourSamples[i] = std::clamp(a * neighbourNeed[i] / scaleNoise, floor, hi);
+    }
   return plan;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "core/memory_budget.h"
@@ -44,22 +45,28 @@ Film::Film(int width, int height) : width_(width), height_(height) {
   pixels_.resize(static_cast<size_t>(width) * height);
 }
 
-void Film::addSample(int x, int y, const PixelSample& s, RoundSums* round) {
-  Pixel& p = pixel(x, y);
-  Rgb radiance = s.radiance, emission = s.emission;
-  if (!isValidRadiance(radiance) || !isValidRadiance(emission)) {
-    radiance = emission = Rgb(0.0);
-    ++p.rejected;
-  }
-  const double y_ = luminance(radiance);
-  p.radianceSum += radiance;
-  p.luminanceSum += y_;
-  p.luminanceSqSum += y_ * y_;
-  const double e = luminance(emission);
-  p.emissionSum += emission;
-  p.emissionLuminanceSum += e;
-  p.emissionLuminanceSqSum += e * e;
-  p.scatteredLuminanceSqSum += (y_ - e) * (y_ - e);
+void Film::Sequence::add(const Rgb& radiance, const Rgb& emission) {
+  const double y = luminance(radiance), e = luminance(emission);
+  radianceSum += radiance;
+  luminanceSum += y;
+  luminanceSqSum += y * y;
+  emissionSum += emission;
+  emissionLuminanceSum += e;
+  emissionLuminanceSqSum += e * e;
+  scatteredLuminanceSqSum += (y - e) * (y - e);
+  ++count;
+}
+
+namespace {
+// The sample's radiance and emission, or black (and counted) where either is not a valid radiance.
+std::pair<Rgb, Rgb> acceptedLight(const PixelSample& s, uint32_t& rejected) {
+  if (isValidRadiance(s.radiance) && isValidRadiance(s.emission)) return {s.radiance, s.emission};
+  ++rejected;
+  return {Rgb(0.0), Rgb(0.0)};
+}
+}  // namespace
+
+void Film::addFeatures(Pixel& p, const PixelSample& s) {
   if (isFinite(s.albedo)) p.albedoSum += s.albedo;
   if (isFinite(s.normal)) p.normalSum += s.normal;
   if (std::isfinite(s.depth)) {
@@ -72,74 +79,97 @@ void Film::addSample(int x, int y, const PixelSample& s, RoundSums* round) {
     p.surfaceDepthSum += s.surfaceDepth;
     ++p.surfaceDepthCount;
   }
-  ++p.count;
-  if (round) {
-    round->radiance += radiance;
-    round->emission += emission;
-    ++round->count;
-  }
+  ++p.features;
 }
 
-void Film::closeRound(int x, int y, const RoundSums& round, double weight) {
-  if (round.count == 0) throw GlowError("film: a round of no samples at pixel " + std::to_string(x) + "," + std::to_string(y));
-  if (!(weight > 0.0) || !std::isfinite(weight))
-    throw GlowError("film: a round's weight must be positive, got " + std::to_string(weight));
+void Film::addSample(int x, int y, const PixelSample& s) {
   Pixel& p = pixel(x, y);
-  const double n = round.count;
-  p.roundMeanSum += weight * (round.radiance / n);
-  p.emissionRoundMeanSum += weight * (round.emission / n);
-  p.roundWeightSum += weight;
-  p.squaredWeightPerCountSum += weight * weight / n;
-  ++p.rounds;
+  const auto [radiance, emission] = acceptedLight(s, p.rejected);
+  p.main.add(radiance, emission);
+  addFeatures(p, s);
+}
+
+void Film::addPilotSample(int x, int y, const PixelSample& s) {
+  Pixel& p = pixel(x, y);
+  const auto [radiance, emission] = acceptedLight(s, p.rejected);
+  p.pilot.add(radiance, emission);
+  addFeatures(p, s);
+}
+
+void Film::setPilotWeight(int x, int y, double weight) {
+  if (!(weight >= 0.0 && weight <= 1.0))
+    throw GlowError("film: a pilot weight must be in 0..1, got " + std::to_string(weight) + " at pixel " +
+                    std::to_string(x) + "," + std::to_string(y));
+  pixel(x, y).pilotWeight = weight;
 }
 
 namespace {
-// A pixel's estimate: the mean of its samples, or of its rounds' weighted means once it has more
-// than one round (one round is the mean of its samples, and so the same bits).
-Vec3 estimate(const Vec3& sum, const Vec3& roundMeanSum, double roundWeightSum, uint32_t count, uint32_t rounds) {
-  if (rounds > 1) return roundMeanSum / roundWeightSum;
-  return count ? sum / static_cast<double>(count) : Vec3(0.0);
-}
-
 // The unbiased sample variance of n values from their sum and sum of squares.
 double sampleVarianceFromSums(double sum, double sqSum, uint32_t count) {
   if (count < 2) return 0.0;
   const double n = count;
   return std::max(0.0, (sqSum - sum * sum / n) / (n - 1.0));
 }
+double luminanceVariance(const auto& q) { return sampleVarianceFromSums(q.luminanceSum, q.luminanceSqSum, q.count); }
+double emissionVariance(const auto& q) {
+  return sampleVarianceFromSums(q.emissionLuminanceSum, q.emissionLuminanceSqSum, q.count);
+}
+double scatteredVariance(const auto& q) {
+  return sampleVarianceFromSums(q.luminanceSum - q.emissionLuminanceSum, q.scatteredLuminanceSqSum, q.count);
+}
 }  // namespace
+
+double Film::pilotShare(const Pixel& p) {
+  if (p.pilot.count == 0) return 0.0;
+  if (p.main.count == 0) return 1.0;
+  if (p.pilotWeight >= 0.0) return p.pilotWeight;
+  return static_cast<double>(p.pilot.count) / (p.pilot.count + p.main.count);
+}
+
+// c m_P + (1 - c) m_M; the main mean alone (the same bits as a plain mean) without a pilot.
+Vec3 Film::blend(const Pixel& p, const Vec3& pilotSum, const Vec3& mainSum) {
+  const double c = pilotShare(p);
+  if (c == 0.0) return p.main.count ? mainSum / static_cast<double>(p.main.count) : Vec3(0.0);
+  const Vec3 pilotMean = pilotSum / static_cast<double>(p.pilot.count);
+  if (c == 1.0) return pilotMean;
+  return c * pilotMean + (1.0 - c) * (mainSum / static_cast<double>(p.main.count));
+}
+
+// c^2 s_P^2 / P + (1 - c)^2 s_M^2 / M: the sequences are independent given their counts.
+double Film::blendVariance(const Pixel& p, double pilotSampleVariance, double mainSampleVariance) {
+  const double c = pilotShare(p);
+  double v = 0.0;
+  if (c > 0.0) v += c * c * pilotSampleVariance / p.pilot.count;
+  if (c < 1.0 && p.main.count) v += (1.0 - c) * (1.0 - c) * mainSampleVariance / p.main.count;
+  return v;
+}
 
 Rgb Film::mean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return estimate(p.radianceSum, p.roundMeanSum, p.roundWeightSum, p.count, p.rounds);
+  return blend(p, p.pilot.radianceSum, p.main.radianceSum);
 }
 
-// Var(mean of N) = s^2 / N; Var(sum_r w_r m_r / W) = sum_r w_r^2 (s^2 / n_r) / W^2 (the rounds
-// are independent given their counts, and share the pixel's per-sample variance s^2).
-double Film::varianceOfEstimate(double sampleVariance, const Pixel& p) {
-  // One round is the plain mean (and, so, the same bits).
-  if (p.rounds > 1) return sampleVariance * p.squaredWeightPerCountSum / (p.roundWeightSum * p.roundWeightSum);
-  return p.count ? sampleVariance / p.count : 0.0;
+Rgb Film::pilotMean(int x, int y) const {
+  const Sequence& q = pixel(x, y).pilot;
+  return q.count ? q.radianceSum / static_cast<double>(q.count) : Rgb(0.0);
 }
 
-double Film::sampleVariance(int x, int y) const {
-  const Pixel& p = pixel(x, y);
-  return sampleVarianceFromSums(p.luminanceSum, p.luminanceSqSum, p.count);
-}
+double Film::sampleVariance(int x, int y) const { return luminanceVariance(pixel(x, y).main); }
+double Film::pilotSampleVariance(int x, int y) const { return luminanceVariance(pixel(x, y).pilot); }
 
 double Film::varianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return varianceOfEstimate(sampleVarianceFromSums(p.luminanceSum, p.luminanceSqSum, p.count), p);
+  return blendVariance(p, luminanceVariance(p.pilot), luminanceVariance(p.main));
 }
 
 double Film::emissionVarianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return varianceOfEstimate(sampleVarianceFromSums(p.emissionLuminanceSum, p.emissionLuminanceSqSum, p.count), p);
+  return blendVariance(p, emissionVariance(p.pilot), emissionVariance(p.main));
 }
 
 double Film::scatteredVarianceOfMean(int x, int y) const {
   const Pixel& p = pixel(x, y);
-  return varianceOfEstimate(sampleVarianceFromSums(p.luminanceSum - p.emissionLuminanceSum, p.scatteredLuminanceSqSum, p.count), p);
+  return blendVariance(p, scatteredVariance(p.pilot), scatteredVariance(p.main));
 }
 
 uint64_t Film::rejectedSamples() const {
@@ -150,7 +180,7 @@ uint64_t Film::rejectedSamples() const {
 
 uint64_t Film::totalSamples() const {
   uint64_t total = 0;
-  for (const Pixel& p : pixels_) total += p.count;
+  for (const Pixel& p : pixels_) total += p.features;
   return total;
 }
 
@@ -175,10 +205,10 @@ FilmBuffers Film::resolve() const {
     for (int x = 0; x < width_; ++x) {
       const size_t i = static_cast<size_t>(y) * width_ + x;
       const Pixel& p = pixels_[i];
-      const double inv = p.count ? 1.0 / p.count : 0.0;
-      // The features are plain means: only the radiance's estimate must be unbiased.
-      const Rgb radiance = estimate(p.radianceSum, p.roundMeanSum, p.roundWeightSum, p.count, p.rounds);
-      const Rgb emission = estimate(p.emissionSum, p.emissionRoundMeanSum, p.roundWeightSum, p.count, p.rounds);
+      const double inv = p.features ? 1.0 / p.features : 0.0;
+      // The features are plain means of both sequences: only the light's estimate must be unbiased.
+      const Rgb radiance = blend(p, p.pilot.radianceSum, p.main.radianceSum);
+      const Rgb emission = blend(p, p.pilot.emissionSum, p.main.emissionSum);
       for (int c = 0; c < 3; ++c) {
         b.beauty[3 * i + c] = toFloat(radiance[c]);
         b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);
@@ -192,7 +222,7 @@ FilmBuffers Film::resolve() const {
       b.variance[i] = toFloat(varianceOfMean(x, y));
       b.emissionVariance[i] = toFloat(emissionVarianceOfMean(x, y));
       b.scatteredVariance[i] = toFloat(scatteredVarianceOfMean(x, y));
-      b.sampleCount[i] = p.count;
+      b.sampleCount[i] = p.features;
     }
   return b;
 }

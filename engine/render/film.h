@@ -4,13 +4,12 @@
 // mean and the variance of the mean come from sum and sum of squares without drift even after
 // very many samples.
 //
-// Two estimators of a pixel (docs/renderer.md "Adaptive sampling"): the mean of its samples, when
-// every pixel takes the same number; and, when the renderer allocates samples in rounds from what
-// earlier rounds measured, the weighted mean of its rounds' means. The second stays unbiased
-// although a round's sample count depends on the earlier samples: each round's mean is an
-// unbiased estimate given the counts (its samples are freshly randomised, independent of the
-// earlier ones), and round r weighs w_r, the round's planned average over the frame, fixed before
-// it is rendered, not the pixel's count, which depends on the estimates.
+// Two sequences of samples per pixel (docs/renderer.md "Adaptive sampling"): the main one, the
+// only one a uniform render draws, whose estimate is the mean of its samples; and, in an adaptive
+// render, a short pilot drawn from a scramble of its own, which measured the noise that chose the
+// main sequence's count. The estimate is then c m_pilot + (1 - c) m_main with the pilot weight c
+// set by the renderer from what the pilot's count and the plan say (render/adaptive_sampling.h),
+// never from the pixel's own samples: each mean is unbiased given the counts, and so is the blend.
 //
 // Thread safety: a pixel is only ever written by one task at a time (the renderer gives each
 // tile to one task), and its samples arrive in sample-index order, so the film is the same
@@ -59,13 +58,6 @@ struct FilmBuffers {
   std::vector<uint32_t> sampleCount;
 };
 
-// The sums of one pixel's samples in one round (Film::closeRound), as the film recorded them.
-struct RoundSums {
-  Rgb radiance{0.0};
-  Rgb emission{0.0};
-  uint32_t count = 0;
-};
-
 class Film {
  public:
   // Refuses, before allocating, a film that does not fit the memory budget (core/memory_budget.h).
@@ -82,23 +74,26 @@ class Film {
 
   // A sample whose radiance is NaN, infinite or negative is recorded as black and counted as
   // rejected: it would otherwise bias the pixel for ever (an Inf never averages out).
-  // With `round`, the sample also counts in that round's sums.
-  void addSample(int x, int y, const PixelSample& sample, RoundSums* round = nullptr);
-  // Ends one of the pixel's rounds, of weight w (the round's planned average samples per pixel):
-  // from now on the pixel's estimate is sum_r w_r m_r / sum_r w_r over its rounds' means (a round
-  // of no samples, or of a weight not positive, is refused). A pixel takes either rounds or plain
-  // samples.
-  void closeRound(int x, int y, const RoundSums& round, double weight);
-  uint32_t rounds(int x, int y) const { return pixel(x, y).rounds; }
-  // The per-sample variance of the luminance (unbiased, 0 below two samples): what the allocation
-  // of the next round reads.
+  // addSample adds to the main sequence, addPilotSample to the pilot; the feature buffers
+  // (albedo, normal, depth) take both.
+  void addSample(int x, int y, const PixelSample& sample);
+  void addPilotSample(int x, int y, const PixelSample& sample);
+  // The pilot's weight c in the estimate, 0..1 (refused otherwise). Unset, the estimate pools
+  // the two sequences' samples alike, c = P / (P + M).
+  void setPilotWeight(int x, int y, double weight);
+  uint32_t mainSamples(int x, int y) const { return pixel(x, y).main.count; }
+  uint32_t pilotSamples(int x, int y) const { return pixel(x, y).pilot.count; }
+  // The per-sample variance of the luminance (unbiased, 0 below two samples) of the main
+  // sequence, and of the pilot: what the plan of an adaptive render reads.
   double sampleVariance(int x, int y) const;
+  double pilotSampleVariance(int x, int y) const;
 
-  uint32_t sampleCount(int x, int y) const { return pixel(x, y).count; }
+  uint32_t sampleCount(int x, int y) const { return pixel(x, y).main.count + pixel(x, y).pilot.count; }
   Rgb mean(int x, int y) const;
-  // Variance of the pixel's estimate of the luminance: the unbiased sample variance s^2 divided by
-  // N (0 with fewer than two samples); of the rounds' weighted mean, s^2 sum_r (w_r^2 / n_r) / W^2,
-  // W = sum_r w_r.
+  Rgb pilotMean(int x, int y) const;  // black without a pilot
+  // Variance of the pixel's estimate of the luminance: s^2 / M for the main sequence alone (s^2 its
+  // unbiased sample variance, 0 with fewer than two samples); with a pilot,
+  // c^2 s_P^2 / P + (1 - c)^2 s_M^2 / M (the sequences are independent given their counts).
   double varianceOfMean(int x, int y) const;
   double emissionVarianceOfMean(int x, int y) const;
   double scatteredVarianceOfMean(int x, int y) const;
@@ -109,13 +104,20 @@ class Film {
   void clear();
 
  private:
-  struct Pixel {
+  // The sums of one sequence's estimate.
+  struct Sequence {
     Vec3 radianceSum{0.0};
     double luminanceSum = 0.0;
     double luminanceSqSum = 0.0;
     Vec3 emissionSum{0.0};
     double emissionLuminanceSum = 0.0, emissionLuminanceSqSum = 0.0;
     double scatteredLuminanceSqSum = 0.0;  // its sum is luminanceSum - emissionLuminanceSum
+    uint32_t count = 0;
+    void add(const Rgb& radiance, const Rgb& emission);
+  };
+  struct Pixel {
+    Sequence main, pilot;
+    double pilotWeight = -1.0;  // < 0: unset (the samples pooled)
     Vec3 albedoSum{0.0};
     Vec3 normalSum{0.0};
     double depthSum = 0.0;
@@ -124,18 +126,15 @@ class Film {
     Vec3 surfaceNormalSum{0.0};
     double surfaceDepthSum = 0.0;
     uint32_t surfaceDepthCount = 0;
-    uint32_t count = 0;
+    uint32_t features = 0;  // samples in the feature sums: both sequences'
     uint32_t rejected = 0;
-    // The round estimator: sums of the rounds' weighted means and of their weights, and of
-    // w_r^2 / n_r for its variance.
-    Vec3 roundMeanSum{0.0};
-    Vec3 emissionRoundMeanSum{0.0};
-    double roundWeightSum = 0.0;
-    double squaredWeightPerCountSum = 0.0;
-    uint32_t rounds = 0;
   };
-  // s^2 / N for plain samples; s^2 sum_r (w_r^2 / n_r) / W^2 for rounds.
-  static double varianceOfEstimate(double sampleVariance, const Pixel& p);
+  // The pilot's weight c of a pixel (0 without a pilot, 1 without main samples).
+  static double pilotShare(const Pixel& p);
+  // The blend of the two sequences' means of one quantity, and of their variances of the mean.
+  static Vec3 blend(const Pixel& p, const Vec3& pilotSum, const Vec3& mainSum);
+  static double blendVariance(const Pixel& p, double pilotSampleVariance, double mainSampleVariance);
+  void addFeatures(Pixel& p, const PixelSample& s);
   const Pixel& pixel(int x, int y) const { return pixels_[static_cast<size_t>(y) * width_ + x]; }
   Pixel& pixel(int x, int y) { return pixels_[static_cast<size_t>(y) * width_ + x]; }
 

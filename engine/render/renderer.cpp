@@ -53,7 +53,7 @@ uint64_t Renderer::renderTile(Film& film, const PixelBounds& origin, int x0, int
     for (int x = x0; x < x1; ++x) {
       const int fx = x - origin.x0, fy = y - origin.y0;
       const uint64_t key = pixelKey(x, y);
-      const uint32_t first = film.sampleCount(fx, fy);
+      const uint32_t first = film.mainSamples(fx, fy);
       const uint32_t count = samplesFor(first);
       for (uint32_t s = 0; s < count; ++s) {
         Sampler sampler(options_.sampler, key, first + s);
@@ -64,24 +64,35 @@ uint64_t Renderer::renderTile(Film& film, const PixelBounds& origin, int x0, int
   return traced;
 }
 
-// The round's samples of pixels [x0, x1) x [y0, y1), skipping pixels that already have the round.
-uint64_t Renderer::renderRoundTile(Film& film, const SampleRound& round, int x0, int y0, int x1, int y1) const {
+// The pilot's stream: a pixel's pilot samples are scrambled by hashKey(pixelKey, this), so they
+// are independent of its main sequence, which they chose the count of.
+constexpr uint64_t kPilotStream = 0x70696c6f74;  // "pilot"
+
+uint64_t Renderer::renderPilotTile(Film& film, uint32_t samples, int x0, int y0, int x1, int y1) const {
   uint64_t traced = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      if (film.rounds(x, y) > round.round) continue;
-      // A fresh scramble per round: the round's samples are independent of the earlier rounds',
-      // whose values chose their count (what keeps the round's mean unbiased, render/film.h). The
-      // first round, uniform, is the uniform sequence's start: up to 4 spp, adaptive = uniform.
-      const uint64_t key = round.round == 0 ? pixelKey(x, y) : hashKey(pixelKey(x, y), uint64_t{round.round});
-      const uint32_t count = round.samplesAt(x, y, film.width());
-      RoundSums sums;
-      for (uint32_t s = 0; s < count; ++s) {
+      const uint64_t key = hashKey(pixelKey(x, y), kPilotStream);
+      for (uint32_t s = film.pilotSamples(x, y); s < samples; ++s, ++traced) {
         Sampler sampler(options_.sampler, key, s);
-        film.addSample(x, y, cameraSample(x, y, sampler), &sums);
+        film.addPilotSample(x, y, cameraSample(x, y, sampler));
       }
-      film.closeRound(x, y, sums, static_cast<double>(round.averageSamples));
-      traced += count;
+    }
+  return traced;
+}
+
+uint64_t Renderer::renderPlanTile(Film& film, const SamplePlan& plan, double fraction, int x0, int y0, int x1,
+                                  int y1) const {
+  uint64_t traced = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const size_t i = plan.index(x, y);
+      const uint64_t key = pixelKey(x, y);
+      for (uint32_t s = film.mainSamples(x, y), n = plan.samplesAt(i, fraction); s < n; ++s, ++traced) {
+        Sampler sampler(options_.sampler, key, s);
+        film.addSample(x, y, cameraSample(x, y, sampler));
+      }
+      film.setPilotWeight(x, y, plan.pilotWeight(i, fraction));
     }
   return traced;
 }
@@ -153,14 +164,20 @@ PassResult Renderer::renderPassTo(Film& film, uint32_t samplesPerPixel, const Ca
   });
 }
 
-PassResult Renderer::renderRound(Film& film, const SampleRound& round, const CancelToken& cancel) const {
-  if (round.samples.size() != static_cast<size_t>(film.width()) * film.height())
-    throw GlowError("renderer: a sample round planned for another film");
-  // A round puts up to 16 times the average into the noisiest pixels, which cluster (the glow's
-  // own pixels): tiles of a quarter the area keep every thread busy to the round's end.
+PassResult Renderer::renderPilotTo(Film& film, uint32_t samples, const CancelToken& cancel) const {
+  return run(film, frame(), cancel, options_.tileSize,
+             [&](int x0, int y0, int x1, int y1) { return renderPilotTile(film, samples, x0, y0, x1, y1); });
+}
+
+PassResult Renderer::renderPlanTo(Film& film, const SamplePlan& plan, double fraction, const CancelToken& cancel) const {
+  if (plan.width != film.width() || plan.height != film.height())
+    throw GlowError("renderer: a sample plan made for another film");
+  if (!(fraction > 0.0)) throw GlowError("renderer: a plan's fraction must be positive");
+  // The noisiest pixels cluster (the glow's own), and a plan puts up to 16 times the average into
+  // them: tiles of a quarter the area keep every thread busy to the pass's end.
   const int ts = std::max(1, options_.tileSize / 2);
   return run(film, frame(), cancel, ts,
-             [&](int x0, int y0, int x1, int y1) { return renderRoundTile(film, round, x0, y0, x1, y1); });
+             [&](int x0, int y0, int x1, int y1) { return renderPlanTile(film, plan, fraction, x0, y0, x1, y1); });
 }
 
 }  // namespace glow

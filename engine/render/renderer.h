@@ -79,11 +79,14 @@ class Renderer {
   // after a cancelled pass, the same call finishes it, and the film is bit for bit the one an
   // uninterrupted pass makes (a pixel's samples are keyed by their index, added in order).
   PassResult renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel = {}) const;
-  // Adaptive sampling (render/adaptive_sampling.h): one round of the whole frame, each pixel the
-  // count `round` gives it, in a sequence of its own per round. Pixels that already have the round
-  // are skipped, so after a cancel the same call with the same plan finishes it, and the film is
-  // bit for bit the uninterrupted one's.
-  PassResult renderRound(Film& film, const SampleRound& round, const CancelToken& cancel = {}) const;
+  // Adaptive sampling (render/adaptive_sampling.h), always of the whole frame. renderPilotTo
+  // brings every pixel's pilot to `samples`, drawn from a scramble of its own (never the main
+  // sequence's); renderPlanTo brings pixel i's main sequence to plan.samplesAt(i, fraction),
+  // continuing it where it stopped, and sets its pilot weight plan.pilotWeight(i, fraction).
+  // Pixels that have their samples are skipped, so after a cancel the same call finishes the film
+  // bit for bit as an uninterrupted one.
+  PassResult renderPilotTo(Film& film, uint32_t samples, const CancelToken& cancel = {}) const;
+  PassResult renderPlanTo(Film& film, const SamplePlan& plan, double fraction, const CancelToken& cancel = {}) const;
   PixelBounds frame() const { return {0, 0, scene_->width, scene_->height}; }
 
   const RenderScene& scene() const { return *scene_; }
@@ -99,7 +102,8 @@ class Renderer {
   // samplesFor(count) is how many samples a pixel holding `count` gets.
   template <class SamplesFor>
   uint64_t renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, SamplesFor samplesFor) const;
-  uint64_t renderRoundTile(Film& film, const SampleRound& round, int x0, int y0, int x1, int y1) const;
+  uint64_t renderPilotTile(Film& film, uint32_t samples, int x0, int y0, int x1, int y1) const;
+  uint64_t renderPlanTile(Film& film, const SamplePlan& plan, double fraction, int x0, int y0, int x1, int y1) const;
   PixelSample cameraSample(int x, int y, Sampler& sampler) const;
   uint64_t pixelKey(int x, int y) const;
 

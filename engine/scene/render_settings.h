@@ -54,9 +54,9 @@ struct RenderSettings {
     v("max_depth", max_depth, Range{0, 1024}, "path vertices after the camera");
     v("seed", seed, "sampler seed");
     v("adaptive", adaptive,
-      "adaptive sampling: spp is the average, spent in growing rounds (4, 4, 8, ... 64 on average) where the "
-      "noise is (each pixel 1/4 to 16 times a round's average, unbiased); false: every pixel takes spp. Tiles and "
-      "regions always sample uniformly");
+      "adaptive sampling: spp is the average, a pilot of 4 (2 below 16 spp) measuring where the noise is and "
+      "each pixel then taking a power of two, 1/4 to 16 times the rest of the average (unbiased; below 8 spp "
+      "uniform); false: every pixel takes spp. Tiles and regions always sample uniformly");
     v("denoise", denoise, "also write the denoised image");
     v("denoiser", denoiser,
       Choices<DenoiserKind>{{{"builtin", DenoiserKind::Builtin}, {"oidn", DenoiserKind::OpenImageDenoise}}},
