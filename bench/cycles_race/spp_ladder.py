@@ -56,7 +56,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for spp in (int(s) for s in args.spp.split(",")):
             for mode in ("uniform", "adaptive"):
-                out = Path(tmp) / "ladder.exr"
+                out = Path(tmp) / f"{mode}-{spp}.exr"  # a name of its own: OIIO caches images by name
                 cmd = [args.glow, "render", str(HERE / "column.json"), "--spp", str(spp), "--seed", "1",
                        "--threads", str(args.threads), "-o", str(out), "--json",
                        "--set", f"/render/adaptive={'true' if mode == 'adaptive' else 'false'}"]
