@@ -46,6 +46,29 @@ constexpr std::array<std::array<uint32_t, 256>, 4> makeByteTables() {
 }
 constexpr auto kDimension1Tables = makeByteTables();
 
+// The same tables with every entry bit-reversed: reversal is linear under XOR, so they give the
+// reversed dimension-1 value directly, which the Owen scramble wants.
+constexpr std::array<std::array<uint32_t, 256>, 4> reversedTables() {
+  auto t = kDimension1Tables;
+  for (auto& row : t)
+    for (uint32_t& x : row) x = reverseBits(x);
+  return t;
+}
+constexpr auto kReversedDimension1Tables = reversedTables();
+
+// The hash of an Owen scramble on bit-reversed digits (below); nestedUniformScramble reverses
+// around it.
+uint32_t laineKarras(uint32_t x, uint32_t seed) {
+  // Each step only propagates lower (reversed) bits upwards, so digit i of the result depends on
+  // digits above it in the original: exactly the structure of an Owen scramble.
+  x ^= x * 0x3d20adeau;
+  x += seed;
+  x *= (seed >> 16) | 1u;
+  x ^= x * 0x05526c56u;
+  x ^= x * 0x53a22864u;
+  return x;
+}
+
 }  // namespace
 
 uint32_t sample(uint32_t index, int dimension) {
@@ -54,16 +77,24 @@ uint32_t sample(uint32_t index, int dimension) {
   return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
 }
 
-uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) {
-  x = reverseBits(x);
-  // Each step only propagates lower (reversed) bits upwards, so digit i of the result depends on
-  // digits above it in the original: exactly the structure of an Owen scramble.
-  x ^= x * 0x3d20adeau;
-  x += seed;
-  x *= (seed >> 16) | 1u;
-  x ^= x * 0x05526c56u;
-  x ^= x * 0x53a22864u;
-  return reverseBits(x);
+uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) { return reverseBits(laineKarras(reverseBits(x), seed)); }
+
+// Owen-scrambled dimensions 0 and 1 of the sample at `index` shuffled by `shuffle`:
+//   index' = rev(LK(rev(index), shuffle)),  x = rev(LK(rev(sample(index', 0)), sx)),
+//   y = rev(LK(rev(sample(index', 1)), sy)),
+// with the reversals that cancel taken out (sample(i, 0) is rev(i)) and dimension 1 read from
+// reversed tables: four bit reversals where the composition has seven (dimension 0 alone: three
+// where it has five), the same bits.
+uint32_t scrambledDimension0(uint32_t index, uint32_t shuffle, uint32_t sx) {
+  const uint32_t shuffled = reverseBits(laineKarras(reverseBits(index), shuffle));
+  return reverseBits(laineKarras(shuffled, sx));  // rev(sample(index', 0)) is index'
+}
+Vec2u scrambledDimensions01(uint32_t index, uint32_t shuffle, uint32_t sx, uint32_t sy) {
+  const uint32_t shuffled = reverseBits(laineKarras(reverseBits(index), shuffle));
+  const auto& t = kReversedDimension1Tables;
+  const uint32_t reversedY =
+      t[0][shuffled & 0xffu] ^ t[1][(shuffled >> 8) & 0xffu] ^ t[2][(shuffled >> 16) & 0xffu] ^ t[3][shuffled >> 24];
+  return {reverseBits(laineKarras(shuffled, sx)), reverseBits(laineKarras(reversedY, sy))};
 }
 
 }  // namespace sobol
@@ -74,21 +105,18 @@ constexpr double kToUnit = 1.0 / 4294967296.0;  // 2^-32: [0, 2^32) -> [0, 1)
 
 }  // namespace
 
+// Slot d: the index shuffled by the low half of hashKey(key, d), dimension 0 (and 1) scrambled by
+// the high half (get2D: both halves of its hash).
 double SobolSampler::get1D() {
   const uint64_t slot = hashKey(key_, dimension_++);
-  const uint32_t seed = static_cast<uint32_t>(slot);
-  const uint32_t index = sobol::nestedUniformScramble(index_, seed);
-  const uint32_t x = sobol::nestedUniformScramble(sobol::sample(index, 0), static_cast<uint32_t>(slot >> 32));
-  return x * kToUnit;
+  return sobol::scrambledDimension0(index_, static_cast<uint32_t>(slot), static_cast<uint32_t>(slot >> 32)) * kToUnit;
 }
 
 Vec2 SobolSampler::get2D() {
   const uint64_t slot = hashKey(key_, dimension_++);
-  const uint32_t seed = static_cast<uint32_t>(slot);
-  const uint32_t index = sobol::nestedUniformScramble(index_, seed);
   const uint64_t scramble = hashKey(slot);
-  const uint32_t x = sobol::nestedUniformScramble(sobol::sample(index, 0), static_cast<uint32_t>(scramble));
-  const uint32_t y = sobol::nestedUniformScramble(sobol::sample(index, 1), static_cast<uint32_t>(scramble >> 32));
+  const auto [x, y] = sobol::scrambledDimensions01(index_, static_cast<uint32_t>(slot), static_cast<uint32_t>(scramble),
+                                                   static_cast<uint32_t>(scramble >> 32));
   return Vec2(x * kToUnit, y * kToUnit);
 }
 

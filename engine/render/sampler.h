@@ -71,6 +71,13 @@ uint32_t sample(uint32_t index, int dimension);
 // Laine-Karras style hash permutation with Vegdahl's improved constants, applied to the
 // bit-reversed value: a random nested uniform (Owen) scramble of base-2 digits.
 uint32_t nestedUniformScramble(uint32_t x, uint32_t seed);
+// What a slot computes, in one: nestedUniformScramble(sample(nestedUniformScramble(index,
+// shuffle), k), s_k) for dimension 0 (and 1).
+struct Vec2u {
+  uint32_t x, y;
+};
+uint32_t scrambledDimension0(uint32_t index, uint32_t shuffle, uint32_t sx);
+Vec2u scrambledDimensions01(uint32_t index, uint32_t shuffle, uint32_t sx, uint32_t sy);
 }  // namespace sobol
 
 }  // namespace glow

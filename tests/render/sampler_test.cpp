@@ -5,6 +5,7 @@
 #include <set>
 #include <vector>
 
+#include "core/rng.h"
 #include "render/sampler.h"
 
 namespace glow {
@@ -30,6 +31,21 @@ bool isZeroNet(const std::vector<Vec2>& pts, int k) {
     if (static_cast<int>(cells.size()) != (1 << k)) return false;
   }
   return true;
+}
+
+// A slot's value in one function (sampler.cpp cancels the bit reversals that meet) is the
+// composition of the building blocks it stands for, bit for bit.
+TEST(Sobol, ASlotIsTheShuffledSampleScrambledBitForBit) {
+  Pcg32 rng(2024);
+  for (int i = 0; i < 200000; ++i) {
+    const uint32_t index = i < 1024 ? static_cast<uint32_t>(i) : rng.nextUint(), shuffle = rng.nextUint(),
+                   sx = rng.nextUint(), sy = rng.nextUint();
+    const uint32_t shuffled = sobol::nestedUniformScramble(index, shuffle);
+    const sobol::Vec2u xy = sobol::scrambledDimensions01(index, shuffle, sx, sy);
+    ASSERT_EQ(xy.x, sobol::nestedUniformScramble(sobol::sample(shuffled, 0), sx)) << index;
+    ASSERT_EQ(xy.y, sobol::nestedUniformScramble(sobol::sample(shuffled, 1), sy)) << index;
+    ASSERT_EQ(sobol::scrambledDimension0(index, shuffle, sx), xy.x) << index;
+  }
 }
 
 TEST(SobolSampler, EveryPowerOfTwoPrefixIsANetInEverySlot) {
