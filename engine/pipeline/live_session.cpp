@@ -125,9 +125,13 @@ void LiveSession::runLoop() {
   Denoiser denoiser;
   std::shared_ptr<const SceneStages> stages;
   std::unique_ptr<Film> film;
-  // The adaptive plan (RendererOptions::adaptive), made once the pilot is done, kept until the
-  // film restarts: every pass brings the pixels to a further fraction of it.
+  // Adaptive sampling (RendererOptions::adaptive): the pilot size, fixed when the film starts
+  // (by the maxSamples of then), and the plan, made once the pilot is done for the main average
+  // maxSamples leaves, made again from the same pilot when maxSamples changes (a count that reads
+  // only the pilot keeps the estimate unbiased, whichever plan chose it).
+  int64_t accumulationPilot = -1;  // -1: not fixed yet
   std::optional<SamplePlan> plan;
+  int64_t planAverage = 0;
   std::unique_ptr<Renderer> renderer;
   std::shared_ptr<const LiveFrame> last;  // the newest frame of this accumulation
   uint64_t generation = 0;
@@ -184,7 +188,9 @@ void LiveSession::runLoop() {
         requireDenoiser(scene->render.denoiser);
         next = cache.update(*scene);
         restart = !renderer || renderer->scenePointer() != next->render || !(renderer->options() == kept);
-        if (restart) nextFilm = std::make_unique<Film>(next->render->width, next->render->height);
+        // A film of the same size is cleared when the restart is certain, not allocated again.
+        const bool sameSize = film && film->width() == next->render->width && film->height() == next->render->height;
+        if (restart && !sameSize) nextFilm = std::make_unique<Film>(next->render->width, next->render->height);
       } catch (...) {
         // Anything a stage throws (a GlowError, std::bad_alloc, a library's exception) is this
         // edit's pipeline error: the UI shows it and undoes the edit; the worker lives on.
@@ -244,7 +250,9 @@ void LiveSession::runLoop() {
         }
       }
       renderer = std::make_unique<Renderer>(stages->render, options);
-      film = std::move(nextFilm);
+      if (nextFilm) film = std::move(nextFilm);
+      else film->clear();
+      accumulationPilot = -1;
       plan.reset();
       continue;  // re-check for a newer edit before the first full pass
     }
@@ -267,15 +275,21 @@ void LiveSession::runLoop() {
     PassResult r;
     // Adaptive as a final render of maxSamples is: its pilot pass by pass, then its plan's
     // fractions, a pass's worth of the average at a time.
-    const uint32_t pilot = renderer->options().adaptive ? adaptivePilotSamples(settings.maxSamples) : 0;
+    if (accumulationPilot < 0)
+      accumulationPilot = renderer->options().adaptive ? adaptivePilotSamples(settings.maxSamples) : 0;
+    const uint32_t pilot = static_cast<uint32_t>(accumulationPilot);
+    const bool firstPass = spp == 0;
     if (pilot == 0) {
       r = renderer->renderPassTo(*film, static_cast<uint32_t>(target), cancel);
     } else if (spp < static_cast<int64_t>(pilot)) {
       target = std::min<int>(target, static_cast<int>(pilot));
       r = renderer->renderPilotTo(*film, static_cast<uint32_t>(target), cancel);
     } else {
-      const int64_t mainAverage = std::min<int64_t>(settings.maxSamples - pilot, kMaxPlanAverageSamples);
-      if (!plan) plan = planSamples(*film, static_cast<uint32_t>(mainAverage));
+      const int64_t mainAverage = std::clamp<int64_t>(settings.maxSamples - pilot, 1, kMaxPlanAverageSamples);
+      if (!plan || planAverage != mainAverage) {
+        plan = planSamples(*film, static_cast<uint32_t>(mainAverage));
+        planAverage = mainAverage;
+      }
       r = renderer->renderPlanTo(*film, *plan, static_cast<double>(target - pilot) / mainAverage, cancel);
     }
     renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -295,7 +309,7 @@ void LiveSession::runLoop() {
     auto buffers = std::make_shared<const FilmBuffers>(film->resolve());
     frame->film = buffers;
     frame->stages = stages;
-    if (settings.denoise && spp == settings.samplesPerPass) {
+    if (settings.denoise && firstPass) {
       // The first full-resolution pass of an edit goes on screen before it is denoised: the
       // viewport shows the beauty until the denoised image follows.
       std::lock_guard lock(mutex_);

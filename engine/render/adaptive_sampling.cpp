@@ -94,7 +94,9 @@ struct Counts {
 
 // k (and, where it must, the floor) bringing the counts' total nearest the budget a x pixels: the
 // total only grows with k, so k is bisected between the floor's total and every noisy pixel at hi.
-// Where even that leaves it short (a thin glow on a black sky), the floor doubles instead.
+// Where even that leaves it short (a thin glow on a black sky), the floor rises instead: by
+// doublings while it stays at most a, then by whole samples up to a (its pixels, the quietest,
+// then take counts that are not whole nets). The floor never passes a, so k = 0 never overspends.
 Counts assignCounts(const std::vector<double>& relativeNeed, uint32_t mainAverage) {
   constexpr int kBisectionSteps = 60;
   Counts c;
@@ -107,11 +109,9 @@ Counts assignCounts(const std::vector<double>& relativeNeed, uint32_t mainAverag
     if (r > 0.0 && (minNeed == 0.0 || r < minNeed)) minNeed = r;
   // Every nonzero need is at hi once k a r >= hi, that is k >= 16 / r (twice that: rounding).
   const double kMax = minNeed > 0.0 ? 64.0 / minNeed : 1.0;
-  for (;;) {
-    c.k = kMax;
-    if (c.total(relativeNeed) >= budget || c.floor >= c.hi) break;
-    c.floor *= 2.0;
-  }
+  c.floor = std::min(c.floor, c.a);
+  for (c.k = kMax; c.total(relativeNeed) < budget && c.floor < c.a;)
+    c.floor = 2.0 * c.floor <= c.a ? 2.0 * c.floor : c.floor + 1.0;
   double below = 0.0, above = kMax;
   c.k = below;
   if (c.total(relativeNeed) >= budget) return c;  // the floor alone spends it
@@ -176,8 +176,9 @@ SamplePlan planSamples(const Film& film, uint32_t mainAverage, NoiseMeasure meas
   }
 
   // The pilot weights' counts N^: each pixel's 8 neighbours' noise, on the scale of the pixels
-  // that set it (their black level and mean noise), clamped as the counts are. Nothing of it reads
-  // the pixel's own pilot, unless it is one that sets the scale: those weigh nothing.
+  // that set it (their black level and mean noise), clamped to the counts' first bounds (not to a
+  // risen floor or k, which read every pixel). Nothing of it reads the pixel's own pilot, unless it
+  // is one that sets the scale: those weigh nothing.
   const auto scaleSetter = [](int x, int y) { return setsTheScale(x, y); };
   const std::vector<double> noise = pixelNoise(film, measure, blackLevel(film, scaleSetter));
   const std::vector<double> neighbourNeed = neighbourhoodMean(noise, w, h, false);

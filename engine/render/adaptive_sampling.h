@@ -7,16 +7,18 @@
 // (Renderer::renderPlanTo).
 //
 // Unbiased where theirs are not (they stop a pixel by its own noise): a pixel's estimate is
-// c m_pilot + (1 - c) m_main (render/film.h), the main sequence's count chosen by the pilot only,
-// and the pilot's weight c = P / (P + N^_p F) by N^_p, a count from the pixel's 8 neighbours'
-// noise on the scale of one pixel in 64 (whose own pilots then weigh nothing), so nothing that
-// counts or weighs a pixel's samples read them.
+// c m_pilot + (1 - c) m_main (render/film.h): the main sequence's count is chosen by the pilot,
+// never by the main samples it counts, and the pilot's weight c = P / (P + N^_p F) by N^_p, a
+// count from the pixel's 8 neighbours' noise on the scale of one pixel in 64 (whose own pilots
+// then weigh nothing), never by the pilot it weighs.
 //
 // Why a pilot and one main sequence, not rounds re-planned from all that came before (Glow's first
 // design): a round with a scramble of its own is a net of its own, and a smooth pixel's error falls
 // faster than 1/sqrt(n) within a net; the first round's four samples, weighted by plan, then set
 // the error of a pixel that took five times the average (the race's column, docs/performance.md).
-// N_p is a power of two, so the main samples are a whole Sobol net.
+// N_p is a power of two, so the main samples are a whole Sobol net (but for the quietest pixels
+// where the floor must rise past the powers of two, and a noiseless pilot, which leaves every
+// pixel at the average).
 #include <cstdint>
 #include <vector>
 
@@ -59,7 +61,8 @@ inline constexpr uint32_t kMaxPlanAverageSamples = 1u << 24;
 // luminance, mu the pixel's estimate, eps a tenth of the image's mean), averaged over its 3x3
 // neighbourhood (one pixel's few samples may all miss a rare path); rounded to a power of two in
 // [a/4, 16a] (a = mainAverage, the bounds themselves powers of two inside it), the total brought
-// as near the budget as whole pixels' counts allow (assignCounts in the .cpp).
+// as near the budget as whole pixels' counts allow (assignCounts in the .cpp: where the noisy
+// pixels at 16a leave it short, the floor rises, up to a).
 SamplePlan planSamples(const Film& film, uint32_t mainAverage, NoiseMeasure measure = NoiseMeasure::Display);
 
 }  // namespace glow

@@ -135,11 +135,14 @@ Vec3 Film::blend(const Pixel& p, const Vec3& pilotSum, const Vec3& mainSum) {
   return c * pilotMean + (1.0 - c) * (mainSum / static_cast<double>(p.main.count));
 }
 
-// c^2 s_P^2 / P + (1 - c)^2 s_M^2 / M: the sequences are independent given their counts.
+// c^2 s_P^2 / P + (1 - c)^2 s_M^2 / M: the main samples are independent of the pilot (the pilot's
+// term takes its count as fixed). One main sample has no variance of its own: the pilot's, of the
+// same pixel, stands in for it.
 double Film::blendVariance(const Pixel& p, double pilotSampleVariance, double mainSampleVariance) {
   const double c = pilotShare(p);
   double v = 0.0;
   if (c > 0.0) v += c * c * pilotSampleVariance / p.pilot.count;
+  if (p.main.count < 2 && p.pilot.count >= 2) mainSampleVariance = pilotSampleVariance;
   if (c < 1.0 && p.main.count) v += (1.0 - c) * (1.0 - c) * mainSampleVariance / p.main.count;
   return v;
 }

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
 #include "render/rgb.h"
 
 namespace glow {
@@ -44,12 +45,12 @@ struct PixelSample {
 struct FilmBuffers {
   int width = 0;
   int height = 0;
-  std::vector<float> beauty;    // mean radiance, RGB
+  std::vector<float> beauty;    // the estimate of the radiance (Film::mean), RGB
   std::vector<float> albedo;    // mean first-hit albedo, RGB
   std::vector<float> normal;    // mean first-hit normal, XYZ (not renormalised)
   std::vector<float> depth;     // mean camera distance over the samples that hit; +inf if none
-  std::vector<float> variance;  // variance of the mean of the beauty's luminance, s^2 / N
-  std::vector<float> emission;  // mean of PixelSample::emission, RGB
+  std::vector<float> variance;  // variance of the estimate of the luminance (Film::varianceOfMean)
+  std::vector<float> emission;  // the estimate of PixelSample::emission, RGB
   std::vector<float> emissionVariance;   // variance of the mean of its luminance
   std::vector<float> scatteredVariance;  // the same of the beauty minus the emission
   std::vector<float> surfaceAlbedo;  // mean first-surface albedo behind the glow, RGB
@@ -93,7 +94,8 @@ class Film {
   Rgb pilotMean(int x, int y) const;  // black without a pilot
   // Variance of the pixel's estimate of the luminance: s^2 / M for the main sequence alone (s^2 its
   // unbiased sample variance, 0 with fewer than two samples); with a pilot,
-  // c^2 s_P^2 / P + (1 - c)^2 s_M^2 / M (the sequences are independent given their counts).
+  // c^2 s_P^2 / P + (1 - c)^2 s_M^2 / M (the main samples are independent of the pilot; with one
+  // main sample, s_P^2 stands for s_M^2).
   double varianceOfMean(int x, int y) const;
   double emissionVarianceOfMean(int x, int y) const;
   double scatteredVarianceOfMean(int x, int y) const;
@@ -140,7 +142,7 @@ class Film {
 
   int width_ = 0;
   int height_ = 0;
-  std::vector<Pixel> pixels_;
+  std::vector<Pixel, HugePageAllocator<Pixel>> pixels_;
 };
 
 }  // namespace glow

@@ -8,6 +8,7 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -29,7 +30,8 @@ namespace {
 // estimate and the plain mean of all its samples (what pooling them by count gives).
 template <class Draw>
 void runSyntheticPlan(Film& film, uint32_t pilot, uint32_t mainAverage, const std::vector<double>& fractions,
-                      uint64_t trial, Draw draw, std::vector<double>& estimate, std::vector<double>& pooled) {
+                      uint64_t trial, Draw draw, std::vector<double>& estimate, std::vector<double>& pooled,
+                      bool* countsVaried = nullptr) {
   const int w = film.width(), h = film.height();
   film.clear();
   std::vector<double> sum(static_cast<size_t>(w) * h, 0.0);
@@ -48,6 +50,8 @@ void runSyntheticPlan(Film& film, uint32_t pilot, uint32_t mainAverage, const st
       mainRng.emplace_back(hashKey(trial, i, 1));
     }
   const SamplePlan plan = planSamples(film, mainAverage);
+  if (countsVaried)
+    *countsVaried = std::any_of(plan.samples.begin(), plan.samples.end(), [&](uint32_t n) { return n != plan.samples[0]; });
   for (double f : fractions)
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -103,8 +107,11 @@ TEST(AdaptiveSampling, TheEstimateIsUnbiasedWhereThePlanFollowsRarePaths) {
   Film film(kW, kH);
   std::vector<double> estimate, pooled;
   std::vector<double> sum(kW * kH, 0.0), sumSq(kW * kH, 0.0), pooledSum(kW * kH, 0.0);
+  int varied = 0;
   for (int t = 0; t < kTrials; ++t) {
-    runSyntheticPlan(film, 4, 12, fractions, static_cast<uint64_t>(t), draw, estimate, pooled);
+    bool countsVaried = false;
+    runSyntheticPlan(film, 4, 12, fractions, static_cast<uint64_t>(t), draw, estimate, pooled, &countsVaried);
+    varied += countsVaried;
     for (size_t i = 0; i < sum.size(); ++i) {
       sum[i] += estimate[i];
       sumSq[i] += estimate[i] * estimate[i];
@@ -129,6 +136,43 @@ TEST(AdaptiveSampling, TheEstimateIsUnbiasedWhereThePlanFollowsRarePaths) {
               truthSum / sum.size(), estimateSum / sum.size(), (estimateSum - truthSum) / sigma,
               pooledTotal / sum.size(), (pooledTotal - truthSum) / sigma);
   EXPECT_NEAR(estimateSum, truthSum, 4.0 * sigma);
+  EXPECT_GT(varied, kTrials * 9 / 10) << "the plan must follow the rare paths, not be uniform";
+}
+
+// What the unbiasedness rests on: a pixel's pilot weight does not read its own pilot, though its
+// count does. One pixel's pilot changed from quiet to wildly noisy: its count moves, its N^ stays
+// to the bit (and so do the other pixels' N^ but its neighbours', which read it).
+TEST(AdaptiveSampling, APixelsPilotWeightDoesNotReadItsOwnPilot) {
+  constexpr int kW = 24, kH = 16;
+  auto pilotFilm = [&](bool noisyPixel) {
+    Film film(kW, kH);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        Pcg32 rng(hashKey(7, static_cast<uint64_t>(y) * kW + x));
+        const bool noisy = noisyPixel && x == 11 && y == 5;
+        for (int s = 0; s < 4; ++s) {
+          PixelSample sample;
+          sample.radiance = Rgb(noisy ? (s % 2 ? 40.0 : 0.0) : 1.0 + 0.3 * rng.nextDouble());
+          film.addPilotSample(x, y, sample);
+        }
+      }
+    return planSamples(film, 16);
+  };
+  const SamplePlan quiet = pilotFilm(false), noisy = pilotFilm(true);
+  const size_t i = quiet.index(11, 5);
+  std::printf("[ adaptive ] the changed pixel: count %u -> %u, N^ %.4f -> %.4f\n", quiet.samples[i], noisy.samples[i],
+              quiet.neighbourSamples[i], noisy.neighbourSamples[i]);
+  EXPECT_GT(noisy.samples[i], quiet.samples[i]);
+  EXPECT_EQ(noisy.neighbourSamples[i], quiet.neighbourSamples[i]);
+  int neighboursMoved = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const size_t j = quiet.index(x, y);
+      const bool neighbour = std::abs(x - 11) <= 1 && std::abs(y - 5) <= 1 && j != i;
+      if (neighbour) neighboursMoved += noisy.neighbourSamples[j] != quiet.neighbourSamples[j];
+      else EXPECT_EQ(noisy.neighbourSamples[j], quiet.neighbourSamples[j]) << x << "," << y;
+    }
+  EXPECT_EQ(neighboursMoved, 8);
 }
 
 // The film's variance of its estimate against the spread of the estimate over independent
@@ -238,6 +282,29 @@ TEST(AdaptiveSampling, NoisierPixelsTakeMoreSamplesInWholeNetsAndTheAverageIsThe
   EXPECT_GE(*std::min_element(plan.samples.begin(), plan.samples.end()), 2u);
   // The counts are brought to the budget, as near as one pixel's step (at most 64) allows.
   EXPECT_LE(std::abs(total - 8.0 * byNoise.size()), 64.0);
+}
+
+// A thin glow on a black sky: one noisy pixel, every other pilot black. Even at 16a the noisy
+// pixel leaves the budget short, so the floor rises, to the budget and not past it (doubling
+// alone would give every pixel 64 of an average of 33).
+TEST(AdaptiveSampling, AThinGlowOnABlackSkySpendsItsBudgetAndNoMore) {
+  constexpr int kW = 32, kH = 32;
+  Film film(kW, kH);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      for (int s = 0; s < 4; ++s) {
+        PixelSample sample;
+        sample.radiance = Rgb(x == 20 && y == 9 && s % 2 ? 5.0 : 0.0);
+        film.addPilotSample(x, y, sample);
+      }
+  for (uint32_t average : {33u, 60u, 100u}) {
+    const SamplePlan plan = planSamples(film, average);
+    uint64_t total = 0;
+    for (uint32_t n : plan.samples) total += n;
+    const double budget = static_cast<double>(average) * kW * kH;
+    std::printf("[ adaptive ] average %u: %.4f of the budget\n", average, total / budget);
+    EXPECT_LE(std::abs(total - budget), 8.0 * average) << average;  // one pixel doubling, at most
+  }
 }
 
 bool sameEstimates(const Film& a, const Film& b) {
