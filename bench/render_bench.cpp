@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
 #include "core/rng.h"
 #include "io/preset.h"
 #include "pipeline/scene_glow.h"
@@ -406,6 +407,29 @@ void BM_ColumnOverFloor_TimeToRmse_AdaptiveRelative(benchmark::State& state) {
   columnTimeToRmse(state, NoiseMeasure::Relative);
 }
 
+// A 960x540 film's construction, and a buffer of the same bytes (about sizeof(Pixel) x 518400)
+// value-initialised in transparent huge pages against ordinary 4 KB ones: what
+// core/huge_page_allocator.h saves each film (docs/renderer.md, Benchmarks).
+void BM_Film_Construct(benchmark::State& state) {
+  for (auto _ : state) {
+    Film film(kWidth, kHeight);
+    benchmark::DoNotOptimize(&film);
+  }
+}
+constexpr size_t kFilmDoubles = size_t{174} << 17;  // 174 MB
+void BM_FilmSizedBuffer_HugePages(benchmark::State& state) {
+  for (auto _ : state) {
+    std::vector<double, HugePageAllocator<double>> buffer(kFilmDoubles);
+    benchmark::DoNotOptimize(buffer.data());
+  }
+}
+void BM_FilmSizedBuffer_SmallPages(benchmark::State& state) {
+  for (auto _ : state) {
+    std::vector<double> buffer(kFilmDoubles);
+    benchmark::DoNotOptimize(buffer.data());
+  }
+}
+
 void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
 void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
 void BM_GlowTubeSeenAcross_TimeToRmse(benchmark::State& state) {
@@ -429,6 +453,9 @@ BENCHMARK(BM_DefaultScene_CameraPathRays)->Unit(benchmark::kMillisecond)->UseRea
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DefaultScene_CameraPathRaysAndGlowBounds)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Film_Construct)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FilmSizedBuffer_HugePages)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FilmSizedBuffer_SmallPages)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Glow_ClosestPoint)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Glow_ClosestPointExhaustive)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Glow_SampleEmission)->Unit(benchmark::kMicrosecond)->MinTime(0.5);

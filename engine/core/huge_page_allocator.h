@@ -2,9 +2,10 @@
 // An allocator for the few large buffers that are written all over at once (the film's pixels):
 // it asks Linux for transparent huge pages (madvise(MADV_HUGEPAGE); the kernel's default mode on
 // Debian is "madvise"), so a 960x540 film's 174 MB faults in as 87 pages of 2 MB instead of 42k
-// of 4 KB. Each of those faults costs microseconds on a virtual machine: constructing that film took
-// 0.40 s with 4 KB pages on this project's machine (docs/performance.md). Below 4 MB, or where the
-// kernel declines, it is plain memory.
+// of 4 KB. Each of those faults costs microseconds on a virtual machine: a buffer of that size
+// takes 0.41 s to value-initialise in 4 KB pages on this project's machine and 15 ms in huge ones
+// (docs/renderer.md, Benchmarks: `render_bench --benchmark_filter=Film`). Below 4 MB, or where
+// the kernel declines, it is plain memory.
 #include <sys/mman.h>
 
 #include <cstddef>
