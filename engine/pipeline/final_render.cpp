@@ -52,8 +52,8 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
     pass.deadline = request.cancel.deadline ? std::min(*request.cancel.deadline, limit) : limit;
   }
   auto timeLeft = [&] { return !(request.seconds && elapsed() >= *request.seconds); };
-  // One pass of `passSpp` on average; false once the render must stop. `done(x, y)` says whether
-  // a pixel has the pass, for a pass the time limit cut.
+  // One pass of `passSpp` on average; false once the render must stop. `done()` counts the pixels
+  // that have the pass, for a pass the time limit cut.
   auto step = [&](int64_t passSpp, const PassResult& r, auto done) {
     out.samples += r.samples;
     if (request.cancel.cancelled()) {

@@ -14,7 +14,7 @@ namespace {
 
 // The noise of every pixel, row-major. Display: sigma / sqrt(mu + eps), the error the pixel's
 // sample adds to sqrt(I), by the first-order d sqrt(I) = dI / (2 sqrt(I)). The square root stands for the display's
-// curve (sRGB is close to I^(1/2.2)), so the shares minimise the error a viewer sees, as Cycles'
+// curve (sRGB is close to I^(1/2.2)), so the counts minimise the error a viewer sees, as Cycles'
 // sqrt-scaled error does: sigma alone (the linear image's error) starves the shadows, sigma / mu
 // (relative error) the highlights (docs/renderer.md measures all three).
 std::vector<double> pixelNoise(const Film& film, NoiseMeasure measure, double eps) {
@@ -79,7 +79,6 @@ double smallestPowerOfTwoAtLeast(double v) { return std::exp2(std::ceil(std::log
 // image's mean need.
 struct Counts {
   double k = 1.0, floor = 1.0, hi = 1.0, a = 1.0;
-  double exact(double relativeNeed) const { return std::clamp(k * a * relativeNeed, floor, hi); }
   uint32_t count(double relativeNeed) const {
     const double v = k * a * relativeNeed;
     if (!(v > floor)) return static_cast<uint32_t>(floor);
@@ -165,7 +164,8 @@ SamplePlan planSamples(const Film& film, uint32_t mainAverage, NoiseMeasure meas
   plan.neighbourSamples.assign(n, mainAverage);
 
   // The counts, from every pixel's noise.
-  std::vector<double> need = neighbourhoodMean(pixelNoise(film, measure, blackLevel(film, [](int, int) { return true; })), w, h, true);
+  const double eps = blackLevel(film, [](int, int) { return true; });
+  std::vector<double> need = neighbourhoodMean(pixelNoise(film, measure, eps), w, h, true);
   double meanNeed = 0.0;
   for (double v : need) meanNeed += v;
   meanNeed /= static_cast<double>(n);
