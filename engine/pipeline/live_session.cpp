@@ -120,16 +120,20 @@ void LiveSession::run() {
   }
 }
 
+namespace {
+// The viewport's pilot, a final render's from 16 spp on (adaptivePilotSamples), whatever maxSamples
+// is: so the image after n passes does not depend on when maxSamples was set.
+constexpr uint32_t kViewportPilotSamples = 4;
+}  // namespace
+
 void LiveSession::runLoop() {
   StageCache cache;
   Denoiser denoiser;
   std::shared_ptr<const SceneStages> stages;
   std::unique_ptr<Film> film;
-  // Adaptive sampling (RendererOptions::adaptive): the pilot size, fixed when the film starts
-  // (by the maxSamples of then), and the plan, made once the pilot is done for the main average
-  // maxSamples leaves, made again from the same pilot when maxSamples changes (a count that reads
-  // only the pilot keeps the estimate unbiased, whichever plan chose it).
-  int64_t accumulationPilot = -1;  // -1: not fixed yet
+  // Adaptive sampling (RendererOptions::adaptive): the plan, made once the pilot is done for the
+  // main average maxSamples leaves, made again from the same pilot when maxSamples changes (a count
+  // that reads only the pilot keeps the estimate unbiased, whichever plan chose it).
   std::optional<SamplePlan> plan;
   int64_t planAverage = 0;
   std::unique_ptr<Renderer> renderer;
@@ -252,7 +256,6 @@ void LiveSession::runLoop() {
       renderer = std::make_unique<Renderer>(stages->render, options);
       if (nextFilm) film = std::move(nextFilm);
       else film->clear();
-      accumulationPilot = -1;
       plan.reset();
       continue;  // re-check for a newer edit before the first full pass
     }
@@ -275,9 +278,7 @@ void LiveSession::runLoop() {
     PassResult r;
     // Adaptive as a final render of maxSamples is: its pilot pass by pass, then its plan's
     // fractions, a pass's worth of the average at a time.
-    if (accumulationPilot < 0)
-      accumulationPilot = renderer->options().adaptive ? adaptivePilotSamples(settings.maxSamples) : 0;
-    const uint32_t pilot = static_cast<uint32_t>(accumulationPilot);
+    const uint32_t pilot = renderer->options().adaptive ? kViewportPilotSamples : 0;
     const bool firstPass = spp == 0;
     if (pilot == 0) {
       r = renderer->renderPassTo(*film, static_cast<uint32_t>(target), cancel);
