@@ -75,6 +75,17 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
     }
     return true;
   };
+  // The pilot one sample per pixel a pass, so a time limit that cuts it leaves every pixel of
+  // the passes before with their samples; true once it is whole.
+  auto renderPilot = [&](uint32_t pilot) {
+    for (uint32_t n = 1; n <= pilot; ++n) {
+      if (!timeLeft()) return false;
+      const PassResult r = renderer.renderPilotTo(film, n, pass);
+      const auto has = [&](int x, int y) { return film.pilotSamples(x, y); };
+      if (!step(1, r, [&] { return pixelsWith(film, has, [&](int, int) { return n; }); })) return false;
+    }
+    return true;
+  };
   // Adaptive sampling needs the whole frame (its plan compares its pixels); a tile samples
   // uniformly, so the tiles of a frame merge to the same image whatever renders them.
   const uint32_t pilot = renderer.options().adaptive && !out.isTile() ? adaptivePilotSamples(request.spp) : 0;
@@ -83,10 +94,7 @@ FinalRender renderFinal(const Renderer& renderer, const FinalRenderRequest& requ
       const PassResult r = renderer.renderPass(film, out.region, 1, pass);
       if (!step(1, r, [&] { return r.samples; })) break;
     }
-  } else if (timeLeft() && step(pilot, renderer.renderPilotTo(film, pilot, pass), [&] {
-               return pixelsWith(film, [&](int x, int y) { return film.pilotSamples(x, y); },
-                                 [&](int, int) { return pilot; });
-             })) {
+  } else if (renderPilot(pilot)) {
     const int64_t mainAverage = request.spp - pilot;
     const SamplePlan plan = planSamples(film, static_cast<uint32_t>(mainAverage));
     for (int64_t done = 0; done < mainAverage && timeLeft();) {

@@ -473,9 +473,13 @@ TEST(AdaptiveSampling, AFinalRenderAdaptsAndItsTilesSampleUniformly) {
   ASSERT_TRUE(options.adaptive) << "render.adaptive defaults to true";
   const Renderer renderer(g.render, options);
   FinalRenderRequest request;
-  request.spp = 10;  // a pilot of 2, then 8 on average in rounds of 4 and 4 (finalRoundSamples)
+  request.spp = 10;  // a pilot of 2, a sample a pass, then 8 on average in rounds of 4 and 4
+  std::vector<int64_t> passes;
+  request.progress = [&](const FinalRenderProgress& p) { passes.push_back(p.spp); };
   const FinalRender whole = renderFinal(renderer, request);
   EXPECT_EQ(whole.spp, 10);
+  EXPECT_EQ(passes, (std::vector<int64_t>{1, 2, 6, 10}));
+  request.progress = nullptr;
   const auto [lo, hi] = std::minmax_element(whole.film.sampleCount.begin(), whole.film.sampleCount.end());
   EXPECT_LT(*lo, 10u);
   EXPECT_GT(*hi, 10u);
