@@ -76,55 +76,73 @@ double largestPowerOfTwoAtMost(double v) { return std::exp2(std::floor(std::log2
 double smallestPowerOfTwoAtLeast(double v) { return std::exp2(std::ceil(std::log2(v))); }
 
 // The counts of a plan: N_i = 2^round(log2(k a r_i)) in [floor, hi], r_i the pixel's need over the
-// image's mean need.
+// image's mean need. They read log2(a r_i), taken once (-inf for no need), and log2 k: the
+// bisection's steps then cost an addition and a rounding a pixel, not a log2 and an exp2.
 struct Counts {
-  double k = 1.0, floor = 1.0, hi = 1.0, a = 1.0;
-  uint32_t count(double relativeNeed) const {
-    const double v = k * a * relativeNeed;
-    if (!(v > floor)) return static_cast<uint32_t>(floor);
-    return static_cast<uint32_t>(std::clamp(std::exp2(std::round(std::log2(v))), floor, hi));
+  double logK = 0.0, floor = 1.0, logFloor = 0.0, hi = 1.0;
+  void setFloor(double f) {
+    floor = f;
+    logFloor = std::log2(f);
   }
-  uint64_t total(const std::vector<double>& relativeNeed) const {
+  uint32_t count(double logNeed) const {
+    const double v = logK + logNeed;  // log2(k a r)
+    if (!(v > logFloor)) return static_cast<uint32_t>(floor);
+    const uint32_t powerOfTwo = 1u << static_cast<int>(std::nearbyint(std::min(v, 31.0)));
+    return std::clamp(powerOfTwo, static_cast<uint32_t>(floor), static_cast<uint32_t>(hi));
+  }
+  uint64_t total(const std::vector<double>& logNeed) const {
     uint64_t t = 0;
-    for (double r : relativeNeed) t += count(r);
+    for (double l : logNeed) t += count(l);
     return t;
   }
 };
 
 // k (and, where it must, the floor) bringing the counts' total nearest the budget a x pixels: the
-// total only grows with k, so k is bisected between the floor's total and every noisy pixel at hi.
-// Where even that leaves it short (a thin glow on a black sky), the floor rises instead: by
-// doublings while it stays at most a, then by whole samples up to a (its pixels, the quietest,
-// then take counts that are not whole nets). The floor never passes a, so k = 0 never overspends.
-Counts assignCounts(const std::vector<double>& relativeNeed, uint32_t mainAverage) {
-  constexpr int kBisectionSteps = 60;
+// total only grows with k, so log2 k is bisected between every pixel at the floor and every noisy
+// pixel at hi. Where even that leaves it short (a thin glow on a black sky), the floor rises
+// instead: by doublings while it stays at most a, then by whole samples up to a (its pixels, the
+// quietest, then take counts that are not whole nets). The floor never passes a, so every pixel
+// at the floor never overspends.
+std::vector<uint32_t> assignCounts(const std::vector<double>& relativeNeed, uint32_t mainAverage) {
+  constexpr int kBisectionSteps = 48;  // log2 k to 2^-40 of its bracket
+  const double a = mainAverage;
   Counts c;
-  c.a = mainAverage;
-  c.hi = largestPowerOfTwoAtMost(16.0 * c.a);
-  c.floor = smallestPowerOfTwoAtLeast(std::max(1.0, c.a / 4.0));
+  c.hi = largestPowerOfTwoAtMost(16.0 * a);
+  c.setFloor(std::min(smallestPowerOfTwoAtLeast(std::max(1.0, a / 4.0)), a));
   const uint64_t budget = static_cast<uint64_t>(mainAverage) * relativeNeed.size();
-  double minNeed = 0.0;
-  for (double r : relativeNeed)
-    if (r > 0.0 && (minNeed == 0.0 || r < minNeed)) minNeed = r;
-  // Every nonzero need is at hi once k a r >= hi, that is k >= 16 / r (twice that: rounding).
-  const double kMax = minNeed > 0.0 ? 64.0 / minNeed : 1.0;
-  c.floor = std::min(c.floor, c.a);
-  for (c.k = kMax; c.total(relativeNeed) < budget && c.floor < c.a;)
-    c.floor = 2.0 * c.floor <= c.a ? 2.0 * c.floor : c.floor + 1.0;
-  double below = 0.0, above = kMax;
-  c.k = below;
-  if (c.total(relativeNeed) >= budget) return c;  // the floor alone spends it
-  for (int step = 0; step < kBisectionSteps; ++step) {
-    c.k = 0.5 * (below + above);
-    (c.total(relativeNeed) < budget ? below : above) = c.k;
+  std::vector<double> logNeed(relativeNeed.size());
+  double minLog = 0.0, maxLog = 0.0;
+  bool any = false;
+  for (size_t i = 0; i < relativeNeed.size(); ++i) {
+    logNeed[i] = relativeNeed[i] > 0.0 ? std::log2(a * relativeNeed[i]) : -std::numeric_limits<double>::infinity();
+    if (relativeNeed[i] > 0.0) {
+      minLog = any ? std::min(minLog, logNeed[i]) : logNeed[i];
+      maxLog = any ? std::max(maxLog, logNeed[i]) : logNeed[i];
+      any = true;
+    }
   }
-  // The nearer of the two totals around the budget.
-  c.k = below;
-  const uint64_t short_ = c.total(relativeNeed);
-  c.k = above;
-  const uint64_t over = c.total(relativeNeed);
-  if (budget - short_ < over - budget) c.k = below;
-  return c;
+  // Every nonzero need is at hi once log2(k a r) >= log2(hi) + 1/2, and every one at the floor
+  // once it is below log2(floor) - 1/2 (with a sample of margin each way).
+  const double above = std::log2(c.hi) + 1.5 - minLog;
+  for (c.logK = above; c.total(logNeed) < budget && c.floor < a;)
+    c.setFloor(2.0 * c.floor <= a ? 2.0 * c.floor : c.floor + 1.0);
+  double lo = c.logFloor - 1.5 - maxLog, hi = above;
+  c.logK = lo;
+  if (any && c.total(logNeed) < budget) {  // else the floor alone spends it
+    for (int step = 0; step < kBisectionSteps; ++step) {
+      c.logK = 0.5 * (lo + hi);
+      (c.total(logNeed) < budget ? lo : hi) = c.logK;
+    }
+    // The nearer of the two totals around the budget.
+    c.logK = lo;
+    const uint64_t short_ = c.total(logNeed);
+    c.logK = hi;
+    const uint64_t over = c.total(logNeed);
+    if (budget - short_ < over - budget) c.logK = lo;
+  }
+  std::vector<uint32_t> counts(logNeed.size());
+  for (size_t i = 0; i < logNeed.size(); ++i) counts[i] = c.count(logNeed[i]);
+  return counts;
 }
 
 }  // namespace
@@ -171,8 +189,7 @@ SamplePlan planSamples(const Film& film, uint32_t mainAverage, NoiseMeasure meas
   meanNeed /= static_cast<double>(n);
   if (meanNeed > 0.0 && std::isfinite(meanNeed)) {  // else a noiseless pilot: stay uniform
     for (double& v : need) v /= meanNeed;
-    const Counts counts = assignCounts(need, mainAverage);
-    for (size_t i = 0; i < n; ++i) plan.samples[i] = counts.count(need[i]);
+    plan.samples = assignCounts(need, mainAverage);
   }
 
   // The pilot weights' counts N^: each pixel's 8 neighbours' noise, on the scale of the pixels
