@@ -135,7 +135,6 @@ void LiveSession::runLoop() {
   // main average maxSamples leaves, made again from the same pilot when maxSamples changes (a count
   // that reads only the pilot keeps the estimate unbiased, whichever plan chose it).
   std::optional<SamplePlan> plan;
-  int64_t planAverage = 0;
   std::unique_ptr<Renderer> renderer;
   std::shared_ptr<const LiveFrame> last;  // the newest frame of this accumulation
   uint64_t generation = 0;
@@ -287,10 +286,7 @@ void LiveSession::runLoop() {
       r = renderer->renderPilotTo(*film, static_cast<uint32_t>(target), cancel);
     } else {
       const int64_t mainAverage = std::clamp<int64_t>(settings.maxSamples - pilot, 1, kMaxPlanAverageSamples);
-      if (!plan || planAverage != mainAverage) {
-        plan = planSamples(*film, static_cast<uint32_t>(mainAverage));
-        planAverage = mainAverage;
-      }
+      if (!plan || plan->mainAverage != mainAverage) plan = planSamples(*film, static_cast<uint32_t>(mainAverage));
       r = renderer->renderPlanTo(*film, *plan, static_cast<double>(target - pilot) / mainAverage, cancel);
     }
     renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();

@@ -170,6 +170,7 @@ SamplePlan planSamples(const Film& film, uint32_t mainAverage, NoiseMeasure meas
   plan.width = w;
   plan.height = h;
   plan.pilotSamples = film.pilotSamples(0, 0);
+  plan.mainAverage = mainAverage;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       if (film.pilotSamples(x, y) != plan.pilotSamples)

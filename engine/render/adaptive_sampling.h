@@ -38,6 +38,7 @@ enum class NoiseMeasure {
 struct SamplePlan {
   int width = 0, height = 0;
   uint32_t pilotSamples = 0;            // P, the pilot every pixel has
+  uint32_t mainAverage = 0;             // a, the main samples per pixel it was planned for
   std::vector<uint32_t> samples;        // N_p
   std::vector<double> neighbourSamples; // N^_p: a count by the neighbours' noise (+inf: weight 0)
 

@@ -355,7 +355,7 @@ TEST(AdaptiveSampling, ThePilotDrawsSamplesOfItsOwnAndTheMainSequenceIsTheUnifor
   EXPECT_LT(std::abs(r), 3.0 / std::sqrt(noisy) + 4.0 / 256.0);
 
   // A plan of 4 everywhere draws the main sequence a uniform render draws, bit for bit.
-  const SamplePlan four{w, h, 0, std::vector<uint32_t>(static_cast<size_t>(w) * h, 4),
+  const SamplePlan four{w, h, 0, 4, std::vector<uint32_t>(static_cast<size_t>(w) * h, 4),
                         std::vector<double>(static_cast<size_t>(w) * h, 4.0)};
   Film planned(w, h);
   renderer.renderPlanTo(planned, four, 1.0);
