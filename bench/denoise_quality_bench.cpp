@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "core/error.h"
@@ -81,13 +82,14 @@ FilmBuffers renderDefaultScene(int spp) {
 }
 
 // In the EXR's units: the camera's exposure applied.
-std::vector<float> exposed(std::vector<float> image) {
+std::vector<float> exposed(std::span<const float> image) {
   const double exposure = exposureScale(setup().loaded.scene.camera);
-  for (float& v : image) v = static_cast<float>(v * exposure);
-  return image;
+  std::vector<float> out(image.size());
+  for (size_t i = 0; i < image.size(); ++i) out[i] = static_cast<float>(image[i] * exposure);
+  return out;
 }
 
-double sum(const std::vector<float>& v) {
+double sum(std::span<const float> v) {
   double total = 0.0;
   for (float x : v) total += x;
   return total;
@@ -100,7 +102,7 @@ void renderAndMeasure(benchmark::State& state, int spp, bool denoise) {
   double error = 0.0, emissionShare = 0.0;
   for (auto _ : state) {
     const FilmBuffers buffers = renderDefaultScene(spp);
-    error = test::rmse(exposed(denoise ? denoised(buffers) : buffers.beauty), setup().truth.film.beauty);
+    error = test::rmse(denoise ? exposed(denoised(buffers)) : exposed(buffers.beauty), setup().truth.film.beauty);
     emissionShare = sum(buffers.emissionVariance) / sum(buffers.variance);
   }
   state.counters["rmse"] = error;

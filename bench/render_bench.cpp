@@ -430,6 +430,17 @@ void BM_FilmSizedBuffer_SmallPages(benchmark::State& state) {
   }
 }
 
+// Resolving a rendered 960x540 film into the buffers the viewport shows and the EXR holds (after
+// every viewport pass and at the end of a render): rows on the TBB threads, buffers in huge pages.
+void BM_Film_Resolve(benchmark::State& state) {
+  Film film(kWidth, kHeight);
+  Renderer(defaultScene().withGlow, defaultScene().options).renderPass(film, 1);
+  for (auto _ : state) {
+    const FilmBuffers buffers = film.resolve();
+    benchmark::DoNotOptimize(buffers.beauty.data());
+  }
+}
+
 void BM_GlowTube_TimeToRmse_NeeMis(benchmark::State& state) { timeToRmse(state, LightStrategy::Mis); }
 void BM_GlowTube_TimeToRmse_BsdfOnly(benchmark::State& state) { timeToRmse(state, LightStrategy::BsdfOnly); }
 void BM_GlowTubeSeenAcross_TimeToRmse(benchmark::State& state) {
@@ -454,6 +465,7 @@ BENCHMARK(BM_DefaultScene_CameraPathRays)->Unit(benchmark::kMillisecond)->UseRea
 BENCHMARK(BM_DefaultScene_CameraPathRaysAndGlowBounds)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Film_Construct)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Film_Resolve)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_FilmSizedBuffer_HugePages)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_FilmSizedBuffer_SmallPages)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Glow_ClosestPoint)->Unit(benchmark::kMicrosecond)->MinTime(0.5);

@@ -29,7 +29,7 @@ struct MergeOptions {
 
 // Copies the rows of a tile's buffer into the frame's.
 template <class T>
-void place(std::vector<T>& frame, const std::vector<T>& tile, const ExrWindow& w, int tileWidth, int tileHeight) {
+void place(FilmPlane<T>& frame, const FilmPlane<T>& tile, const ExrWindow& w, int tileWidth, int tileHeight) {
   const size_t stride = tile.size() / (static_cast<size_t>(tileWidth) * tileHeight);
   for (int y = 0; y < tileHeight; ++y)
     std::copy_n(tile.begin() + static_cast<size_t>(y) * tileWidth * stride, tileWidth * stride,
@@ -83,7 +83,7 @@ void run(const MergeOptions& o, Report& report) {
   FilmBuffers frame;
   frame.width = width;
   frame.height = height;
-  auto size = [&](std::vector<float> FilmBuffers::*b) {
+  auto size = [&](FilmPlane<float> FilmBuffers::*b) {
     (frame.*b).resize(n * ((tiles.front().film.*b).size() / (tiles.front().film.width * tiles.front().film.height)));
   };
   for (auto b : {&FilmBuffers::beauty, &FilmBuffers::albedo, &FilmBuffers::normal, &FilmBuffers::depth,

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <mutex>
 #include <optional>
+#include <span>
 
 #include "core/resources.h"
 #include "discharge/solve_profile.h"
@@ -75,7 +76,7 @@ Json fromPython(const py::handle& h) {
 // ---- numpy ----------------------------------------------------------------------------------
 
 template <class T>
-py::array_t<T> image(const std::vector<T>& values, int width, int height) {
+py::array_t<T> image(std::span<const T> values, int width, int height) {
   const size_t n = static_cast<size_t>(width) * height;
   const size_t channels = n ? values.size() / n : 0;
   std::vector<py::ssize_t> shape = {height, width};
@@ -96,19 +97,19 @@ py::array_t<T> column(const std::vector<T>& values) {
 py::dict filmDict(const FilmBuffers& f, const std::vector<float>& denoised) {
   const int w = f.width, h = f.height;
   py::dict d;
-  d["beauty"] = image(f.beauty, w, h);
-  d["albedo"] = image(f.albedo, w, h);
-  d["normal"] = image(f.normal, w, h);
-  d["depth"] = image(f.depth, w, h);
-  d["variance"] = image(f.variance, w, h);
-  d["emission"] = image(f.emission, w, h);
-  d["emission_variance"] = image(f.emissionVariance, w, h);
-  d["scattered_variance"] = image(f.scatteredVariance, w, h);
-  d["surface_albedo"] = image(f.surfaceAlbedo, w, h);
-  d["surface_normal"] = image(f.surfaceNormal, w, h);
-  d["surface_depth"] = image(f.surfaceDepth, w, h);
-  d["sample_count"] = image(f.sampleCount, w, h);
-  if (!denoised.empty()) d["denoised"] = image(denoised, w, h);
+  d["beauty"] = image<float>(f.beauty, w, h);
+  d["albedo"] = image<float>(f.albedo, w, h);
+  d["normal"] = image<float>(f.normal, w, h);
+  d["depth"] = image<float>(f.depth, w, h);
+  d["variance"] = image<float>(f.variance, w, h);
+  d["emission"] = image<float>(f.emission, w, h);
+  d["emission_variance"] = image<float>(f.emissionVariance, w, h);
+  d["scattered_variance"] = image<float>(f.scatteredVariance, w, h);
+  d["surface_albedo"] = image<float>(f.surfaceAlbedo, w, h);
+  d["surface_normal"] = image<float>(f.surfaceNormal, w, h);
+  d["surface_depth"] = image<float>(f.surfaceDepth, w, h);
+  d["sample_count"] = image<uint32_t>(f.sampleCount, w, h);
+  if (!denoised.empty()) d["denoised"] = image<float>(denoised, w, h);
   return d;
 }
 

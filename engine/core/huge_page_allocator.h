@@ -4,8 +4,9 @@
 // Debian is "madvise"), so a 960x540 film's 174 MB faults in as 87 pages of 2 MB instead of 42k
 // of 4 KB. Each of those faults costs microseconds on a virtual machine: a buffer of that size
 // takes 0.41 s to value-initialise in 4 KB pages on this project's machine and 15 ms in huge ones
-// (docs/renderer.md, Benchmarks: `render_bench --benchmark_filter=Film`). Below 4 MB, or where
-// the kernel declines, it is plain memory.
+// (docs/renderer.md, Benchmarks: `render_bench --benchmark_filter=Film`). Below one huge page,
+// or where the kernel declines, it is plain memory; above it the size rounds up to whole huge
+// pages (at most twice what was asked, for a buffer just over 2 MB: one plane of a 960x540 film).
 #include <sys/mman.h>
 
 #include <cstddef>
@@ -18,7 +19,7 @@ template <class T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr size_t kHugePage = size_t{2} << 20;
-  static constexpr size_t kThreshold = size_t{4} << 20;
+  static constexpr size_t kThreshold = kHugePage;
 
   HugePageAllocator() = default;
   template <class U>

@@ -1,5 +1,8 @@
 #include "render/film.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -204,32 +207,40 @@ FilmBuffers Film::resolve() const {
   b.surfaceNormal.resize(3 * n);
   b.surfaceDepth.resize(n);
   b.sampleCount.resize(n);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const size_t i = static_cast<size_t>(y) * width_ + x;
-      const Pixel& p = pixels_[i];
-      const double inv = p.features ? 1.0 / p.features : 0.0;
-      // The features are plain means of both sequences: only the light's estimate must be unbiased.
-      const Rgb radiance = blend(p, p.pilot.radianceSum, p.main.radianceSum);
-      const Rgb emission = blend(p, p.pilot.emissionSum, p.main.emissionSum);
-      for (int c = 0; c < 3; ++c) {
-        b.beauty[3 * i + c] = toFloat(radiance[c]);
-        b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);
-        b.normal[3 * i + c] = toFloat(p.normalSum[c] * inv);
-        b.emission[3 * i + c] = toFloat(emission[c]);
-        b.surfaceAlbedo[3 * i + c] = toFloat(p.surfaceAlbedoSum[c] * inv);
-        b.surfaceNormal[3 * i + c] = toFloat(p.surfaceNormalSum[c] * inv);
+  // Rows in parallel: the buffers are written each viewport pass, and each pixel is its own.
+  tbb::parallel_for(tbb::blocked_range<int>(0, height_), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < width_; ++x) {
+        const size_t i = static_cast<size_t>(y) * width_ + x;
+        const Pixel& p = pixels_[i];
+        const double inv = p.features ? 1.0 / p.features : 0.0;
+        // The features are plain means of both sequences: only the light's estimate must be unbiased.
+        const Rgb radiance = blend(p, p.pilot.radianceSum, p.main.radianceSum);
+        const Rgb emission = blend(p, p.pilot.emissionSum, p.main.emissionSum);
+        for (int c = 0; c < 3; ++c) {
+          b.beauty[3 * i + c] = toFloat(radiance[c]);
+          b.albedo[3 * i + c] = toFloat(p.albedoSum[c] * inv);
+          b.normal[3 * i + c] = toFloat(p.normalSum[c] * inv);
+          b.emission[3 * i + c] = toFloat(emission[c]);
+          b.surfaceAlbedo[3 * i + c] = toFloat(p.surfaceAlbedoSum[c] * inv);
+          b.surfaceNormal[3 * i + c] = toFloat(p.surfaceNormalSum[c] * inv);
+        }
+        b.depth[i] = p.depthCount ? toFloat(p.depthSum / p.depthCount) : INFINITY;
+        b.surfaceDepth[i] = p.surfaceDepthCount ? toFloat(p.surfaceDepthSum / p.surfaceDepthCount) : INFINITY;
+        b.variance[i] = toFloat(varianceOfMean(x, y));
+        b.emissionVariance[i] = toFloat(emissionVarianceOfMean(x, y));
+        b.scatteredVariance[i] = toFloat(scatteredVarianceOfMean(x, y));
+        b.sampleCount[i] = p.features;
       }
-      b.depth[i] = p.depthCount ? toFloat(p.depthSum / p.depthCount) : INFINITY;
-      b.surfaceDepth[i] = p.surfaceDepthCount ? toFloat(p.surfaceDepthSum / p.surfaceDepthCount) : INFINITY;
-      b.variance[i] = toFloat(varianceOfMean(x, y));
-      b.emissionVariance[i] = toFloat(emissionVarianceOfMean(x, y));
-      b.scatteredVariance[i] = toFloat(scatteredVarianceOfMean(x, y));
-      b.sampleCount[i] = p.features;
-    }
+  });
   return b;
 }
 
-void Film::clear() { std::fill(pixels_.begin(), pixels_.end(), Pixel{}); }
+void Film::clear() {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels_.size(), size_t{1} << 14),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      std::fill(pixels_.begin() + r.begin(), pixels_.begin() + r.end(), Pixel{});
+                    });
+}
 
 }  // namespace glow

@@ -85,7 +85,7 @@ void requireSize(std::span<const float> image, const FilmBuffers& film, const ch
 // applies (radiance once, variance squared, features not at all); `colour` passes become half
 // floats with --half; `legacy` are the names glow wrote before issue 14, still read.
 struct ExrPass {
-  std::vector<float> FilmBuffers::*buffer;
+  FilmPlane<float> FilmBuffers::*buffer;
   const char* pass;
   std::vector<std::string> channels;  // one per value of a pixel
   int exposurePower;
@@ -245,7 +245,7 @@ ExrFilm readExr(const std::string& path) {
     // values a pixel lands at out[stride * i + k].
     Imf::FrameBuffer frame;
     auto read = [&](const char* pass, const std::vector<std::string>& channels, const std::vector<std::string>& legacy,
-                    std::vector<float>& out) {
+                    auto& out) {  // a FilmPlane or a plain vector of floats
       const size_t stride = channels.size();
       out.assign(n * stride, 0.0f);
       for (size_t k = 0; k < stride; ++k)

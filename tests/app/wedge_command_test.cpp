@@ -3,6 +3,8 @@
 // a missing shard named; a bad value refused before anything renders.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
@@ -102,7 +104,8 @@ TEST(WedgeCommand, ADenoisingPresetGivesDenoisedPoints) {
     const ExrFilm point = readExr(dir.file("w/point-000" + std::to_string(i) + ".exr"));
     EXPECT_EQ(point.attribute("glow:denoiser"), "builtin") << i;
     ASSERT_EQ(point.denoised.size(), point.film.beauty.size()) << i;
-    EXPECT_NE(point.denoised, point.film.beauty) << "point " << i << " was not denoised";
+    EXPECT_FALSE(std::equal(point.denoised.begin(), point.denoised.end(), point.film.beauty.begin()))
+        << "point " << i << " was not denoised";
   }
 }
 

@@ -32,7 +32,7 @@ FilmBuffers labelledFilm(int w, int h) {
   f.width = w;
   f.height = h;
   const size_t n = static_cast<size_t>(w) * h;
-  auto fill = [&](std::vector<float>& b, size_t stride, float base) {
+  auto fill = [&](FilmPlane<float>& b, size_t stride, float base) {
     b.resize(n * stride);
     for (size_t i = 0; i < b.size(); ++i) b[i] = base + 0.001f * static_cast<float>(i);
   };

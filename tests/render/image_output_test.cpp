@@ -128,7 +128,7 @@ TEST(ExrOutput, ReadExrGivesBackEveryBufferOfTheFilm) {
   EXPECT_EQ(back.presetJson, options.presetJson);
   ASSERT_EQ(back.film.width, 16);
   ASSERT_EQ(back.film.height, 12);
-  auto same = [](const std::vector<float>& x, const std::vector<float>& y, const char* what) {
+  auto same = [](const FilmPlane<float>& x, const FilmPlane<float>& y, const char* what) {
     ASSERT_EQ(x.size(), y.size()) << what;
     for (size_t i = 0; i < x.size(); ++i)
       EXPECT_TRUE(x[i] == y[i] || (std::isinf(x[i]) && std::isinf(y[i]))) << what << " " << i;
@@ -192,9 +192,9 @@ TEST(PngOutput, IsToneMappedSrgb) {
   film.width = 3;
   film.height = 1;
   film.beauty = {0.0f, 0.0f, 0.0f, 0.18f, 0.18f, 0.18f, 1e6f, 1e6f, 1e6f};
-  film.albedo = film.normal = std::vector<float>(9, 0.0f);
-  film.depth = film.variance = std::vector<float>(3, 0.0f);
-  film.sampleCount = std::vector<uint32_t>(3, 1);
+  film.albedo = film.normal = FilmPlane<float>(9, 0.0f);
+  film.depth = film.variance = FilmPlane<float>(3, 0.0f);
+  film.sampleCount = FilmPlane<uint32_t>(3, 1);
   auto pixels = [&](const std::string& view) {
     writePng(path, film, {1.0, "", view, {}});
     auto in = OIIO::ImageInput::open(path);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
 #include "render/srgb.h"
 
@@ -34,11 +35,11 @@ std::vector<uint8_t> displayPixels(const LiveFrame& frame, DisplayBuffer buffer,
   const FilmBuffers& f = *frame.film;
   const size_t n = static_cast<size_t>(f.width) * f.height;
   std::vector<uint8_t> rgba(n * 4, 255);
-  const std::vector<float>* rgb = &f.beauty;
-  if (buffer == DisplayBuffer::Denoised && frame.denoised && frame.denoised->size() == n * 3) rgb = frame.denoised.get();
+  std::span<const float> rgb = f.beauty;
+  if (buffer == DisplayBuffer::Denoised && frame.denoised && frame.denoised->size() == n * 3) rgb = *frame.denoised;
   // The beauty as the quick-look PNG shows it (DisplayTransform::encode; NaN is black).
   std::vector<uint8_t> shown;
-  if (buffer == DisplayBuffer::Beauty || buffer == DisplayBuffer::Denoised) shown = display.encode(*rgb, exposure);
+  if (buffer == DisplayBuffer::Beauty || buffer == DisplayBuffer::Denoised) shown = display.encode(rgb, exposure);
   double maxDepth = 0.0;
   if (buffer == DisplayBuffer::Depth)
     for (float d : f.depth)
