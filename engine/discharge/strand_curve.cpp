@@ -66,6 +66,8 @@ StrandCurve::StrandCurve(const CubicBezier& bezier) : bezier_(bezier), power_(be
     CurveSegment& seg = segments_[k];
     seg.a = q.p[0];
     seg.b = q.p[3];
+    seg.chord = glm::length(seg.b - seg.a);
+    if (seg.chord > 0.0) seg.direction = (seg.b - seg.a) / seg.chord;
     // A hair of relative padding covers the round-off of the de Casteljau split.
     seg.deviation = std::max(distanceToSegment(q.p[1], q.p[0], q.p[3]), distanceToSegment(q.p[2], q.p[0], q.p[3])) *
                         (1.0 + 1e-9) +

@@ -31,6 +31,8 @@ double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b);
 // distance d from the capsule is at least d from every point of the segment.
 struct CurveSegment {
   Vec3 a{0.0}, b{0.0};     // B(k/K), B((k+1)/K)
+  Vec3 direction{0.0};     // (b - a) / |b - a|, zero for a degenerate chord
+  double chord = 0.0;      // |b - a|
   double deviation = 0.0;  // >= max distance of the sub-curve from the chord
   Bounds3 hull;            // box of the sub-curve's control points
   // A lower bound of the distance from x to the segment's curve.

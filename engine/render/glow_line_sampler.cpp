@@ -11,7 +11,7 @@ namespace {
 struct LineApproach {
   double t = 0.0;
   double tau = 0.0;
-  double sinTheta = 0.0;  // |d x T|
+  double sinThetaSq = 0.0;  // |d x T|^2
 };
 
 LineApproach approachLine(const Ray& ray, const Vec3& c, const Vec3& T) {
@@ -20,7 +20,7 @@ LineApproach approachLine(const Ray& ray, const Vec3& c, const Vec3& T) {
   const double dd = glm::dot(ray.direction, w0), e = glm::dot(T, w0);
   const double denom = 1.0 - b * b;
   LineApproach a;
-  a.sinTheta = std::sqrt(std::max(0.0, denom));
+  a.sinThetaSq = std::max(0.0, denom);
   if (denom < 1e-12) {  // parallel: any point; take the foot of c on the ray
     a.t = -dd;
     a.tau = 0.0;
@@ -56,10 +56,10 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   const double tb = static_cast<double>(crossing.segment + 1) / GlowStrand::kBoundSegments;
   // Start from the chord of the segment, then move along the curve to where its tangent line
   // passes closest to the ray (two Newton-like steps: the segments are gently curved).
-  const Vec3 pa = curve.segment(crossing.segment).a, pb = curve.segment(crossing.segment).b;
-  const double chord = glm::length(pb - pa);
+  const CurveSegment& segment = curve.segment(crossing.segment);
   double tc = 0.5 * (ta + tb);
-  if (chord > 0.0) tc = ta + std::clamp(approachLine(ray, pa, (pb - pa) / chord).tau / chord, 0.0, 1.0) * (tb - ta);
+  if (segment.chord > 0.0)
+    tc = ta + std::clamp(approachLine(ray, segment.a, segment.direction).tau / segment.chord, 0.0, 1.0) * (tb - ta);
   LineApproach a;
   Vec3 c = curve.position(tc), tangent(0.0);
   for (int iteration = 0; iteration < 3; ++iteration) {
@@ -78,7 +78,7 @@ SegmentApproach approachSegment(const GlowField& field, const SegmentCrossing& c
   }
   SegmentApproach out;
   out.t = a.t;
-  out.sinTheta = a.sinTheta;
+  out.sinTheta = std::sqrt(a.sinThetaSq);
   out.distance = glm::length(ray.at(a.t) - (c + a.tau * tangent));
   // Arc length by linear interpolation inside the segment: sigma only needs a good guess, and
   // the guess is a deterministic function of the ray, which is all the pdf needs.

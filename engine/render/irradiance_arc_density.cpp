@@ -29,10 +29,10 @@ IrradianceArcDensity::IrradianceArcDensity(const GlowStrand& g, const Receiver& 
   for (int k = 0; k < kSegments; ++k) {
     cdf_[k + 1] = cdf_[k];
     const CurveSegment& segment = g.curve.segment(k);
-    const double chord = glm::length(segment.b - segment.a);
+    const double chord = segment.chord;
     const double arc = g.segmentArcLength[k + 1] - g.segmentArcLength[k];
     if (!(chord > 0.0) || !(arc > 0.0) || !(g.segmentPower[k] > 0.0)) continue;
-    const Vec3 T = (segment.b - segment.a) / chord;
+    const Vec3& T = segment.direction;
     const double footTau = glm::dot(receiver.position - segment.a, T);  // tau of the foot of p
     const Vec3 toFoot = segment.a + footTau * T - receiver.position;
     ChordLine& line = lines_[k];
