@@ -43,23 +43,21 @@ uint64_t Renderer::pixelKey(int x, int y) const {
   return hashKey(options_.seed, static_cast<uint64_t>(y) * scene_->width + x);
 }
 
-// Image pixels [x0, x1) x [y0, y1) into `film`, whose pixel (0, 0) is image pixel `origin`;
-// samplesFor(count) is how many samples a pixel holding `count` gets. Returns the samples traced.
-template <class SamplesFor>
+template <class SamplesAt>
 uint64_t Renderer::renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1,
-                              SamplesFor samplesFor) const {
+                              SamplesAt samplesAt) const {
   uint64_t traced = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       const int fx = x - origin.x0, fy = y - origin.y0;
-      const uint64_t key = pixelKey(x, y);
-      const uint32_t first = film.mainSamples(fx, fy);
-      const uint32_t count = samplesFor(first);
-      for (uint32_t s = 0; s < count; ++s) {
-        Sampler sampler(options_.sampler, key, first + s);
-        film.addSample(fx, fy, cameraSample(x, y, sampler));
+      const PixelSamples p = samplesAt(x, y, fx, fy);
+      for (uint32_t s = p.first; s < p.end; ++s) {
+        Sampler sampler(options_.sampler, p.key, s);
+        const PixelSample sample = cameraSample(x, y, sampler);
+        if (p.pilot) film.addPilotSample(fx, fy, sample);
+        else film.addSample(fx, fy, sample);
       }
-      traced += count;
+      traced += p.end - p.first;
     }
   return traced;
 }
@@ -67,35 +65,6 @@ uint64_t Renderer::renderTile(Film& film, const PixelBounds& origin, int x0, int
 // The pilot's stream: a pixel's pilot samples are scrambled by hashKey(pixelKey, this), so they
 // are independent of its main sequence, which they chose the count of.
 constexpr uint64_t kPilotStream = 0x70696c6f74;  // "pilot"
-
-uint64_t Renderer::renderPilotTile(Film& film, uint32_t samples, int x0, int y0, int x1, int y1) const {
-  uint64_t traced = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      const uint64_t key = hashKey(pixelKey(x, y), kPilotStream);
-      for (uint32_t s = film.pilotSamples(x, y); s < samples; ++s, ++traced) {
-        Sampler sampler(options_.sampler, key, s);
-        film.addPilotSample(x, y, cameraSample(x, y, sampler));
-      }
-    }
-  return traced;
-}
-
-uint64_t Renderer::renderPlanTile(Film& film, const SamplePlan& plan, double fraction, int x0, int y0, int x1,
-                                  int y1) const {
-  uint64_t traced = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      const size_t i = plan.index(x, y);
-      const uint64_t key = pixelKey(x, y);
-      for (uint32_t s = film.mainSamples(x, y), n = plan.samplesAt(i, fraction); s < n; ++s, ++traced) {
-        Sampler sampler(options_.sampler, key, s);
-        film.addSample(x, y, cameraSample(x, y, sampler));
-      }
-      film.setPilotWeight(x, y, plan.pilotWeight(i, fraction));
-    }
-  return traced;
-}
 
 template <class RenderTile>
 PassResult Renderer::run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, int ts,
@@ -152,21 +121,31 @@ PassResult Renderer::renderPass(Film& film, const PixelBounds& bounds, int sampl
                                 const CancelToken& cancel) const {
   const uint32_t n = static_cast<uint32_t>(std::max(samplesPerPixel, 0));
   return run(film, bounds, cancel, options_.tileSize, [&](int x0, int y0, int x1, int y1) {
-    return renderTile(film, bounds, x0, y0, x1, y1, [n](uint32_t) { return n; });
+    return renderTile(film, bounds, x0, y0, x1, y1, [&](int x, int y, int fx, int fy) {
+      const uint32_t first = film.mainSamples(fx, fy);
+      return PixelSamples{pixelKey(x, y), first, first + n};
+    });
   });
 }
 
 PassResult Renderer::renderPassTo(Film& film, uint32_t samplesPerPixel, const CancelToken& cancel) const {
   const PixelBounds bounds = frame();
   return run(film, bounds, cancel, options_.tileSize, [&](int x0, int y0, int x1, int y1) {
-    return renderTile(film, bounds, x0, y0, x1, y1,
-                      [samplesPerPixel](uint32_t count) { return count < samplesPerPixel ? samplesPerPixel - count : 0u; });
+    return renderTile(film, bounds, x0, y0, x1, y1, [&](int x, int y, int fx, int fy) {
+      const uint32_t first = film.mainSamples(fx, fy);
+      return PixelSamples{pixelKey(x, y), first, std::max(first, samplesPerPixel)};
+    });
   });
 }
 
 PassResult Renderer::renderPilotTo(Film& film, uint32_t samples, const CancelToken& cancel) const {
-  return run(film, frame(), cancel, options_.tileSize,
-             [&](int x0, int y0, int x1, int y1) { return renderPilotTile(film, samples, x0, y0, x1, y1); });
+  const PixelBounds bounds = frame();
+  return run(film, bounds, cancel, options_.tileSize, [&](int x0, int y0, int x1, int y1) {
+    return renderTile(film, bounds, x0, y0, x1, y1, [&](int x, int y, int fx, int fy) {
+      const uint32_t first = film.pilotSamples(fx, fy);
+      return PixelSamples{hashKey(pixelKey(x, y), kPilotStream), first, std::max(first, samples), true};
+    });
+  });
 }
 
 PassResult Renderer::renderPlanTo(Film& film, const SamplePlan& plan, double fraction, const CancelToken& cancel) const {
@@ -176,8 +155,15 @@ PassResult Renderer::renderPlanTo(Film& film, const SamplePlan& plan, double fra
   // The noisiest pixels cluster (the glow's own), and a plan puts up to 16 times the average into
   // them: tiles of a quarter the area keep every thread busy to the pass's end.
   const int ts = std::max(1, options_.tileSize / 2);
-  return run(film, frame(), cancel, ts,
-             [&](int x0, int y0, int x1, int y1) { return renderPlanTile(film, plan, fraction, x0, y0, x1, y1); });
+  const PixelBounds bounds = frame();
+  return run(film, bounds, cancel, ts, [&](int x0, int y0, int x1, int y1) {
+    return renderTile(film, bounds, x0, y0, x1, y1, [&](int x, int y, int fx, int fy) {
+      const size_t i = plan.index(fx, fy);
+      film.setPilotWeight(fx, fy, plan.pilotWeight(i, fraction));
+      const uint32_t first = film.mainSamples(fx, fy);
+      return PixelSamples{pixelKey(x, y), first, std::max(first, plan.samplesAt(i, fraction))};
+    });
+  });
 }
 
 }  // namespace glow

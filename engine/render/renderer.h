@@ -99,11 +99,18 @@ class Renderer {
   template <class RenderTile>
   PassResult run(Film& film, const PixelBounds& bounds, const CancelToken& cancel, int tileSize,
                  RenderTile renderTilePixels) const;
-  // samplesFor(count) is how many samples a pixel holding `count` gets.
-  template <class SamplesFor>
-  uint64_t renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, SamplesFor samplesFor) const;
-  uint64_t renderPilotTile(Film& film, uint32_t samples, int x0, int y0, int x1, int y1) const;
-  uint64_t renderPlanTile(Film& film, const SamplePlan& plan, double fraction, int x0, int y0, int x1, int y1) const;
+  // The samples a tile traces into one pixel: indices [first, end) of the sequence `key`
+  // scrambles, added to the pixel's main sequence or its pilot.
+  struct PixelSamples {
+    uint64_t key = 0;
+    uint32_t first = 0, end = 0;
+    bool pilot = false;
+  };
+  // Image pixels [x0, x1) x [y0, y1) into `film`, whose pixel (0, 0) is image pixel `origin`:
+  // samplesAt(x, y, fx, fy) says which samples image pixel (x, y), film pixel (fx, fy), gets.
+  // Returns the samples traced.
+  template <class SamplesAt>
+  uint64_t renderTile(Film& film, const PixelBounds& origin, int x0, int y0, int x1, int y1, SamplesAt samplesAt) const;
   PixelSample cameraSample(int x, int y, Sampler& sampler) const;
   uint64_t pixelKey(int x, int y) const;
 
