@@ -69,6 +69,13 @@ double GlowEmissionSampler::arcPdf(const GlowStrand& g, double s, const std::opt
 
 EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Vec2& uDisc,
                                            const std::optional<Receiver>& receiver) const {
+  EmissionSample out = samplePoint(uStrand, uArc, uDisc, receiver);
+  if (out.pdf > 0.0) out.emission = emissionOf(out);
+  return out;
+}
+
+EmissionSample GlowEmissionSampler::samplePoint(double uStrand, double uArc, const Vec2& uDisc,
+                                                const std::optional<Receiver>& receiver) const {
   EmissionSample out;
   const double total = strandCdf_.empty() ? 0.0 : strandCdf_.back();
   if (!(total > 0.0)) return out;
@@ -92,11 +99,14 @@ EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Ve
   const double jacobian = std::max(1e-6, 1.0 - glm::dot(offset, g.curve.curvatureVector(t)));
   const double disc = std::exp(-out.r * out.r / widthSq) / (kPi * widthSq * keep);
   out.pdf = selectionProbability(out.strand) * arc.pdf * disc / jacobian;
-  // The point's closest curve point is B(t) (the offset is normal to the tangent and shorter than
-  // the radius of curvature), so its emission needs no closest-point search: the pdf above
-  // already makes that assumption, and strandEmission(out.position) agrees (glow_emission_test).
-  out.emission = field_->profile(out.strand, arc.s).emissionAt(out.r) * g.colour;
   return out;
+}
+
+Vec3 GlowEmissionSampler::emissionOf(const EmissionSample& point) const {
+  // The point's closest curve point is B(t) (the offset is normal to the tangent and shorter than
+  // the radius of curvature), so its emission needs no closest-point search: the pdf already
+  // makes that assumption, and strandEmission(point.position) agrees (glow_emission_test).
+  return field_->profile(point.strand, point.s).emissionAt(point.r) * field_->strand(point.strand).colour;
 }
 
 double GlowEmissionSampler::pdfAt(size_t strand, const CurvePoint& p, const Vec3& x,

@@ -46,6 +46,13 @@ class GlowEmissionSampler {
   // glow emits nothing.
   EmissionSample sample(double uStrand, double uArc, const Vec2& uDisc,
                         const std::optional<Receiver>& receiver = std::nullopt) const;
+  // The same point and density without its emission (left zero), which emissionOf gives: next-
+  // event estimation asks for it only once the point is seen (most points are below the
+  // receiver's horizon or behind a surface: on the default scene 58%).
+  EmissionSample samplePoint(double uStrand, double uArc, const Vec2& uDisc,
+                             const std::optional<Receiver>& receiver = std::nullopt) const;
+  // The emission at a point samplePoint drew: its strand's profile at its (s, r).
+  Vec3 emissionOf(const EmissionSample& point) const;
 
   // The density with which sample() proposes x from strand `strand` (toward the same receiver),
   // selection probability included: the EmissionSample::pdf of that strand's points.

@@ -57,10 +57,12 @@ class GlowLight {
   // The same over the crossings already found for a ray and its end (RayCrossings::find).
   Rgb lineIntegral(const RayCrossings& crossings, double u, const std::optional<ScatteredRay>& scattered = std::nullopt) const;
 
-  // A point on the glow for next-event estimation from `receiver`: where it is, its emission, and
-  // the density p_i(x) it was drawn with (volume measure); nullopt when the glow emits nothing.
+  // A point on the glow for next-event estimation from `receiver`: where it is and the density
+  // p_i(x) it was drawn with (volume measure), its emission not yet evaluated (emissionOf, once
+  // the point is seen); nullopt when the glow emits nothing.
   std::optional<EmissionSample> sampleEmission(const Vec2& u0, const Vec2& u1,
                                                const std::optional<Receiver>& receiver = std::nullopt) const;
+  Rgb emissionOf(const EmissionSample& point) const { return sampler_.emissionOf(point); }
 
   // The MIS weight of a light-sampled point at distance t along `ray` (the ray the BSDF would
   // have traced towards it), given the BSDF's solid-angle density for that direction.

@@ -125,7 +125,7 @@ Rgb sampleEnvironmentLight(const RenderScene& scene, const Vertex& v, const Vec2
 Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSamples& u, const IntegratorSettings& settings) {
   const GlowLight& glow = *scene.glow;
   const auto es = glow.sampleEmission(u.glowStrandArc, u.glowDisc, v.receiver());
-  if (!es || isBlack(es->emission)) return Rgb(0.0);
+  if (!es) return Rgb(0.0);
   // The ray BSDF sampling would have traced towards x starts at the same offset origin.
   const Vec3 origin = offsetRayOrigin(v.hit.position, v.hit.geometricNormal, es->position - v.hit.position);
   const Vec3 toX = es->position - origin;
@@ -139,10 +139,12 @@ Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSampl
   const Rgb T = shadowTransmittance(scene, Ray{origin, dir, distance * (1.0 - 1e-7)}, settings.transmissiveShadows,
                                     crossedGlass);
   if (isBlack(T)) return Rgb(0.0);
+  const Rgb emission = glow.emissionOf(*es);  // only now: most points drawn are not seen
+  if (isBlack(emission) || !isFinite(emission)) return Rgb(0.0);
   const double weight = settings.lightStrategy == LightStrategy::Mis && !crossedGlass
                             ? glow.lightSampleWeight(*es, Ray{origin, dir, kInfinity}, distance, pdfBsdf(v.bsdf, v.wo, wi))
                             : 1.0;
-  return T * f * es->emission * (weight / (distance * distance * es->pdf));
+  return T * f * emission * (weight / (distance * distance * es->pdf));
 }
 
 // Whether the glow's emission along the ray counts: not behind glass (the transmissive shadows
