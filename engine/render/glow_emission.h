@@ -47,8 +47,8 @@ class GlowEmissionSampler {
   EmissionSample sample(double uStrand, double uArc, const Vec2& uDisc,
                         const std::optional<Receiver>& receiver = std::nullopt) const;
   // The same point and density without its emission (left zero), which emissionOf gives: next-
-  // event estimation asks for it only once the point is seen (most points are below the
-  // receiver's horizon or behind a surface: on the default scene 58%).
+  // event estimation asks for it only once the point is seen (many are below the receiver's
+  // horizon or behind a surface).
   EmissionSample samplePoint(double uStrand, double uArc, const Vec2& uDisc,
                              const std::optional<Receiver>& receiver = std::nullopt) const;
   // The emission at a point samplePoint drew: its strand's profile at its (s, r).

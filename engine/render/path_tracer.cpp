@@ -139,7 +139,7 @@ Rgb sampleGlowLight(const RenderScene& scene, const Vertex& v, const VertexSampl
   const Rgb T = shadowTransmittance(scene, Ray{origin, dir, distance * (1.0 - 1e-7)}, settings.transmissiveShadows,
                                     crossedGlass);
   if (isBlack(T)) return Rgb(0.0);
-  const Rgb emission = glow.emissionOf(*es);  // only now: most points drawn are not seen
+  const Rgb emission = glow.emissionOf(*es);  // only now: many points drawn are not seen
   if (isBlack(emission) || !isFinite(emission)) return Rgb(0.0);
   const double weight = settings.lightStrategy == LightStrategy::Mis && !crossedGlass
                             ? glow.lightSampleWeight(*es, Ray{origin, dir, kInfinity}, distance, pdfBsdf(v.bsdf, v.wo, wi))
