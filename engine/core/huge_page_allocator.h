@@ -4,9 +4,10 @@
 // Debian is "madvise"), so a 960x540 film's 174 MB faults in as 87 pages of 2 MB instead of 42k
 // of 4 KB. Each of those faults costs microseconds on a virtual machine: a buffer of that size
 // takes 0.41 s to value-initialise in 4 KB pages on this project's machine and 15 ms in huge ones
-// (docs/renderer.md, Benchmarks: `render_bench --benchmark_filter=Film`). Below one huge page,
-// or where the kernel declines, it is plain memory; above it the size rounds up to whole huge
-// pages (at most twice what was asked, for a buffer just over 2 MB: one plane of a 960x540 film).
+// (docs/renderer.md, Benchmarks: `render_bench --benchmark_filter=Film`). Below half a huge
+// page, or where the kernel declines, it is plain memory; from there up the size rounds up to
+// whole huge pages (at most twice what was asked: a one-value plane of a 960x540 film, 2.07 MB,
+// takes one page of 2 MiB; of a 980x551 one, 2.16 MB, two).
 #include <sys/mman.h>
 
 #include <cstddef>
@@ -19,7 +20,7 @@ template <class T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr size_t kHugePage = size_t{2} << 20;
-  static constexpr size_t kThreshold = kHugePage;
+  static constexpr size_t kThreshold = kHugePage / 2;
 
   HugePageAllocator() = default;
   template <class U>

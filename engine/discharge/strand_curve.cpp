@@ -141,7 +141,9 @@ Vec3 StrandCurve::curvatureVector(double t) const {
 // `fdf(t)` returns {f, f'}. Newton's error after a step h is about (f'' / 2 f') h^2, of order
 // h^2 on the curve's unit parameter range, so a step under kConverged ends the search: t to
 // about 1e-14, without the evaluation that would confirm it (and without the bisection a
-// converged step rounding onto the bracket's end used to set off).
+// converged step rounding onto the bracket's end used to set off). Near a flat minimum (f' about
+// 0: a point near the centre of curvature) Newton is slower and t only good to about the step,
+// where the distance it minimises hardly changes.
 template <typename FDF>
 double minimiseOnBracket(double a, double b, double fa, double fb, double t, FDF&& fdf) {
   if (fa >= 0.0 && fb >= 0.0) return a;

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/float_environment.h"
 #include "core/memory_budget.h"
 
 namespace glow {
@@ -209,6 +210,9 @@ FilmBuffers Film::resolve() const {
   b.sampleCount.resize(n);
   // Rows in parallel: the buffers are written each viewport pass, and each pixel is its own.
   tbb::parallel_for(tbb::blocked_range<int>(0, height_), [&](const tbb::blocked_range<int>& rows) {
+    // IEEE arithmetic on every thread (core/float_environment.h): a worker may have inherited
+    // flushed subnormals, and a row's values must not depend on which thread resolved it.
+    const ScopedFloatEnvironment environment;
     for (int y = rows.begin(); y < rows.end(); ++y)
       for (int x = 0; x < width_; ++x) {
         const size_t i = static_cast<size_t>(y) * width_ + x;

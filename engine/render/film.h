@@ -43,8 +43,8 @@ struct PixelSample {
 // image writers take (3 floats per pixel for RGB and XYZ buffers, one otherwise). Finite values
 // beyond float's range saturate at its largest value; only depth is ever infinite (no hit).
 // A buffer is written whole each time the film is resolved (after every viewport pass), so it
-// lives in huge pages like the film's pixels: the twelve buffers of a 960x540 film took 100 ms
-// of page faults to allocate in 4 KB pages on this project's machine.
+// lives in huge pages like the film's pixels, whose 4 KB pages' faults cost microseconds each
+// on a virtual machine (render_bench BM_FilmSizedBuffer_*, BM_Film_Resolve: docs/renderer.md).
 template <class T>
 using FilmPlane = std::vector<T, HugePageAllocator<T>>;
 

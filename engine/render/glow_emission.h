@@ -20,7 +20,8 @@ namespace glow {
 
 // A point drawn by emitted power. With `emission` the selected strand's emission at `position`,
 // emission / pdf is an unbiased estimate of the glow's total emission integral (one strand per
-// sample, chosen with probability P_i / P).
+// sample, chosen with probability P_i / P). GlowEmissionSampler::samplePoint leaves `emission`
+// zero (emissionOf evaluates it), sample() fills it in.
 struct EmissionSample {
   Vec3 position{0.0};
   Vec3 emission{0.0};  // RGB emission of strand `strand` at `position` [W/m^3, renderer units]
