@@ -18,6 +18,31 @@ double distanceSq(const Vec3& a, const Vec3& b) {
   return glm::dot(d, d);
 }
 
+// The root of f on [a, b], where f rises through zero (f(a) <= 0 <= f(b)), by Newton from t
+// safeguarded by bisection; `fdf(t)` returns {f, f'}: the arc length's inverse and the closest
+// points' minima. Newton's error after a step h is about (f'' / 2 f') h^2, of order h^2 on the
+// curve's unit parameter range, so a step under kConverged ends the search: t to about 1e-14,
+// without the evaluation that would confirm it (and without the bisection a converged step
+// rounding onto the bracket's end used to set off). Where f' is about 0 (a closest point near the
+// centre of curvature) Newton is slower and t only good to about the step, where the distance it
+// minimises hardly changes.
+template <typename FDF>
+double increasingRoot(double a, double b, double t, FDF&& fdf) {
+  constexpr double kConverged = 1e-7;
+  t = std::clamp(t, a, b);
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    const auto [ft, slope] = fdf(t);
+    if (ft < 0.0) a = t; else b = t;
+    const bool newton = slope > 0.0;
+    double next = newton ? t - ft / slope : 0.5 * (a + b);
+    if (newton && std::abs(next - t) < kConverged) return std::clamp(next, a, b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (std::abs(next - t) < 1e-14) return next;
+    t = next;
+  }
+  return t;
+}
+
 // The control points of the part of `c` over [t0, t1]: two de Casteljau splits.
 CubicBezier subCurve(const CubicBezier& c, double t0, double t1) {
   auto splitRight = [](const CubicBezier& b, double t) {  // part over [t, 1]
@@ -104,21 +129,8 @@ double StrandCurve::parameterAt(double s) const {
                                  arcTable_.begin()) - 1;
   double a = static_cast<double>(j) / kArcIntervals, b = a + 1.0 / kArcIntervals;
   const double sa = arcTable_[j], sb = arcTable_[j + 1];
-  double t = a + (b - a) * (s - sa) / std::max(sb - sa, 1e-300);
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    const double f = arcLength(t) - s;
-    if (std::abs(f) <= 1e-15 * length()) return t;
-    if (f > 0.0) b = t; else a = t;
-    const double v = speed(t);
-    const bool newton = v > 0.0;
-    double next = newton ? t - f / v : 0.5 * (a + b);
-    // Converged as minimiseOnBracket below judges it: the error after a step h is O(h^2).
-    if (newton && std::abs(next - t) < 1e-7) return std::clamp(next, a, b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - t) < 1e-15) return next;
-    t = next;
-  }
-  return t;
+  const double t = a + (b - a) * (s - sa) / std::max(sb - sa, 1e-300);
+  return increasingRoot(a, b, t, [&](double u) { return std::pair{arcLength(u) - s, speed(u)}; });
 }
 
 Vec3 StrandCurve::unitTangent(double t) const {
@@ -137,31 +149,13 @@ Vec3 StrandCurve::curvatureVector(double t) const {
 }
 
 // The minimum over [a, b] of a function whose derivative is f: its end if f keeps one sign
-// (fa = f(a), fb = f(b)), else the root of f by Newton from t, safeguarded by bisection.
-// `fdf(t)` returns {f, f'}. Newton's error after a step h is about (f'' / 2 f') h^2, of order
-// h^2 on the curve's unit parameter range, so a step under kConverged ends the search: t to
-// about 1e-14, without the evaluation that would confirm it (and without the bisection a
-// converged step rounding onto the bracket's end used to set off). Near a flat minimum (f' about
-// 0: a point near the centre of curvature) Newton is slower and t only good to about the step,
-// where the distance it minimises hardly changes.
+// (fa = f(a), fb = f(b)), else the root of f (increasingRoot). `fdf(t)` returns {f, f'}.
 template <typename FDF>
 double minimiseOnBracket(double a, double b, double fa, double fb, double t, FDF&& fdf) {
   if (fa >= 0.0 && fb >= 0.0) return a;
   if (fa <= 0.0 && fb <= 0.0) return b;
   if (fa > 0.0) return std::nan("");  // a maximum inside: the caller compares the ends
-  constexpr double kConverged = 1e-7;
-  t = std::clamp(t, a, b);
-  for (int iteration = 0; iteration < 40; ++iteration) {
-    const auto [ft, slope] = fdf(t);
-    if (ft < 0.0) a = t; else b = t;
-    const bool newton = slope > 0.0;
-    double next = newton ? t - ft / slope : 0.5 * (a + b);
-    if (newton && std::abs(next - t) < kConverged) return std::clamp(next, a, b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - t) < 1e-14) return next;
-    t = next;
-  }
-  return t;
+  return increasingRoot(a, b, t, fdf);
 }
 
 double StrandCurve::refine(const Vec3& x, int i) const {
