@@ -200,12 +200,16 @@ void closestPoints(benchmark::State& state) {
 void BM_Glow_ClosestPoint(benchmark::State& state) { closestPoints<false>(state); }
 void BM_Glow_ClosestPointExhaustive(benchmark::State& state) { closestPoints<true>(state); }
 
+// A light sample and its emission (as next-event estimation asks for both of a point it sees).
 void BM_Glow_SampleEmission(benchmark::State& state) {
   const GlowQueries& q = glowQueries();
   Pcg32 rng(8);
   for (auto _ : state)
-    for (size_t i = 0; i < q.points.size(); ++i)
-      benchmark::DoNotOptimize(q.sampler->sample(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()}));
+    for (size_t i = 0; i < q.points.size(); ++i) {
+      const EmissionSample e = q.sampler->sample(rng.nextDouble(), rng.nextDouble(), {rng.nextDouble(), rng.nextDouble()});
+      benchmark::DoNotOptimize(e);
+      benchmark::DoNotOptimize(q.sampler->emissionOf(e));
+    }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(q.points.size()));
 }
 

@@ -69,13 +69,6 @@ double GlowEmissionSampler::arcPdf(const GlowStrand& g, double s, const std::opt
 
 EmissionSample GlowEmissionSampler::sample(double uStrand, double uArc, const Vec2& uDisc,
                                            const std::optional<Receiver>& receiver) const {
-  EmissionSample out = samplePoint(uStrand, uArc, uDisc, receiver);
-  if (out.pdf > 0.0) out.emission = emissionOf(out);
-  return out;
-}
-
-EmissionSample GlowEmissionSampler::samplePoint(double uStrand, double uArc, const Vec2& uDisc,
-                                                const std::optional<Receiver>& receiver) const {
   EmissionSample out;
   const double total = strandCdf_.empty() ? 0.0 : strandCdf_.back();
   if (!(total > 0.0)) return out;
@@ -105,7 +98,7 @@ EmissionSample GlowEmissionSampler::samplePoint(double uStrand, double uArc, con
 Vec3 GlowEmissionSampler::emissionOf(const EmissionSample& point) const {
   // The point's closest curve point is B(t) (the offset is normal to the tangent and shorter than
   // the radius of curvature), so its emission needs no closest-point search: the pdf already
-  // makes that assumption, and strandEmission(point.position) agrees (glow_emission_test).
+  // makes that assumption, and strandEmission(point.position) agrees (tests/discharge/glow_field_test.cpp).
   return field_->profile(point.strand, point.s).emissionAt(point.r) * field_->strand(point.strand).colour;
 }
 

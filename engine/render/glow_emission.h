@@ -18,13 +18,12 @@
 
 namespace glow {
 
-// A point drawn by emitted power. With `emission` the selected strand's emission at `position`,
-// emission / pdf is an unbiased estimate of the glow's total emission integral (one strand per
-// sample, chosen with probability P_i / P). GlowEmissionSampler::samplePoint leaves `emission`
-// zero (emissionOf evaluates it), sample() fills it in.
+// A point drawn by emitted power. With e its strand's emission there (GlowEmissionSampler::
+// emissionOf: a function of strand, s and r, evaluated only for the points a caller keeps),
+// e / pdf is an unbiased estimate of the glow's total emission integral (one strand per sample,
+// chosen with probability P_i / P).
 struct EmissionSample {
   Vec3 position{0.0};
-  Vec3 emission{0.0};  // RGB emission of strand `strand` at `position` [W/m^3, renderer units]
   double pdf = 0.0;    // per unit volume, including the strand's selection probability
   size_t strand = 0;
   double s = 0.0;
@@ -47,12 +46,9 @@ class GlowEmissionSampler {
   // glow emits nothing.
   EmissionSample sample(double uStrand, double uArc, const Vec2& uDisc,
                         const std::optional<Receiver>& receiver = std::nullopt) const;
-  // The same point and density without its emission (left zero), which emissionOf gives: next-
-  // event estimation asks for it only once the point is seen (many are below the receiver's
-  // horizon or behind a surface).
-  EmissionSample samplePoint(double uStrand, double uArc, const Vec2& uDisc,
-                             const std::optional<Receiver>& receiver = std::nullopt) const;
-  // The emission at a point samplePoint drew: its strand's profile at its (s, r).
+  // The RGB emission [W/m^3, renderer units] at a point sample() drew: its strand's profile at
+  // its (s, r). Next-event estimation asks for it only once the point is seen (many are below
+  // the receiver's horizon or behind a surface).
   Vec3 emissionOf(const EmissionSample& point) const;
 
   // The density with which sample() proposes x from strand `strand` (toward the same receiver),

@@ -67,7 +67,7 @@ Rgb GlowLight::lineIntegral(const RayCrossings& crossings, double u, const std::
 std::optional<EmissionSample> GlowLight::sampleEmission(const Vec2& u0, const Vec2& u1,
                                                         const std::optional<Receiver>& receiver) const {
   if (!emits()) return std::nullopt;
-  EmissionSample s = sampler_.samplePoint(u0.x, u0.y, u1, receiver);
+  EmissionSample s = sampler_.sample(u0.x, u0.y, u1, receiver);
   if (!(s.pdf > 0.0)) return std::nullopt;
   return s;
 }

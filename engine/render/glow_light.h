@@ -58,8 +58,8 @@ class GlowLight {
   Rgb lineIntegral(const RayCrossings& crossings, double u, const std::optional<ScatteredRay>& scattered = std::nullopt) const;
 
   // A point on the glow for next-event estimation from `receiver`: where it is and the density
-  // p_i(x) it was drawn with (volume measure), its emission not yet evaluated (emissionOf, once
-  // the point is seen); nullopt when the glow emits nothing.
+  // p_i(x) it was drawn with (volume measure), its emission from emissionOf once the point is
+  // seen; nullopt when the glow emits nothing.
   std::optional<EmissionSample> sampleEmission(const Vec2& u0, const Vec2& u1,
                                                const std::optional<Receiver>& receiver = std::nullopt) const;
   Rgb emissionOf(const EmissionSample& point) const { return sampler_.emissionOf(point); }

@@ -358,10 +358,11 @@ TEST(GlowField, SamplingPdfIsConsistentAndUnbiased) {
   int consistent = 0, sameEmission = 0;
   for (int i = 0; i < samples; ++i) {
     const EmissionSample e = sampler.sample(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()));
-    estimate += e.emission / e.pdf / double(samples);
+    const Vec3 emission = sampler.emissionOf(e);
+    estimate += emission / e.pdf / double(samples);
     // The sample's emission, from its (s, r), is the field's at its position (closest point).
     const Vec3 atPosition = field.strandEmission(e.strand, e.position);
-    sameEmission += glm::length(e.emission - atPosition) <= 1e-6 * glm::length(atPosition) + 1e-300;
+    sameEmission += glm::length(emission - atPosition) <= 1e-6 * glm::length(atPosition) + 1e-300;
     // The mixture pdf at the point is this strand's pdf plus the other's (zero unless they overlap).
     consistent += queries.emissionPdf(sampler, e.position) >= e.pdf * (1.0 - 1e-6);
   }

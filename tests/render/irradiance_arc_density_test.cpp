@@ -103,7 +103,7 @@ TEST(IrradianceArcDensity, TheEmissionSamplersPdfTowardAReceiverIsWhatItSamples)
     const EmissionSample e =
         sampler.sample(rng.nextDouble(), rng.nextDouble(), Vec2(rng.nextDouble(), rng.nextDouble()), receiver);
     ASSERT_GT(e.pdf, 0.0);
-    estimate += e.emission / e.pdf / double(n);
+    estimate += sampler.emissionOf(e) / e.pdf / double(n);
     consistent += std::abs(sampler.strandPdf(0, e.position, receiver) - e.pdf) <= 1e-6 * e.pdf;
   }
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(estimate[k], expected[k], 0.01 * glm::length(expected)) << k;
@@ -126,7 +126,7 @@ IrradianceEstimate floorIrradiance(const GlowField& field, const Receiver& recei
     const EmissionSample e = towardReceiver ? sampler.sample(u0, u1, disc, receiver) : sampler.sample(u0, u1, disc);
     const Vec3 v = e.position - receiver.position;
     const double d2 = glm::dot(v, v);
-    const double value = std::max(0.0, glm::dot(v, receiver.normal)) / std::sqrt(d2) * e.emission[0] / (d2 * e.pdf);
+    const double value = std::max(0.0, glm::dot(v, receiver.normal)) / std::sqrt(d2) * sampler.emissionOf(e)[0] / (d2 * e.pdf);
     sum += value;
     sumSq += value * value;
   }
